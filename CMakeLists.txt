@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(servodem VERSION 0.1.0 LANGUAGES CXX)
+
+# Release with -O3 unless the user asks otherwise: the program exists to be fast.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SERVODEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SERVODEM_WERROR "Treat warnings as errors" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(assimp REQUIRED)
+find_package(doctest REQUIRED)
+
+add_library(servodem_warnings INTERFACE)
+target_compile_options(servodem_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(SERVODEM_WERROR)
+  target_compile_options(servodem_warnings INTERFACE -Werror)
+endif()
+if(SERVODEM_SANITIZE)
+  target_compile_options(servodem_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(servodem_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# One library per layer, lowest first; a layer links only the layers below it, so a wrong
+# include fails to build.
+function(servodem_layer name)
+  cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  add_library(servodem_${name} STATIC ${sources})
+  target_include_directories(servodem_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(servodem_${name} PUBLIC ${L_DEPS} PRIVATE servodem_warnings)
+endfunction()
+
+add_subdirectory(src)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,1 @@
+servodem_layer(contact DEPS servodem_core)

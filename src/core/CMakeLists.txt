@@ -1,0 +1,1 @@
+servodem_layer(core DEPS servodem_util)

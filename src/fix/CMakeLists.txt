@@ -1,0 +1,1 @@
+servodem_layer(fix DEPS servodem_contact servodem_mesh servodem_script)

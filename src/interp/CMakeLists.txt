@@ -1,0 +1,1 @@
+servodem_layer(interp DEPS servodem_fix servodem_io servodem_script)

@@ -1,0 +1,1 @@
+servodem_layer(io DEPS servodem_core servodem_mesh)

@@ -1,0 +1,1 @@
+servodem_layer(script DEPS servodem_util)

@@ -1,0 +1,1 @@
+servodem_layer(util DEPS fmt::fmt)

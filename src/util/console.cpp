@@ -1,0 +1,46 @@
+#include "util/console.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fmt/format.h>
+
+#include "util/error.h"
+
+namespace servodem {
+
+Console::~Console() { close_log(); }
+
+void Console::open_log(const std::string& path, bool append) {
+  close_log();
+  if (path == "none") return;
+  std::FILE* file = std::fopen(path.c_str(), append ? "a" : "w");
+  if (!file) io_error(fmt::format("cannot open log file '{}': {}", path, std::strerror(errno)));
+  log_ = file;
+  log_path_ = path;
+}
+
+void Console::close_log() {
+  if (log_) std::fclose(log_);
+  log_ = nullptr;
+  log_path_.clear();
+}
+
+void Console::to_screen(std::string_view text) {
+  if (screen_) std::fwrite(text.data(), 1, text.size(), screen_);
+}
+
+void Console::to_log(std::string_view text) {
+  if (log_) std::fwrite(text.data(), 1, text.size(), log_);
+}
+
+void Console::warning(std::string_view text) {
+  ++warnings_;
+  to_both(fmt::format("WARNING: {}\n", text));
+}
+
+void Console::flush() {
+  if (screen_) std::fflush(screen_);
+  if (log_) std::fflush(log_);
+}
+
+}  // namespace servodem

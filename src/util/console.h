@@ -1,0 +1,45 @@
+#pragma once
+// The two places a run writes text: the screen (stdout) and the log file. Every layer
+// writes through one Console so `-screen none`, `-log none`, `log FILE` and `echo` apply
+// uniformly, and so a failing run still leaves a flushed log.
+
+#include <cstdio>
+#include <string>
+#include <string_view>
+
+namespace servodem {
+
+class Console {
+ public:
+  Console() = default;
+  ~Console();
+  Console(const Console&) = delete;
+  Console& operator=(const Console&) = delete;
+
+  void set_screen(std::FILE* screen) { screen_ = screen; }  ///< nullptr: `-screen none`
+  std::FILE* screen() const { return screen_; }
+  /// Opens (or with append, appends to) the log file; "none" closes it. Throws an io error.
+  void open_log(const std::string& path, bool append);
+  void close_log();
+  bool has_log() const { return log_ != nullptr; }
+  const std::string& log_path() const { return log_path_; }
+
+  void to_screen(std::string_view text);
+  void to_log(std::string_view text);
+  void to_both(std::string_view text) {
+    to_screen(text);
+    to_log(text);
+  }
+  /// "WARNING: …" to both, as LIGGGHTS prints warnings; also counted.
+  void warning(std::string_view text);
+  int warning_count() const { return warnings_; }
+  void flush();
+
+ private:
+  std::FILE* screen_ = stdout;
+  std::FILE* log_ = nullptr;
+  std::string log_path_;
+  int warnings_ = 0;
+};
+
+}  // namespace servodem

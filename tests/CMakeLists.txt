@@ -1,0 +1,26 @@
+# Unit tests: one doctest executable per layer folder under tests/unit/, so a layer's tests
+# link only that layer and what it needs.
+function(servodem_unit_tests folder)
+  cmake_parse_arguments(T "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${folder} ${CMAKE_CURRENT_SOURCE_DIR}/unit/doctest_main.cpp ${sources})
+  target_link_libraries(test_${folder} PRIVATE ${T_DEPS} doctest::doctest servodem_warnings)
+  target_compile_definitions(test_${folder} PRIVATE
+    SERVODEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SERVODEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_test(NAME unit_${folder} COMMAND test_${folder})
+endfunction()
+
+servodem_unit_tests(util DEPS servodem_util)
+servodem_unit_tests(script DEPS servodem_script)
+servodem_unit_tests(core DEPS servodem_core)
+servodem_unit_tests(contact DEPS servodem_contact)
+servodem_unit_tests(mesh DEPS servodem_mesh)
+servodem_unit_tests(fix DEPS servodem_fix)
+servodem_unit_tests(io DEPS servodem_io)
+servodem_unit_tests(interp DEPS servodem_interp)
+
+add_subdirectory(scripts)
+add_subdirectory(bench)

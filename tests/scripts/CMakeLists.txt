@@ -1,0 +1,1 @@
+# Script-level tests are added here as features land.
