@@ -1,1 +1,141 @@
-int main() { return 0; }
+// servodem: runs a LIGGGHTS-style DEM input script from the shell.
+//
+//   servodem -in in.servo -var kp 0.3 -log log.run -echo screen
+//   servodem in.servo
+//   servodem < in.servo
+//
+// Exit codes (man/servodem.1): 0 success, 1 bad command line, 2 script error, 3 setup error,
+// 4 runtime error, 5 I/O error, 6 interrupted, 70 internal error.
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <fmt/format.h>
+#include <iostream>
+#include <iterator>
+#include <map>
+#include <spdlog/spdlog.h>
+#include <string>
+#include <vector>
+
+#include "interp/interpreter.h"
+#include "interp/sim_session.h"
+#include "script/lexer.h"
+#include "util/console.h"
+#include "util/error.h"
+#include "util/strings.h"
+
+namespace {
+
+using namespace servodem;
+
+struct CommandLine {
+  std::string input;
+  std::vector<std::pair<std::string, std::vector<std::string>>> variables;
+  std::string log = "log.servodem";
+  std::string echo;
+  std::string screen;
+};
+
+// LIGGGHTS users type single-dash long options (-in, -var, -log, -echo, -screen) and LAMMPS'
+// abbreviations (-i, -v, -l, -e, -sc); CLI11 wants double dashes. `-var` values are taken
+// here because they may be negative numbers.
+std::vector<std::string> normalise_arguments(int argc, char** argv, CommandLine& cl) {
+  static const std::map<std::string, std::string> aliases{
+      {"-in", "--in"},     {"-i", "--in"},         {"-log", "--log"},   {"-l", "--log"},
+      {"-echo", "--echo"}, {"-e", "--echo"},       {"-screen", "--screen"}, {"-sc", "--screen"},
+      {"-help", "--help"}, {"-h", "--help"},       {"-version", "--version"}};
+  std::vector<std::string> out;
+  for (int k = 1; k < argc; ++k) {
+    std::string a = argv[k];
+    if (a == "-var" || a == "-v" || a == "--var") {
+      if (k + 1 >= argc) throw CLI::ValidationError("-var", "needs a variable name and at least one value");
+      std::string name = argv[++k];
+      std::vector<std::string> values;
+      while (k + 1 < argc) {
+        const std::string next = argv[k + 1];
+        if (!next.empty() && next[0] == '-' && !parse_double(next)) break;
+        values.push_back(next);
+        ++k;
+      }
+      if (values.empty()) throw CLI::ValidationError("-var " + name, "needs at least one value");
+      cl.variables.emplace_back(name, values);
+      continue;
+    }
+    auto it = aliases.find(a);
+    out.push_back(it == aliases.end() ? a : it->second);
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CommandLine cl;
+  CLI::App app{"servodem: a fast, exact serial DEM program that runs LIGGGHTS-style input scripts"};
+  app.set_version_flag("--version", std::string(interp::program_version));
+  std::string positional;
+  app.add_option("--in", cl.input, "input script (default: standard input)");
+  app.add_option("script", positional, "input script, as an alternative to -in");
+  app.add_option("--log", cl.log, "log file, or 'none' (default log.servodem)");
+  app.add_option("--echo", cl.echo, "echo input lines: none, screen, log or both")
+      ->check(CLI::IsMember({"none", "screen", "log", "both"}));
+  app.add_option("--screen", cl.screen, "'none' to silence the screen output")->check(CLI::IsMember({"none"}));
+  app.footer("Also: -var NAME VALUE... (repeatable) defines an index variable. LIGGGHTS' single-dash spellings "
+             "(-in, -var, -log, -echo, -screen) work as well. See man servodem.");
+  try {
+    std::vector<std::string> args = normalise_arguments(argc, argv, cl);
+    std::reverse(args.begin(), args.end());
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? exit_code::success : exit_code::usage;
+  }
+  if (!positional.empty()) {
+    if (!cl.input.empty()) {
+      std::fprintf(stderr, "servodem: give the script either with -in or as an argument, not both\n");
+      return exit_code::usage;
+    }
+    cl.input = positional;
+  }
+  spdlog::set_pattern("%v");
+
+  Console console;
+  if (cl.screen == "none") console.set_screen(nullptr);
+  const auto started = std::chrono::steady_clock::now();
+  int status = exit_code::success;
+  try {
+    console.open_log(cl.log, false);
+    console.to_both(fmt::format("{} (LIGGGHTS 3.8 input language)\n", interp::program_version));
+    interp::Interpreter interpreter(console, std::make_unique<script::DiskFileReader>());
+    interp::SimulationSession session(interpreter, console);
+    for (const auto& [name, values] : cl.variables) interpreter.define_command_line_variable(name, values);
+    if (cl.echo == "none") interpreter.set_echo(false, false);
+    else if (cl.echo == "screen") interpreter.set_echo(true, false);
+    else if (cl.echo == "both") interpreter.set_echo(true, true);
+    else if (cl.echo == "log") interpreter.set_echo(false, true);
+    if (cl.input.empty()) {
+      std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+      interpreter.run_source(SourceFile::from_text("<stdin>", text), interp::SourceKind::standard_input);
+    } else {
+      interpreter.run_file(cl.input);
+    }
+    if (interpreter.quit_requested()) status = interpreter.quit_status();
+  } catch (const Error& e) {
+    const std::string text = e.format();
+    console.flush();
+    std::fputs(text.c_str(), stderr);
+    console.to_log(text);
+    status = exit_code_for(e.kind());
+  } catch (const std::exception& e) {
+    const std::string text = fmt::format("internal error: {}\n", e.what());
+    std::fputs(text.c_str(), stderr);
+    console.to_log(text);
+    status = exit_code::internal;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const int total = static_cast<int>(seconds);
+  console.to_both(fmt::format("Total wall time: {}:{:02}:{:02}\n", total / 3600, (total / 60) % 60, total % 60));
+  console.flush();
+  return status;
+}

@@ -1,1 +1,1 @@
-servodem_layer(contact DEPS servodem_core)
+servodem_layer(contact DEPS servodem_util)

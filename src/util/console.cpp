@@ -38,6 +38,11 @@ void Console::warning(std::string_view text) {
   to_both(fmt::format("WARNING: {}\n", text));
 }
 
+void Console::flush_deferred() {
+  for (const auto& w : deferred_) warning(w);
+  deferred_.clear();
+}
+
 void Console::flush() {
   if (screen_) std::fflush(screen_);
   if (log_) std::fflush(log_);

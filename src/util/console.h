@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace servodem {
 
@@ -33,6 +34,10 @@ class Console {
   /// "WARNING: …" to both, as LIGGGHTS prints warnings; also counted.
   void warning(std::string_view text);
   int warning_count() const { return warnings_; }
+  /// A warning that must not interrupt a thermo block: kept until flush_deferred().
+  void deferred_warning(std::string text) { deferred_.push_back(std::move(text)); }
+  /// Prints the deferred warnings (between thermo blocks).
+  void flush_deferred();
   void flush();
 
  private:
@@ -40,6 +45,7 @@ class Console {
   std::FILE* log_ = nullptr;
   std::string log_path_;
   int warnings_ = 0;
+  std::vector<std::string> deferred_;
 };
 
 }  // namespace servodem

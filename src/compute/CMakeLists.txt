@@ -1,0 +1,1 @@
+servodem_layer(compute DEPS servodem_core servodem_script)

@@ -1,0 +1,297 @@
+#pragma once
+// Granular contact laws (LIGGGHTS 3.8 `pair gran` / `wall/gran` templates) as header-only,
+// force-inlined kernels. The model choice is a template parameter, so a kernel has no branch on
+// the model and no virtual call; pick the instantiation once per run with with_contact_law().
+//
+// Exactness: a pair evaluation is bit-antisymmetric under swapping i and j (n, v_rel and the
+// history negate, ω and c swap): every sum of i and j terms is written in a commutative form.
+
+#include <cmath>
+#include <numbers>
+
+#include "contact/materials.h"
+#include "contact/model.h"
+#include "util/vec3.h"
+
+#if defined(__GNUC__)
+#define SERVODEM_FORCE_INLINE inline __attribute__((always_inline))
+#else
+#define SERVODEM_FORCE_INLINE inline
+#endif
+
+namespace servodem::contact {
+
+/// One touching contact, filled by the caller. For walls: j is the wall (infinite mass and
+/// radius), so r_eff = R_i, m_eff = m_i, cj = 0, rj = 0, omega_j = 0.
+struct ContactGeometry {
+  Vec3 n;              ///< unit normal from j to i (from the wall into the particle) [-]
+  double delta_n = 0;  ///< overlap R_i + R_j - dist (> 0) [m]
+  double r_eff = 0;    ///< R* = Ri·Rj/(Ri+Rj); walls: R_i [m]
+  double m_eff = 0;    ///< m* = mi·mj/(mi+mj); walls: m_i [kg]
+  double ci = 0;       ///< lever arm R_i - δn/2 [m]
+  double cj = 0;       ///< lever arm R_j - δn/2; walls: 0 [m]
+  double ri = 0;       ///< radius of i [m]
+  double rj = 0;       ///< radius of j; walls: 0 [m]
+  double dist = 0;     ///< centre distance; walls: centre-to-wall distance R_i - δn [m]
+  Vec3 v_rel;          ///< v_i - v_j at the centres; walls: v_i - v_wall at the contact [m/s]
+  Vec3 omega_i;        ///< angular velocity of i [rad/s]
+  Vec3 omega_j;        ///< angular velocity of j; walls: 0 [rad/s]
+};
+
+/// What one contact does. The force on j is -force_i (walls: the force on the wall).
+struct ContactResult {
+  Vec3 force_i;           ///< total force on i [N]
+  Vec3 torque_i;          ///< torque on i about its centre [N m]
+  Vec3 torque_j;          ///< torque on j about its centre (walls: 0) [N m]
+  double fn_elastic = 0;  ///< elastic normal force kn·δn [N]
+  double fn = 0;       ///< normal force kn·δn - γn·v_n (after limitForce, without cohesion) [N]
+  double kn = 0;       ///< normal stiffness of this contact [N/m]
+  double gamma_n = 0;  ///< normal damping coefficient of this contact [kg/s]
+};
+
+/// Zeroes a contact's history, as LIGGGHTS does when a pair is near but not touching.
+SERVODEM_FORCE_INLINE void clear_history(double* history, int size) {
+  for (int k = 0; k < size; ++k) history[k] = 0.0;
+}
+
+/// The contact law for one combination of models. IsWall selects the wall forms (lever arm,
+/// rolling direction c·ω_i/dist, cohesion area π(R_i² - dist²)).
+template <NormalModel N, TangentialModel T, RollingModel R, CohesionModel C, bool IsWall>
+struct ContactLaw {
+  static constexpr NormalModel normal = N;
+  static constexpr TangentialModel tangential = T;
+  static constexpr RollingModel rolling = R;
+  static constexpr CohesionModel cohesion = C;
+  static constexpr bool is_wall = IsWall;
+  /// Doubles of history per contact; 0 ⇒ evaluate() accepts history == nullptr.
+  static constexpr int history_size = tangential_history_size(T) + rolling_history_size(R);
+  static constexpr int rolling_offset = rolling_history_offset(T);
+
+  /// Evaluates one touching contact (δn > 0). `settings` supplies the on/off settings (its
+  /// model fields must match the template parameters), `dt` the time step [s], `history` the
+  /// contact's history_size doubles (ξ [m], then M [N m]), updated only if `update_history`
+  /// (false during setup, as LIGGGHTS' shearupdate).
+  static SERVODEM_FORCE_INLINE void evaluate(const ModelSettings& settings, const PairCoeffs& p,
+                                             const ContactGeometry& g, double dt, double* history,
+                                             bool update_history, ContactResult& out) {
+    const Vec3& n = g.n;
+    const double vn = dot(g.v_rel, n);
+
+    // Normal law: stiffness and damping.
+    double kn, kt, gamma_n, gamma_t;
+    if constexpr (N == NormalModel::hertz) {
+      const double a = std::sqrt(g.r_eff * g.delta_n);
+      const double sn = 2.0 * p.y_eff * a;
+      kn = (4.0 / 3.0) * p.y_eff * a;
+      kt = 8.0 * p.g_eff * a;
+      gamma_n = p.hertz_damp * std::sqrt(sn * g.m_eff);
+      gamma_t = settings.tangential_damping ? gamma_n * p.hertz_gt_over_gn : 0.0;
+    } else {
+      kn = p.hooke_kn_coeff * std::pow(g.r_eff * g.r_eff * g.m_eff * p.hooke_v2, 0.2);
+      kt = settings.kt_to_kn_user ? (2.0 / 7.0) * kn : kn;
+      gamma_n = p.hooke_damp * std::sqrt(g.m_eff * kn);
+      gamma_t = settings.tangential_damping ? gamma_n : 0.0;
+    }
+    const double fn_elastic = kn * g.delta_n;
+    double fn = fn_elastic - gamma_n * vn;
+    if (settings.limit_force && fn < 0.0) fn = 0.0;
+
+    // Cohesion (simplified JKR): F = -k_coh·A along n, attractive.
+    double f_coh = 0.0;
+    if constexpr (C == CohesionModel::sjkr) {
+      double area;
+      if constexpr (IsWall) {
+        area = std::numbers::pi * (g.ri * g.ri - g.dist * g.dist);
+      } else {
+        const double r = g.dist;
+        const double rsum = g.ri + g.rj;
+        const double rdiff = g.ri - g.rj;  // negates under i<->j; (r+d)(r-d) stays exact
+        area = -(std::numbers::pi / 4.0) * ((r - rsum) * ((r + rdiff) * (r - rdiff)) * (r + rsum)) /
+               (r * r);
+      }
+      f_coh = -p.k_coh * area;
+    }
+    // The normal force that friction and rolling see (LIGGGHTS' sidata.Fn).
+    double fn_friction = fn;
+    if constexpr (C == CohesionModel::sjkr) {
+      if (settings.tangential_reduce) fn_friction = fn + f_coh;
+    }
+
+    Vec3 force = (fn + f_coh) * n;
+    Vec3 torque_i{}, torque_j{};
+
+    // Tangential law.
+    if constexpr (T != TangentialModel::off) {
+      const Vec3 vt = g.v_rel - vn * n;
+      Vec3 spin;
+      if constexpr (IsWall) {
+        spin = g.ci * g.omega_i;
+      } else {
+        spin = g.ci * g.omega_i + g.cj * g.omega_j;
+      }
+      const Vec3 vtr = vt + cross(n, spin);
+      const double ft_friction = p.mu * std::fabs(fn_friction);
+      Vec3 ft;
+      if constexpr (T == TangentialModel::history) {
+        Vec3 xi{history[0], history[1], history[2]};
+        if (update_history) {
+          xi += vtr * dt;
+          xi -= dot(xi, n) * n;  // onto the tangent plane, length not restored (as LIGGGHTS)
+        }
+        const double xi_mag = norm(xi);
+        ft = -kt * xi;
+        const double ft_shear = kt * xi_mag;
+        if (ft_shear > ft_friction) {
+          // Gross sliding: cap at Coulomb, no damping on this step.
+          if (xi_mag != 0.0) {
+            ft *= ft_friction / ft_shear;
+            if (update_history) xi = -ft / kt;
+          } else {
+            ft = Vec3{};
+          }
+        } else {
+          ft -= gamma_t * vtr;
+        }
+        if (update_history) {
+          history[0] = xi.x;
+          history[1] = xi.y;
+          history[2] = xi.z;
+        }
+      } else {
+        const double vtr_mag = norm(vtr);
+        double gamma = gamma_t;
+        if (gamma_t * vtr_mag > ft_friction) gamma = ft_friction / vtr_mag;
+        ft = -gamma * vtr;
+      }
+      force += ft;
+      const Vec3 nxft = cross(n, ft);
+      torque_i = -g.ci * nxft;
+      if constexpr (!IsWall) torque_j = -g.cj * nxft;
+    }
+
+    // Rolling resistance; applied as -τ on i and +τ on j.
+    if constexpr (R == RollingModel::cdt) {
+      Vec3 wr;
+      double lever;
+      if constexpr (IsWall) {
+        wr = g.omega_i;  // LIGGGHTS' c·ω_i/dist has the same direction
+        lever = g.ci;
+      } else {
+        wr = g.omega_i - g.omega_j;
+        lever = g.r_eff;
+      }
+      const double wr_mag = norm(wr);
+      if (wr_mag > 0.0) {
+        Vec3 tau = wr * (p.mu_roll * fn_elastic * lever / wr_mag);
+        if (!settings.torsion_torque) tau -= dot(tau, n) * n;
+        torque_i -= tau;
+        if constexpr (!IsWall) torque_j += tau;
+      }
+    } else if constexpr (R == RollingModel::epsd2) {
+      Vec3 wr;
+      if constexpr (IsWall) {
+        wr = g.omega_i * (g.ci / g.dist);
+      } else {
+        wr = g.omega_i - g.omega_j;
+      }
+      const double reff = g.r_eff;
+      const Vec3 wr_t = wr - dot(wr, n) * n;
+      const double kr = kt * reff * reff;
+      double* m_hist = history + rolling_offset;
+      Vec3 m{m_hist[0], m_hist[1], m_hist[2]};
+      m += wr_t * (dt * kr);
+      const double m_mag = norm(m);
+      const double m_max = std::fabs(fn_friction) * reff * p.mu_roll;
+      if (m_mag > m_max) m *= m_max / m_mag;
+      if (update_history) {
+        m_hist[0] = m.x;
+        m_hist[1] = m.y;
+        m_hist[2] = m.z;
+      }
+      torque_i -= m;
+      if constexpr (!IsWall) torque_j += m;
+    }
+
+    out.force_i = force;
+    out.torque_i = torque_i;
+    out.torque_j = torque_j;
+    out.fn_elastic = fn_elastic;
+    out.fn = fn;
+    out.kn = kn;
+    out.gamma_n = gamma_n;
+  }
+};
+
+namespace detail {
+template <bool W, NormalModel N, TangentialModel T, RollingModel R, class F>
+decltype(auto) pick_cohesion(const ModelSettings& s, F&& f) {
+  if (s.cohesion == CohesionModel::sjkr)
+    return f.template operator()<ContactLaw<N, T, R, CohesionModel::sjkr, W>>();
+  return f.template operator()<ContactLaw<N, T, R, CohesionModel::off, W>>();
+}
+template <bool W, NormalModel N, TangentialModel T, class F>
+decltype(auto) pick_rolling(const ModelSettings& s, F&& f) {
+  switch (s.rolling) {
+    case RollingModel::cdt:
+      return pick_cohesion<W, N, T, RollingModel::cdt>(s, f);
+    case RollingModel::epsd2:
+      return pick_cohesion<W, N, T, RollingModel::epsd2>(s, f);
+    case RollingModel::off:
+      break;
+  }
+  return pick_cohesion<W, N, T, RollingModel::off>(s, f);
+}
+template <bool W, NormalModel N, class F>
+decltype(auto) pick_tangential(const ModelSettings& s, F&& f) {
+  switch (s.tangential) {
+    case TangentialModel::history:
+      return pick_rolling<W, N, TangentialModel::history>(s, f);
+    case TangentialModel::no_history:
+      return pick_rolling<W, N, TangentialModel::no_history>(s, f);
+    case TangentialModel::off:
+      break;
+  }
+  return pick_rolling<W, N, TangentialModel::off>(s, f);
+}
+}  // namespace detail
+
+/// Calls `f.template operator()<Law>()` with the ContactLaw that `settings` selects, e.g.
+/// `with_contact_law<false>(s, [&]<class Law>() { run_pairs<Law>(…); })`. Call it once per
+/// run (or per force pass), not per contact.
+template <bool IsWall, class F>
+decltype(auto) with_contact_law(const ModelSettings& settings, F&& f) {
+  if (settings.normal == NormalModel::hooke)
+    return detail::pick_tangential<IsWall, NormalModel::hooke>(settings, f);
+  return detail::pick_tangential<IsWall, NormalModel::hertz>(settings, f);
+}
+
+/// Rayleigh time π r sqrt(ρ/G)/(0.1631 ν + 0.8766), G = Y/(2(1+ν)), as LIGGGHTS'
+/// check/timestep/gran. radius [m], density [kg/m^3], youngs_modulus [Pa], poisson [-] → [s].
+inline double rayleigh_time(double radius, double density, double youngs_modulus, double poisson) {
+  const double shear_modulus = youngs_modulus / (2.0 * (1.0 + poisson));
+  return std::numbers::pi * radius * std::sqrt(density / shear_modulus) /
+         (0.1631 * poisson + 0.8766);
+}
+
+/// Hertz time as LIGGGHTS' check/timestep/gran estimates it for a particle hitting its own
+/// kind: 2.87·(m²/(R·Y*²·v))^(1/5) with the full mass m, R = r/2, Y* = Y/(2(1-ν²)).
+/// radius [m], density [kg/m^3], youngs_modulus [Pa], poisson [-], v_rel [m/s] → [s].
+inline double hertz_time(double radius, double density, double youngs_modulus, double poisson,
+                         double v_rel) {
+  const double mass = 4.0 / 3.0 * std::numbers::pi * radius * radius * radius * density;
+  const double r_half = 0.5 * radius;
+  const double y_eff = youngs_modulus / (2.0 * (1.0 - poisson * poisson));
+  return 2.87 * std::pow(mass * mass / (r_half * y_eff * y_eff * v_rel), 0.2);
+}
+
+/// Duration of an elastic Hertz impact from theory: 2.868·(m*²/(R*·Y*²·v))^(1/5).
+/// m_eff [kg], r_eff [m], y_eff [Pa], v_impact (normal approach speed) [m/s] → [s].
+inline double hertz_contact_time(double m_eff, double r_eff, double y_eff, double v_impact) {
+  // t_c = 2·I·δmax/v with I = ∫0..1 dx/sqrt(1-x^(5/2)) = sqrt(π)·Γ(7/5)/Γ(9/10) and
+  // δmax = (15 m* v²/(16 Y* sqrt(R*)))^(2/5).
+  const double integral = std::sqrt(std::numbers::pi) * std::tgamma(1.4) / std::tgamma(0.9);
+  const double c = 2.0 * integral * std::pow(15.0 / 16.0, 0.4);
+  return c * std::pow(m_eff * m_eff / (r_eff * y_eff * y_eff * v_impact), 0.2);
+}
+
+}  // namespace servodem::contact

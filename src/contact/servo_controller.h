@@ -1,0 +1,53 @@
+#pragma once
+// The servo wall's controller (servo.md "One time step", step 3) as a pure value type: it maps
+// the measured process value to the wall's velocity along the axis. It fixes two LIGGGHTS
+// defects on purpose: the anti-windup back-calculation uses |s| and includes kd·D, and the
+// first update takes pv_prev from the first measurement, so there is no derivative kick.
+
+namespace servodem::contact {
+
+/// PID gains: kp [-], ki [1/s], kd [s] (the PID sum is normalised by |s| and scaled by out_max).
+struct ServoGains {
+  double kp = 0.01;
+  double ki = 0.0;
+  double kd = 0.0;
+};
+
+/// The controller's dynamic state; plain data so restarts can store and restore it exactly.
+struct ServoControllerState {
+  double integral = 0.0;     ///< I = Σ e·dt [N s] (torque mode [N m s])
+  double pv_prev = 0.0;      ///< pv of the previous update [N] (torque mode [N m])
+  bool has_pv_prev = false;  ///< false until the first update (then pv_prev = first pv)
+  double output = 0.0;       ///< last output u [m/s] (torque mode [rad/s])
+  double error = 0.0;        ///< last error: PID e = s - pv [N]; auto e_n = e/|s| [-]
+  bool saturated = false;    ///< whether the last output was clamped
+};
+
+/// Output u is a velocity along the axis [m/s] (torque mode: an angular velocity [rad/s]).
+class ServoController {
+ public:
+  ServoController() = default;
+  explicit ServoController(ServoGains g) : gains(g) {}
+
+  /// PID mode. pv: process value along the axis (force [N] or torque [N m]); set_point
+  /// s = -target (≠ 0, same unit as pv); out_max: clamp for |u| [m/s or rad/s]; dt [s].
+  /// Returns u and stores it in state.output.
+  double update_pid(double pv, double set_point, double out_max, double dt);
+
+  /// `mode auto`: P control with the gain schedule. v_min_in_contact = ratio·r_min/dt [m/s or
+  /// rad/s], used while particles_in_reach; out_max otherwise. dt [s] (kept for pv_prev).
+  double update_auto(double pv, double set_point, double v_min_in_contact, double out_max,
+                     bool particles_in_reach, double dt);
+
+  /// Clears the integral (after `fix_modify … target_val` or `ctrlParam`).
+  void reset_integral() { state.integral = 0.0; }
+
+  ServoGains gains;
+  ServoControllerState state;
+};
+
+/// The auto-mode gain for a normalised error e_n [-] and in-contact speed v_min [m/s]:
+/// 0.1·v_min for |e_n| ≤ 0.9, v_min for |e_n| ≥ 1, linear between.
+double auto_mode_gain(double error_normalised, double v_min_in_contact);
+
+}  // namespace servodem::contact

@@ -1,0 +1,97 @@
+#include "core/contact_table.h"
+
+#include <algorithm>
+
+namespace servodem::core {
+
+namespace {
+
+// Index of the row owned by `owner` in a sparse table, or -1.
+std::int64_t find_row(const ContactTable& t, std::uint32_t owner) {
+  if (t.dense) return owner < t.rows() ? static_cast<std::int64_t>(owner) : -1;
+  auto it = std::lower_bound(t.owners.begin(), t.owners.end(), owner);
+  if (it == t.owners.end() || *it != owner) return -1;
+  return it - t.owners.begin();
+}
+
+// Entry index of `partner` in row r, or -1.
+std::int64_t find_entry(const ContactTable& t, std::size_t r, std::uint32_t partner) {
+  const auto begin = t.partners.begin() + t.offsets[r];
+  const auto end = t.partners.begin() + t.offsets[r + 1];
+  auto it = std::lower_bound(begin, end, partner);
+  if (it == end || *it != partner) return -1;
+  return it - t.partners.begin();
+}
+
+struct Moved {
+  std::uint32_t owner, partner;
+  std::uint32_t old_entry;
+  bool negate;
+};
+
+}  // namespace
+
+void transfer_history(const ContactTable& old_table, ContactTable& new_table, const IndexRemap& remap) {
+  const int hs = new_table.history_size;
+  if (hs == 0 || old_table.history_size != hs) return;
+  const std::size_t hsz = static_cast<std::size_t>(hs);
+
+  if (!remap.order_changed) {
+    // Same local order: walk both tables row by row, partners ascending in both.
+    std::size_t nr = 0;
+    for (std::size_t r = 0; r < old_table.rows(); ++r) {
+      const std::uint32_t owner = old_table.owner_of_row(r);
+      if (new_table.dense) {
+        nr = owner;
+        if (nr >= new_table.rows()) continue;
+      } else {
+        while (nr < new_table.rows() && new_table.owners[nr] < owner) ++nr;
+        if (nr >= new_table.rows() || new_table.owners[nr] != owner) continue;
+      }
+      std::size_t kn = new_table.offsets[nr];
+      const std::size_t kn_end = new_table.offsets[nr + 1];
+      for (std::size_t k = old_table.offsets[r]; k < old_table.offsets[r + 1]; ++k) {
+        if (!old_table.live(k)) continue;
+        const std::uint32_t partner = old_table.partners[k];
+        while (kn < kn_end && new_table.partners[kn] < partner) ++kn;
+        if (kn < kn_end && new_table.partners[kn] == partner)
+          std::copy_n(old_table.history.data() + k * hsz, hsz, new_table.history.data() + kn * hsz);
+      }
+    }
+    return;
+  }
+
+  // The local order changed: map every live entry through the particle ids, sort, place.
+  std::vector<Moved> moved;
+  for (std::size_t r = 0; r < old_table.rows(); ++r) {
+    const std::int64_t owner = remap.particle(old_table.owner_of_row(r));
+    if (owner < 0) continue;
+    for (std::size_t k = old_table.offsets[r]; k < old_table.offsets[r + 1]; ++k) {
+      if (!old_table.live(k)) continue;
+      std::int64_t a = owner;
+      std::int64_t b = old_table.partners[k];
+      bool negate = false;
+      if (remap.partners_are_particles) {
+        b = remap.particle(old_table.partners[k]);
+        if (b < 0) continue;
+        if (b < a) {
+          std::swap(a, b);
+          negate = true;
+        }
+      }
+      moved.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b),
+                       static_cast<std::uint32_t>(k), negate});
+    }
+  }
+  for (const Moved& m : moved) {
+    const std::int64_t r = find_row(new_table, m.owner);
+    if (r < 0) continue;
+    const std::int64_t kn = find_entry(new_table, static_cast<std::size_t>(r), m.partner);
+    if (kn < 0) continue;
+    const double* src = old_table.history.data() + m.old_entry * hsz;
+    double* dst = new_table.history.data() + static_cast<std::size_t>(kn) * hsz;
+    for (std::size_t c = 0; c < hsz; ++c) dst[c] = m.negate ? -src[c] : src[c];
+  }
+}
+
+}  // namespace servodem::core

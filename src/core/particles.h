@@ -1,0 +1,62 @@
+#pragma once
+// Particle storage: structure of arrays indexed by a dense local index 0..size()-1. Local
+// indices change when particles are sorted for locality, inserted or removed; the stable id
+// is what history, restarts and output use.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "util/vec3.h"
+
+namespace servodem::core {
+
+using ParticleId = std::int64_t;
+
+class Particles {
+ public:
+  std::vector<Vec3> x;       ///< position [m]
+  std::vector<Vec3> v;       ///< velocity [m/s]
+  std::vector<Vec3> omega;   ///< angular velocity [rad/s]
+  std::vector<Vec3> f;       ///< force [N]
+  std::vector<Vec3> torque;  ///< torque [N m]
+  std::vector<double> radius;   ///< [m]
+  std::vector<double> density;  ///< [kg/m^3]
+  std::vector<double> mass;     ///< [kg]
+  std::vector<int> type;        ///< atom type 1..ntypes
+  std::vector<std::uint32_t> mask;  ///< group bits; bit 0 is group "all"
+  std::vector<ParticleId> id;       ///< stable id, 1-based
+  std::vector<std::array<int, 3>> image;  ///< periodic image counts
+
+  std::size_t size() const { return id.size(); }
+  bool empty() const { return id.empty(); }
+
+  /// Appends a particle at rest; mass from radius and density. Returns its local index.
+  std::size_t add(ParticleId pid, int ptype, const Vec3& position, double r, double rho);
+
+  /// Recomputes one particle's mass from its radius and density [kg].
+  void update_mass(std::size_t i);
+
+  /// Reorders every array so that new index k holds old index order[k]. Ids stay attached.
+  void permute(const std::vector<std::uint32_t>& order);
+
+  /// Removes the particles whose flag is set, keeping the order of the rest.
+  void remove_if_flagged(const std::vector<char>& flag);
+
+  /// Local index of a stable id, or -1. Rebuilt by rebuild_map() after reorders.
+  std::int64_t index_of(ParticleId pid) const {
+    return (pid >= 0 && static_cast<std::size_t>(pid) < map_.size()) ? map_[static_cast<std::size_t>(pid)] : -1;
+  }
+  void rebuild_map();
+  ParticleId max_id() const { return max_id_; }
+  void note_id(ParticleId pid) { if (pid > max_id_) max_id_ = pid; }
+
+  /// Bytes held by the particle arrays (for the memory report).
+  std::size_t memory_bytes() const;
+
+ private:
+  std::vector<std::int64_t> map_;  // id -> local index (LIGGGHTS' "map array")
+  ParticleId max_id_ = 0;
+};
+
+}  // namespace servodem::core

@@ -1,0 +1,312 @@
+#include "core/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "util/error.h"
+
+namespace servodem::core {
+
+std::uint32_t GroupTable::bit(const std::string& name) const {
+  for (std::size_t k = 0; k < names_.size(); ++k)
+    if (names_[k] == name) return 1u << k;
+  return 0;
+}
+
+std::uint32_t GroupTable::define(const std::string& name) {
+  if (const std::uint32_t b = bit(name)) return b;
+  if (names_.size() >= 32) setup_error(fmt::format("too many groups (32 at most) when defining '{}'", name));
+  names_.push_back(name);
+  return 1u << (names_.size() - 1);
+}
+
+void Simulation::set_timestep(double new_dt) {
+  // Keep time continuous across a change of dt, as LIGGGHTS does.
+  atime = time();
+  atimestep = step;
+  dt = new_dt;
+  dt_set = true;
+}
+
+Fix* Simulation::find_fix(const std::string& fix_id) const {
+  for (const auto& f : fixes)
+    if (f->id == fix_id) return f.get();
+  return nullptr;
+}
+
+Compute* Simulation::find_compute(const std::string& compute_id) const {
+  for (const auto& c : computes)
+    if (c->id == compute_id) return c.get();
+  return nullptr;
+}
+
+const GlobalProperty* Simulation::find_property(const std::string& name) const {
+  auto it = properties.find(name);
+  return it == properties.end() ? nullptr : &it->second;
+}
+
+double Simulation::max_radius() const {
+  double r = 0.0;
+  for (double ri : particles.radius) r = std::max(r, ri);
+  return r;
+}
+
+double Simulation::min_radius() const {
+  if (particles.empty()) return 0.0;
+  double r = particles.radius[0];
+  for (double ri : particles.radius) r = std::min(r, ri);
+  return r;
+}
+
+void Simulation::prepare_stage_lists() {
+  initial_integrate_.clear();
+  pre_exchange_.clear();
+  pre_force_.clear();
+  post_force_.clear();
+  final_integrate_.clear();
+  end_of_step_.clear();
+  for (const auto& f : fixes) {
+    const unsigned s = f->stages();
+    if (s & stage_initial_integrate) initial_integrate_.push_back(f.get());
+    if (s & stage_pre_exchange) pre_exchange_.push_back(f.get());
+    if (s & stage_pre_force) pre_force_.push_back(f.get());
+    if (s & stage_post_force) post_force_.push_back(f.get());
+    if (s & stage_final_integrate) final_integrate_.push_back(f.get());
+    if (s & stage_end_of_step) end_of_step_.push_back(f.get());
+  }
+}
+
+void Simulation::update_shrink_wrap() {
+  if (!box.any_shrink_wrapped()) return;
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  bool any = false;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], particles.x[i][d]);
+      hi[d] = std::max(hi[d], particles.x[i][d]);
+    }
+    any = true;
+  }
+  for (const auto& f : fixes) {
+    Vec3 flo, fhi;
+    if (!f->bounds(flo, fhi)) continue;
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], flo[d]);
+      hi[d] = std::max(hi[d], fhi[d]);
+    }
+    any = true;
+  }
+  if (!any) return;
+  for (int d = 0; d < 3; ++d) {
+    // Pad as LIGGGHTS does (1e-4 of the box length) so particles on the bound stay inside.
+    const double pad = 1e-4 * std::max(hi[d] - lo[d], box.initial_hi[d] - box.initial_lo[d]);
+    if (box.shrink_wrapped(d, 0)) {
+      box.lo[d] = lo[d] - pad;
+      if (box.boundary[d][0] == BoundaryStyle::shrink_min) box.lo[d] = std::min(box.lo[d], box.initial_lo[d]);
+    }
+    if (box.shrink_wrapped(d, 1)) {
+      box.hi[d] = hi[d] + pad;
+      if (box.boundary[d][1] == BoundaryStyle::shrink_min) box.hi[d] = std::max(box.hi[d], box.initial_hi[d]);
+    }
+  }
+}
+
+void Simulation::rebuild_neighbors() {
+  update_shrink_wrap();
+  std::swap(previous_pair_contacts, pair_contacts);
+  pair_contacts.history_size = pair ? pair->history_size() : 0;
+  if (pair) neighbor.settings.contact_distance_factor = std::max(1.0, pair->reach_factor());
+  neighbor.build(particles, box, max_radius(), pair_contacts, pair != nullptr);
+  IndexRemap remap;
+  remap.order_changed = order_changed_;
+  const std::vector<ParticleId>& old_ids = neighbor.ids_at_build;
+  remap.particle = [this, &old_ids](std::uint32_t old_index) -> std::int64_t {
+    return old_index < old_ids.size() ? particles.index_of(old_ids[old_index]) : -1;
+  };
+  remap.partners_are_particles = true;
+  transfer_history(previous_pair_contacts, pair_contacts, remap);
+  remap.partners_are_particles = false;
+  for (const auto& f : fixes) f->after_rebuild(*this, remap);
+  neighbor.record_build(particles, step);
+  order_changed_ = false;
+  rebuild_requested_ = false;
+  ++run_neighbor_builds;
+}
+
+void Simulation::compute_forces(bool update_history) {
+  const std::size_t n = particles.size();
+  std::fill(particles.f.begin(), particles.f.begin() + static_cast<std::ptrdiff_t>(n), Vec3{});
+  std::fill(particles.torque.begin(), particles.torque.begin() + static_cast<std::ptrdiff_t>(n), Vec3{});
+  for (Fix* f : pre_force_) f->pre_force(*this);
+  auto t0 = std::chrono::steady_clock::now();
+  if (pair) pair->compute(*this, update_history);
+  auto t1 = std::chrono::steady_clock::now();
+  if (update_history) {
+    for (Fix* f : post_force_) f->post_force(*this);
+  } else {
+    for (Fix* f : post_force_) f->setup_force(*this);
+  }
+  auto t2 = std::chrono::steady_clock::now();
+  timing.pair += std::chrono::duration<double>(t1 - t0).count();
+  timing.walls += std::chrono::duration<double>(t2 - t1).count();
+}
+
+void Simulation::remove_particles(const std::vector<char>& remove) {
+  particles.remove_if_flagged(remove);
+  order_changed_ = true;
+  rebuild_requested_ = true;
+}
+
+bool Simulation::boundary_pass() {
+  const std::size_t n = particles.size();
+  std::vector<char> lost;
+  bool any_lost = false;
+  const bool periodic = box.any_periodic();
+  bool fixed[3][2];
+  for (int d = 0; d < 3; ++d)
+    for (int s = 0; s < 2; ++s) fixed[d][s] = box.boundary[d][s] == BoundaryStyle::fixed;
+  const bool track_x_build = neighbor.x_at_build.size() == n;
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3& x = particles.x[i];
+    if (!std::isfinite(x.x + x.y + x.z) || !std::isfinite(particles.v[i].x + particles.v[i].y + particles.v[i].z)) {
+      runtime_error(fmt::format(
+          "particle {} has a non-finite position or velocity at step {}; the time step {} s is probably "
+          "too large for the contact stiffness (see fix check/timestep/gran), or particles were "
+          "created overlapping",
+          particles.id[i], step, dt));
+    }
+    for (int d = 0; d < 3; ++d) {
+      if (periodic && box.periodic(d)) {
+        const double len = box.length(d);
+        // Wrap every step, not only at rebuilds, so the digits do not depend on rebuild timing.
+        if (x[d] < box.lo[d]) {
+          x[d] += len;
+          particles.image[i][d] -= 1;
+          if (track_x_build) neighbor.x_at_build[i][d] += len;
+        } else if (x[d] >= box.hi[d]) {
+          x[d] -= len;
+          particles.image[i][d] += 1;
+          if (track_x_build) neighbor.x_at_build[i][d] -= len;
+        }
+      } else if ((fixed[d][0] && x[d] < box.lo[d]) || (fixed[d][1] && x[d] > box.hi[d])) {
+        if (!any_lost) lost.assign(n, 0);
+        lost[i] = 1;
+        any_lost = true;
+      }
+    }
+  }
+  if (!any_lost) return false;
+  const auto count = std::count(lost.begin(), lost.end(), 1);
+  lost_particles += count;
+  if (lost_policy == LostPolicy::error)
+    runtime_error(fmt::format("lost atoms at step {}: {} particle(s) left the box through a fixed boundary "
+                              "(thermo_modify lost error)",
+                              step, count));
+  if (lost_policy == LostPolicy::warn)
+    console.warning(fmt::format("lost {} particle(s) at step {} through a fixed boundary", count, step));
+  remove_particles(lost);
+  return true;
+}
+
+void Simulation::sort_particles() {
+  neighbor.grid.bin(particles, box, neighbor.cutoff(max_radius()));
+  const std::vector<std::uint32_t> order = neighbor.grid.spatial_order();
+  bool identity = true;
+  for (std::size_t k = 0; k < order.size() && identity; ++k) identity = order[k] == k;
+  if (identity) return;
+  particles.permute(order);
+  // Positions at the last build move with their particles, so the skin check stays exact.
+  if (neighbor.x_at_build.size() == order.size()) {
+    std::vector<Vec3> moved(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) moved[k] = neighbor.x_at_build[order[k]];
+    neighbor.x_at_build.swap(moved);
+  }
+  order_changed_ = true;
+}
+
+void Simulation::setup_run(const RunOptions& options) {
+  if (!box.defined) setup_error("run: no simulation box; define one with create_box or read_data first");
+  if (pair) pair->init(*this);
+  for (const auto& f : fixes) f->init(*this);
+  prepare_stage_lists();
+  const int hs = pair ? pair->history_size() : 0;
+  if (pair_contacts.history_size != hs) {
+    pair_contacts.clear();
+    previous_pair_contacts.clear();
+    pair_contacts.history_size = hs;
+    rebuild_requested_ = true;
+  }
+  if (options.pre || !first_run_done) {
+    rebuild_neighbors();
+    if (!forces_current) {
+      compute_forces(false);
+      forces_current = true;
+    }
+    for (const auto& f : fixes) f->setup(*this);
+  }
+  first_run_done = true;
+}
+
+void Simulation::one_step() {
+  using clock = std::chrono::steady_clock;
+  ++step;
+  auto t0 = clock::now();
+  for (Fix* f : initial_integrate_) f->initial_integrate(*this);
+  auto t1 = clock::now();
+
+  bool rebuild = boundary_pass();
+  for (Fix* f : pre_exchange_) rebuild = f->pre_exchange(*this) || rebuild;
+  const bool sort_due = neighbor.settings.sort_every > 0 && step % neighbor.settings.sort_every == 0;
+  rebuild = rebuild || rebuild_requested_ || sort_due;
+  if (!rebuild) {
+    const NeighborSettings& ns = neighbor.settings;
+    const bool allowed = (step - neighbor.last_build_step) >= ns.delay && step % std::max(ns.every, 1) == 0;
+    if (allowed) {
+      rebuild = !ns.check || neighbor.moved_beyond_half_skin(particles);
+      for (std::size_t k = 0; k < fixes.size() && !rebuild; ++k) rebuild = fixes[k]->needs_rebuild(*this);
+    }
+  }
+  if (rebuild) {
+    if (sort_due) sort_particles();
+    rebuild_neighbors();
+  }
+  auto t2 = clock::now();
+  compute_forces(true);
+  auto t3 = clock::now();
+  for (Fix* f : final_integrate_) f->final_integrate(*this);
+  for (Fix* f : end_of_step_) f->end_of_step(*this);
+  forces_current = true;
+  auto t4 = clock::now();
+  for (StepObserver* o : observers) o->after_step(*this);
+  auto t5 = clock::now();
+  timing.integrate += std::chrono::duration<double>((t1 - t0) + (t4 - t3)).count();
+  timing.neighbor += std::chrono::duration<double>(t2 - t1).count();
+  timing.output += std::chrono::duration<double>(t5 - t4).count();
+}
+
+void Simulation::run(const RunOptions& options) {
+  timing = Timing{};
+  run_neighbor_builds = 0;
+  run_first_step = step;
+  run_last_step = step + options.steps;
+  ramp_begin = options.start_step >= 0 ? options.start_step : run_first_step;
+  ramp_end = options.stop_step >= 0 ? options.stop_step : run_last_step;
+  setup_run(options);
+  running = true;
+  run_started = std::chrono::steady_clock::now();
+  for (StepObserver* o : observers) o->run_setup(*this);
+  try {
+    while (step < run_last_step) one_step();
+  } catch (...) {
+    running = false;
+    throw;
+  }
+  running = false;
+  timing.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started).count();
+  timing.other = std::max(0.0, timing.total - timing.pair - timing.neighbor - timing.walls - timing.integrate -
+                                   timing.output);
+  for (StepObserver* o : observers) o->run_end(*this);
+}
+
+}  // namespace servodem::core

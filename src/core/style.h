@@ -1,0 +1,116 @@
+#pragma once
+// Base classes for what scripts create: fixes, computes and the pair style. The run loop
+// calls each fix only at the stages it declares, so a scene pays only for what it uses.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/contact_table.h"
+#include "core/state_io.h"
+#include "util/source.h"
+#include "util/vec3.h"
+
+namespace servodem::core {
+
+class Simulation;
+
+/// Stages of one time step, in the order the run loop calls them.
+enum Stage : unsigned {
+  stage_initial_integrate = 1u << 0,  ///< first half kick, drift, mesh motion
+  stage_pre_exchange = 1u << 1,       ///< insertion (may add particles)
+  stage_pre_force = 1u << 2,          ///< zero per-step accumulators (mesh stress)
+  stage_post_force = 1u << 3,         ///< walls, gravity
+  stage_final_integrate = 1u << 4,    ///< second half kick, controllers
+  stage_end_of_step = 1u << 5,        ///< checks, prints
+};
+
+class Fix {
+ public:
+  Fix(std::string fix_id, std::string fix_style, std::uint32_t group_bit)
+      : id(std::move(fix_id)), style(std::move(fix_style)), groupbit(group_bit) {}
+  virtual ~Fix() = default;
+
+  virtual unsigned stages() const { return 0; }
+  /// Run start: validate against the whole simulation, cache what the steps need.
+  virtual void init(Simulation&) {}
+  /// Run start, after the neighbour build and the setup forces.
+  virtual void setup(Simulation&) {}
+  virtual void initial_integrate(Simulation&) {}
+  /// Returns true when it changed the particle set (a rebuild is needed).
+  virtual bool pre_exchange(Simulation&) { return false; }
+  virtual void pre_force(Simulation&) {}
+  virtual void post_force(Simulation&) {}
+  virtual void final_integrate(Simulation&) {}
+  virtual void end_of_step(Simulation&) {}
+  /// Whether the fix needs a neighbour rebuild now (a mesh that moved beyond half the skin).
+  virtual bool needs_rebuild(const Simulation&) const { return false; }
+  /// After a neighbour rebuild; `remap` tells how local indices changed since the last one.
+  virtual void after_rebuild(Simulation&, const IndexRemap&) {}
+  /// Setup-force pass at run start (walls compute their forces without history update).
+  virtual void setup_force(Simulation&) {}
+  /// Extent of geometry the fix owns (mesh nodes) for shrink-wrapped boxes [m].
+  virtual bool bounds(Vec3& /*lo*/, Vec3& /*hi*/) const { return false; }
+
+  // Output: global scalar / vector (1-based index in scripts, 0-based here).
+  virtual bool has_scalar() const { return false; }
+  virtual double scalar(Simulation&) { return 0.0; }
+  virtual int vector_size() const { return 0; }
+  virtual double vector(Simulation&, int) { return 0.0; }
+  /// Whether `thermo_modify norm yes` divides the vector by the atom count (LIGGGHTS: yes for
+  /// extensive values).
+  virtual bool vector_extensive() const { return false; }
+
+  // Restart: each fix with state writes one section keyed by (id, style).
+  virtual bool has_restart_state() const { return false; }
+  virtual int restart_version() const { return 1; }
+  virtual void write_restart(StateWriter&) const {}
+  virtual void read_restart(StateReader&, int /*version*/) {}
+
+  virtual std::size_t memory_bytes() const { return 0; }
+
+  std::string id;
+  std::string style;
+  std::uint32_t groupbit;
+  SourceSpan defined_at;
+};
+
+class Compute {
+ public:
+  Compute(std::string compute_id, std::string compute_style, std::uint32_t group_bit)
+      : id(std::move(compute_id)), style(std::move(compute_style)), groupbit(group_bit) {}
+  virtual ~Compute() = default;
+  virtual void init(Simulation&) {}
+  virtual bool has_scalar() const { return false; }
+  virtual double scalar(Simulation&) { return 0.0; }
+  virtual int vector_size() const { return 0; }
+  virtual double vector(Simulation&, int) { return 0.0; }
+  virtual bool extensive() const { return false; }
+  /// Per-particle output: number of columns (0 = none; 1 = a per-atom vector).
+  virtual int peratom_columns() const { return 0; }
+  /// Fills one per-particle column (0-based) indexed by local particle index.
+  virtual void peratom(Simulation&, int /*column*/, std::vector<double>& /*out*/) {}
+
+  std::string id;
+  std::string style;
+  std::uint32_t groupbit;
+  SourceSpan defined_at;
+};
+
+class PairStyle {
+ public:
+  virtual ~PairStyle() = default;
+  /// Doubles of contact history per pair (0 for a frictionless scene).
+  virtual int history_size() const = 0;
+  /// Interaction reach factor (contact_distance_factor for cohesion) [-].
+  virtual double reach_factor() const { return 1.0; }
+  virtual void init(Simulation&) = 0;
+  /// Adds pair forces and torques; `update_history` is false in setup passes.
+  virtual void compute(Simulation&, bool update_history) = 0;
+  virtual bool has_restart_state() const { return false; }
+  std::string style = "gran";
+  SourceSpan defined_at;
+};
+
+}  // namespace servodem::core

@@ -1,0 +1,62 @@
+#include "fix/gravity.h"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "util/error.h"
+
+namespace servodem::fix {
+
+GravityParams parse_gravity(FixArgs& a) {
+  GravityParams p;
+  p.magnitude = a.args.number_or_variable("the gravity magnitude");
+  const std::string style = a.args.choice("a gravity style", {"vector", "chute", "spherical"});
+  if (style == "vector") {
+    p.direction = a.args.vec3("a direction component");
+  } else if (style == "chute") {
+    // Chute flow down an incline of `angle` degrees about y, as LAMMPS defines it.
+    const double angle = a.args.number("the chute angle in degrees") * M_PI / 180.0;
+    p.direction = {std::sin(angle), 0.0, -std::cos(angle)};
+  } else {
+    const double phi = a.args.number("the angle phi in degrees") * M_PI / 180.0;
+    const double theta = a.args.number("the angle theta in degrees") * M_PI / 180.0;
+    p.direction = {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+  }
+  const double len = norm(p.direction);
+  if (len == 0.0) a.args.fail(a.args.previous(), "gravity direction vector = 0");
+  p.direction /= len;
+  a.args.expect_end();
+  return p;
+}
+
+Gravity::Gravity(std::string fix_id, std::uint32_t group_bit, GravityParams params)
+    : core::Fix(std::move(fix_id), "gravity", group_bit), params_(std::move(params)) {
+  acceleration_ = params_.magnitude.value * params_.direction;
+}
+
+void Gravity::init(core::Simulation& sim) {
+  if (params_.magnitude.is_variable() && (!sim.variables || !sim.variables->is_equal_style(params_.magnitude.variable)))
+    setup_error(fmt::format("fix {} gravity: variable '{}' is not an equal-style variable", id,
+                            params_.magnitude.variable),
+                params_.magnitude.span);
+}
+
+void Gravity::post_force(core::Simulation& sim) {
+  if (params_.magnitude.is_variable())
+    acceleration_ = sim.variables->evaluate_equal(params_.magnitude.variable) * params_.direction;
+  core::Particles& p = sim.particles;
+  const std::size_t n = p.size();
+  const Vec3 g = acceleration_;
+  if (groupbit == 1u) {
+    for (std::size_t i = 0; i < n; ++i) p.f[i] += p.mass[i] * g;
+  } else {
+    for (std::size_t i = 0; i < n; ++i)
+      if (p.mask[i] & groupbit) p.f[i] += p.mass[i] * g;
+  }
+}
+
+std::unique_ptr<core::Fix> make_gravity(FixArgs& a) {
+  return std::make_unique<Gravity>(a.id, a.groupbit, parse_gravity(a));
+}
+
+}  // namespace servodem::fix

@@ -1,0 +1,227 @@
+#include "fix/mesh_surface.h"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "mesh/mesh_io.h"
+#include "util/error.h"
+#include "util/strings.h"
+
+namespace servodem::fix {
+
+const std::vector<std::string>& mesh_keyword_names() {
+  static const std::vector<std::string> names{
+      "file",  "type",   "verbose",     "precision",   "heal",          "scale",
+      "move",  "rotate", "temperature", "surface_vel", "surface_ang_vel", "curvature", "curvature_tolerant"};
+  return names;
+}
+
+const std::vector<std::string>& stress_keyword_names() {
+  static const std::vector<std::string> names{"stress", "reference_point", "wear"};
+  return names;
+}
+
+bool parse_mesh_keyword(script::ArgReader& args, MeshParams& p) {
+  if (args.done()) return false;
+  const std::string& word = args.peek().text;
+  if (word == "file") {
+    args.next("file");
+    const script::Word& f = args.next("a mesh file name");
+    p.file = f.text;
+    p.file_span = f.span;
+  } else if (word == "type") {
+    args.next("type");
+    const long long t = args.integer("a wall material type");
+    p.type = static_cast<int>(t);
+    p.type_span = args.previous().span;
+  } else if (word == "verbose") {
+    args.next("verbose");
+    p.verbose = args.yes_no();
+  } else if (word == "precision") {
+    args.next("precision");
+    p.precision = args.number("a precision in length units");
+    if (!(p.precision > 0)) args.fail(args.previous(), "precision must be > 0");
+  } else if (word == "heal") {
+    args.next("heal");
+    p.heal = args.choice("a heal mode", {"auto_remove_duplicates", "no"}) == "auto_remove_duplicates";
+  } else if (word == "scale") {
+    args.next("scale");
+    MeshTransform t{MeshTransform::Kind::scale, 1.0, {}, 0.0};
+    t.factor = args.number("a scale factor");
+    if (!(t.factor > 0)) args.fail(args.previous(), "scale factor must be > 0");
+    p.transforms.push_back(t);
+  } else if (word == "move") {
+    args.next("move");
+    MeshTransform t{MeshTransform::Kind::move, 1.0, {}, 0.0};
+    t.vector = args.vec3("a displacement component");
+    p.transforms.push_back(t);
+  } else if (word == "rotate") {
+    args.next("rotate");
+    MeshTransform t{MeshTransform::Kind::rotate, 1.0, {}, 0.0};
+    if (!args.accept("axis")) args.fail_expected("'axis'");
+    t.vector = args.vec3("an axis component");
+    if (!args.accept("angle")) args.fail_expected("'angle'");
+    t.angle_deg = args.number("an angle in degrees");
+    if (norm(t.vector) < 1e-5) args.fail(args.previous(), "illegal magnitude of rotation axis");
+    p.transforms.push_back(t);
+  } else if (word == "temperature") {
+    args.next("temperature");
+    args.number("a temperature");  // accepted for compatibility; no heat transfer here
+  } else if (word == "surface_vel") {
+    args.next("surface_vel");
+    p.has_surface_vel = true;
+    p.surface_vel = args.vec3("a velocity component");
+  } else if (word == "surface_ang_vel") {
+    args.next("surface_ang_vel");
+    p.has_surface_ang_vel = true;
+    if (!args.accept("origin")) args.fail_expected("'origin'");
+    p.surface_origin = args.vec3("an origin component");
+    if (!args.accept("axis")) args.fail_expected("'axis'");
+    p.surface_axis = args.vec3("an axis component");
+    const double len = norm(p.surface_axis);
+    if (len == 0) args.fail(args.previous(), "surface_ang_vel axis has zero length");
+    p.surface_axis /= len;
+    if (!args.accept("omega")) args.fail_expected("'omega'");
+    p.surface_omega = args.number("an angular velocity in rad/s");
+  } else if (word == "curvature") {
+    args.next("curvature");
+    p.curvature_deg = args.number("an angle in degrees");
+    if (!(p.curvature_deg > 0 && p.curvature_deg <= 60)) args.fail(args.previous(), "0° < curvature < 60° required");
+  } else if (word == "curvature_tolerant") {
+    args.next("curvature_tolerant");
+    p.curvature_tolerant = args.yes_no();
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool parse_stress_keyword(script::ArgReader& args, StressParams& p) {
+  if (args.done()) return false;
+  const std::string& word = args.peek().text;
+  if (word == "stress") {
+    args.next("stress");
+    p.stress = args.choice("'on' or 'off'", {"on", "off"}) == "on";
+  } else if (word == "reference_point") {
+    args.next("reference_point");
+    p.has_reference_point = true;
+    p.reference_point = args.vec3("a reference point component");
+  } else if (word == "wear") {
+    args.next("wear");
+    if (args.choice("a wear model", {"off", "finnie"}) == "finnie")
+      args.fail(args.previous(), "wear finnie is not supported by servodem (no wear model); use 'wear off'");
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void check_mesh_params(const FixArgs& a, const MeshParams& p, const script::Word& style_word) {
+  if (p.file.empty()) a.args.fail(style_word, fmt::format("fix {} {}: expecting keyword 'file'", a.id, style_word.text));
+  if (p.type == 0) a.args.fail(style_word, fmt::format("fix {} {}: expecting keyword 'type'", a.id, style_word.text));
+  if (p.type < 1 || p.type > a.sim.ntypes)
+    script_error(p.type_span, fmt::format("wall type {} is outside 1..{} (the types defined in create_box)",
+                                          p.type, a.sim.ntypes));
+}
+
+mesh::TriMesh load_mesh(core::Simulation& sim, const MeshParams& p, const std::string& fix_id) {
+  mesh::TriangleSoup soup;
+  try {
+    soup = mesh::read_mesh_file(p.file);
+  } catch (Error& e) {
+    throw Error(e.kind(), fmt::format("fix {}: {}", fix_id, e.message()), p.file_span);
+  }
+  for (const MeshTransform& t : p.transforms) {
+    switch (t.kind) {
+      case MeshTransform::Kind::scale: mesh::scale_soup(soup, t.factor); break;
+      case MeshTransform::Kind::move: mesh::move_soup(soup, t.vector); break;
+      case MeshTransform::Kind::rotate: mesh::rotate_soup(soup, t.vector, t.angle_deg); break;
+    }
+  }
+  mesh::MeshBuildOptions options;
+  options.precision = p.precision;
+  if (p.curvature_deg > 0) options.curvature_cos = std::cos(p.curvature_deg * M_PI / 180.0);
+  options.heal = p.heal;
+  options.curvature_tolerant = p.curvature_tolerant;
+  mesh::MeshBuild built;
+  try {
+    built = mesh::build_mesh(std::move(soup), options);
+  } catch (Error& e) {
+    throw Error(e.kind(), fmt::format("fix {}: {}", fix_id, e.message()), p.file_span);
+  }
+  for (const auto& w : built.warnings) sim.console.warning(fmt::format("fix {}: {}", fix_id, w));
+  return std::move(built.mesh);
+}
+
+MeshSurface::MeshSurface(FixArgs& a, MeshParams mesh_params, StressParams stress_params, std::string fix_style)
+    : core::Fix(a.id, std::move(fix_style), a.groupbit), params_(std::move(mesh_params)), stress_(stress_params) {
+  defined_at = a.defined_at;
+  mesh_ = load_mesh(a.sim, params_, id);
+  if (params_.planar) {
+    for (int t = 1; t < mesh_.size(); ++t)
+      if (std::abs(dot(mesh_.normal(t), mesh_.normal(0))) < mesh_.curvature_cos())
+        setup_error(fmt::format("fix {} mesh/surface/planar: the mesh in '{}' is not planar (triangle {})", id,
+                                params_.file, mesh_.file_index(t)),
+                    params_.file_span);
+  }
+  reference_point_ = stress_.has_reference_point ? stress_.reference_point : Vec3{};
+  if (stress_.stress) triangle_force_.assign(static_cast<std::size_t>(mesh_.size()), Vec3{});
+  mesh_.zero_velocities();
+  if (params_.has_surface_vel) mesh_.add_rigid_velocity(params_.surface_vel, Vec3{}, Vec3{});
+  if (params_.has_surface_ang_vel)
+    mesh_.add_rigid_velocity(Vec3{}, params_.surface_omega * params_.surface_axis, params_.surface_origin);
+}
+
+void MeshSurface::init(core::Simulation& sim) {
+  if (used_by_wall.empty())
+    sim.console.warning(fmt::format("fix {}: the mesh is not used by any fix wall/gran, so nothing touches it", id));
+}
+
+void MeshSurface::clear_accumulators() {
+  total_force_ = Vec3{};
+  total_torque_ = Vec3{};
+  stiffness_sum_ = 0;
+  damping_sum_ = 0;
+  contacts_ = 0;
+  for (auto& f : triangle_force_) f = Vec3{};
+}
+
+bool MeshSurface::needs_rebuild(const core::Simulation& sim) const {
+  if (!moving()) return false;
+  if (nodes_at_build_.size() != mesh_.nodes().size()) return true;
+  return mesh_.max_displacement(nodes_at_build_) > 0.5 * sim.neighbor.settings.skin;
+}
+
+bool MeshSurface::bounds(Vec3& lo, Vec3& hi) const {
+  if (mesh_.size() == 0) return false;
+  lo = mesh_.bounding_box().lo;
+  hi = mesh_.bounding_box().hi;
+  return true;
+}
+
+double MeshSurface::vector(core::Simulation&, int i) {
+  if (i < 3) return total_force_[i];
+  if (i < 6) return total_torque_[i - 3];
+  return reference_point_[i - 6];
+}
+
+std::unique_ptr<core::Fix> make_mesh_surface(FixArgs& a) {
+  MeshParams mp;
+  StressParams sp;
+  const std::string style = a.style.text;
+  const bool with_stress = style == "mesh/surface/stress";
+  if (with_stress) sp.stress = true;
+  mp.planar = style == "mesh/surface/planar";
+  while (!a.args.done()) {
+    if (parse_mesh_keyword(a.args, mp)) continue;
+    if (with_stress && parse_stress_keyword(a.args, sp)) continue;
+    const script::Word& w = a.args.peek();
+    std::vector<std::string> known = mesh_keyword_names();
+    if (with_stress) known.insert(known.end(), stress_keyword_names().begin(), stress_keyword_names().end());
+    a.args.fail(w, fmt::format("unknown keyword '{}' for fix {}{}", w.text, style, did_you_mean(w.text, known)));
+  }
+  check_mesh_params(a, mp, a.style);
+  return std::make_unique<MeshSurface>(a, std::move(mp), sp, style);
+}
+
+}  // namespace servodem::fix

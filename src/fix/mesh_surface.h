@@ -1,0 +1,124 @@
+#pragma once
+// `fix ID group mesh/surface file F type T …` (and /planar, /stress): a triangle-mesh wall
+// surface. The geometry lives here; `fix wall/gran … mesh` computes the contacts and, when
+// stress is on, adds the wall force and torque to this fix's accumulators.
+
+#include <string>
+#include <vector>
+
+#include "fix/fix_args.h"
+#include "mesh/tri_mesh.h"
+
+namespace servodem::fix {
+
+struct MeshTransform {
+  enum class Kind { scale, move, rotate } kind;
+  double factor = 1.0;  ///< scale [-]
+  Vec3 vector;          ///< move [m] or rotation axis [-]
+  double angle_deg = 0; ///< rotate [deg]
+};
+
+/// The mesh part of the fix line (LIGGGHTS' pre-mesh, transform and surface keywords).
+struct MeshParams {
+  std::string file;
+  SourceSpan file_span;
+  int type = 0;  ///< material type of the wall, 1..ntypes
+  SourceSpan type_span;
+  bool verbose = false;
+  double precision = 1e-8;  ///< node merging distance [m]
+  bool heal = false;
+  std::vector<MeshTransform> transforms;  ///< applied in the order written
+  bool has_surface_vel = false;
+  Vec3 surface_vel;  ///< conveyor velocity of the surface [m/s]
+  bool has_surface_ang_vel = false;
+  Vec3 surface_origin, surface_axis;  ///< turntable origin [m] and unit axis [-]
+  double surface_omega = 0;           ///< turntable angular speed [rad/s]
+  double curvature_deg = -1;  ///< coplanarity angle [deg]; < 0: LIGGGHTS' default
+  bool curvature_tolerant = false;
+  bool planar = false;  ///< mesh/surface/planar: the mesh must be flat
+};
+
+/// The stress part (`stress on|off`, `reference_point x y z`).
+struct StressParams {
+  bool stress = false;
+  bool has_reference_point = false;
+  Vec3 reference_point;  ///< torque reference [m]
+};
+
+/// Consumes one mesh keyword with its values; false if the next word is not one.
+bool parse_mesh_keyword(script::ArgReader& args, MeshParams& p);
+/// Consumes one stress keyword with its values; false if the next word is not one.
+bool parse_stress_keyword(script::ArgReader& args, StressParams& p);
+const std::vector<std::string>& mesh_keyword_names();
+const std::vector<std::string>& stress_keyword_names();
+/// Checks the mesh part once the line is read (file and type given).
+void check_mesh_params(const FixArgs& a, const MeshParams& p, const script::Word& style_word);
+
+class MeshSurface : public core::Fix {
+ public:
+  MeshSurface(FixArgs& a, MeshParams mesh_params, StressParams stress_params, std::string style);
+
+  unsigned stages() const override { return stress_.stress ? core::stage_pre_force : 0u; }
+  void init(core::Simulation& sim) override;
+  void pre_force(core::Simulation&) override { clear_accumulators(); }
+  bool needs_rebuild(const core::Simulation& sim) const override;
+  bool bounds(Vec3& lo, Vec3& hi) const override;
+  int vector_size() const override { return stress_.stress ? 9 : 0; }
+  double vector(core::Simulation& sim, int i) override;
+  bool vector_extensive() const override { return true; }
+
+  mesh::TriMesh& mesh() { return mesh_; }
+  const mesh::TriMesh& mesh() const { return mesh_; }
+  int type() const { return params_.type; }
+  bool stress_enabled() const { return stress_.stress; }
+  const MeshParams& params() const { return params_; }
+
+  /// Adds one particle–triangle contact: `force_on_particle` [N] at `contact_point` [m];
+  /// the wall feels the opposite. kn [N/m] and gamma_n [kg/s] feed the servo's estimates.
+  void add_contact(int tri, const Vec3& force_on_particle, const Vec3& contact_point, double kn, double gamma_n) {
+    const Vec3 on_wall = -force_on_particle;
+    total_force_ += on_wall;
+    total_torque_ += cross(contact_point - reference_point_, on_wall);
+    if (!triangle_force_.empty()) triangle_force_[static_cast<std::size_t>(tri)] += on_wall;
+    stiffness_sum_ += kn;
+    damping_sum_ += gamma_n;
+    ++contacts_;
+  }
+  void clear_accumulators();
+  const Vec3& total_force() const { return total_force_; }    ///< force on the mesh [N]
+  const Vec3& total_torque() const { return total_torque_; }  ///< torque about the reference point [N m]
+  const Vec3& reference_point() const { return reference_point_; }
+  void set_reference_point(const Vec3& p) { reference_point_ = p; }
+  const std::vector<Vec3>& triangle_forces() const { return triangle_force_; }
+  double stiffness_sum() const { return stiffness_sum_; }  ///< Σ kn of this step's contacts [N/m]
+  double damping_sum() const { return damping_sum_; }      ///< Σ γn [kg/s]
+  int contact_count() const { return contacts_; }
+
+  /// Set by the wall fix at each rebuild: particle–triangle candidates in the neighbour list.
+  std::int64_t candidate_count = 0;
+  /// The wall/gran fix using this mesh (checked at run start), and how many fixes move it.
+  std::string used_by_wall;
+  int movers = 0;
+  /// Whether the geometry moves during a run (a servo or move/mesh); moving meshes use the
+  /// full skin in the candidate test and count their motion toward the rebuild trigger.
+  bool moving() const { return movers > 0; }
+  /// Called by the wall fix after it rebuilt its candidates.
+  void record_build() { nodes_at_build_.assign(mesh_.nodes().begin(), mesh_.nodes().end()); }
+
+ protected:
+  MeshParams params_;
+  StressParams stress_;
+  mesh::TriMesh mesh_;
+  Vec3 total_force_, total_torque_, reference_point_;
+  std::vector<Vec3> triangle_force_;
+  double stiffness_sum_ = 0, damping_sum_ = 0;
+  int contacts_ = 0;
+  std::vector<Vec3> nodes_at_build_;
+};
+
+/// Reads, transforms and heals the mesh file of `p`; warnings go to the console.
+mesh::TriMesh load_mesh(core::Simulation& sim, const MeshParams& p, const std::string& fix_id);
+
+std::unique_ptr<core::Fix> make_mesh_surface(FixArgs& a);
+
+}  // namespace servodem::fix

@@ -1,0 +1,438 @@
+#include "fix/mesh_surface_stress_servo.h"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "util/error.h"
+#include "util/strings.h"
+
+namespace servodem::fix {
+
+const std::vector<std::string>& servo_keyword_names() {
+  static const std::vector<std::string> names{"com", "ctrlPV", "axis", "target_val", "vel_max",
+                                              "kp",  "ki",     "kd",   "mode",       "ratio"};
+  return names;
+}
+
+bool parse_servo_keyword(script::ArgReader& args, ServoParams& p) {
+  if (args.done()) return false;
+  const script::Word& w = args.peek();
+  const std::string word = w.text;
+  if (word == "com") {
+    args.next("com");
+    p.com_span = w.span;
+    p.com = args.vec3("a com coordinate");
+    p.has_com = true;
+  } else if (word == "ctrlPV") {
+    args.next("ctrlPV");
+    p.quantity = args.choice("the controlled quantity", {"force", "torque"}) == "torque" ? ServoQuantity::torque
+                                                                                          : ServoQuantity::force;
+    p.has_ctrl = true;
+  } else if (word == "axis") {
+    args.next("axis");
+    p.axis_span = w.span;
+    for (auto& c : p.axis) c = args.number_or_variable("an axis component (a number or v_name)");
+    p.has_axis = true;
+  } else if (word == "target_val") {
+    args.next("target_val");
+    p.target = args.number_or_variable("a target value (a number or v_name)");
+    p.target_span = p.target.span;
+    if (!p.target.is_variable() && p.target.value == 0.0)
+      args.fail(args.previous(), "'target_val' (desired force/torque) has to be != 0.0");
+    p.has_target = true;
+  } else if (word == "vel_max") {
+    args.next("vel_max");
+    p.vel_max = args.number("a maximum wall speed");
+    p.vel_max_span = args.previous().span;
+    if (!(p.vel_max > 0)) args.fail(args.previous(), "vel_max > 0 required");
+    p.has_vel_max = true;
+  } else if (word == "kp" || word == "ki" || word == "kd") {
+    args.next(word);
+    const double k = args.number(fmt::format("a value for '{}'", word));
+    if (k < 0) args.fail(args.previous(), fmt::format("'{}' must be >= 0, got {}", word, k));
+    (word == "kp" ? p.gains.kp : (word == "ki" ? p.gains.ki : p.gains.kd)) = k;
+    p.gain_span = args.previous().span;
+  } else if (word == "mode") {
+    args.next("mode");
+    p.mode_span = w.span;
+    // `adaptive` is servodem's own; LIGGGHTS knows only `auto`.
+    p.mode = args.choice("a servo mode", {"auto", "adaptive"}) == "auto" ? ServoMode::automatic : ServoMode::adaptive;
+  } else if (word == "ratio") {
+    args.next("ratio");
+    p.ratio = args.number("a ratio");
+    p.ratio_span = args.previous().span;
+    if (!(p.ratio > 0)) args.fail(args.previous(), "'ratio' must be > 0");
+    p.has_ratio = true;
+  } else if (word == "dim") {
+    args.fail(w, "the servo keyword 'dim' was replaced by 'axis' in LIGGGHTS 3.0; write 'axis x y z'");
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void check_servo_params(const FixArgs& a, const ServoParams& p) {
+  const auto missing = [&](const char* what, const char* example) {
+    a.args.fail(a.style, fmt::format("fix {} mesh/surface/stress/servo: missing '{}' ({})", a.id, what, example));
+  };
+  if (!p.has_com) missing("com", "the wall centre, e.g. 'com 0 0 0.04'");
+  if (!p.has_ctrl) missing("ctrlPV", "'ctrlPV force' or 'ctrlPV torque'");
+  if (!p.has_axis) missing("axis", "e.g. 'axis 0 0 1'");
+  if (!p.has_target) missing("target_val", "the desired force or torque, e.g. 'target_val -20'");
+  if (!p.has_vel_max) missing("vel_max", "the largest wall speed, e.g. 'vel_max 0.5'");
+  bool all_numbers = true;
+  double len2 = 0;
+  for (const auto& c : p.axis) {
+    all_numbers = all_numbers && !c.is_variable();
+    len2 += c.value * c.value;
+  }
+  if (all_numbers && len2 == 0.0) script_error(p.axis_span, "the servo 'axis' has zero length");
+  if (p.mode == ServoMode::automatic && !p.has_ratio)
+    script_error(p.mode_span, "'mode auto' needs 'ratio R' (the in-contact step as a fraction of the smallest radius)");
+  if (p.mode == ServoMode::pid && p.gains.kp == 0 && p.gains.ki == 0 && p.gains.kd == 0)
+    script_error(p.gain_span.valid() ? p.gain_span : a.style.span, "kp, ki and kd are all zero: the wall would never move");
+}
+
+MeshSurfaceStressServo::MeshSurfaceStressServo(FixArgs& a, MeshParams mesh_params, StressParams stress_params,
+                                               ServoParams servo)
+    : MeshSurface(a, std::move(mesh_params), stress_params, "mesh/surface/stress/servo"), servo_(std::move(servo)) {
+  controller_.gains = servo_.gains;
+  state_.centre = servo_.com;
+  state_.centre_origin = servo_.com;
+  reference_point_ = servo_.com;  // torque is always taken about the wall centre
+  movers = 1;
+  if (!servo_.axis[0].is_variable() && !servo_.axis[1].is_variable() && !servo_.axis[2].is_variable()) {
+    axis_ = Vec3{servo_.axis[0].value, servo_.axis[1].value, servo_.axis[2].value};
+    axis_ /= norm(axis_);
+  }
+  if (params_.verbose && !params_.transforms.empty())
+    a.sim.console.warning(fmt::format("fix {}: 'com' refers to the mesh after scale/move/rotate", id));
+}
+
+Vec3 MeshSurfaceStressServo::evaluate_axis(core::Simulation& sim) const {
+  Vec3 a;
+  for (int k = 0; k < 3; ++k) {
+    const auto& c = servo_.axis[static_cast<std::size_t>(k)];
+    a[k] = c.is_variable() ? sim.variables->evaluate_equal(c.variable) : c.value;
+  }
+  const double len = norm(a);
+  if (!(len > 0) || !std::isfinite(len))
+    runtime_error(fmt::format("fix {}: the servo axis evaluated to ({}, {}, {}) at step {}; it must be finite and "
+                              "non-zero",
+                              id, a.x, a.y, a.z, sim.step));
+  return a / len;
+}
+
+double MeshSurfaceStressServo::evaluate_target(core::Simulation& sim) const {
+  if (!servo_.target.is_variable()) return servo_.target.value;
+  const double t = sim.variables->evaluate_equal(servo_.target.variable);
+  if (t == 0.0 || !std::isfinite(t))
+    runtime_error(fmt::format("fix {}: target_val variable '{}' evaluated to {} at step {}; it must be finite and "
+                              "!= 0",
+                              id, servo_.target.variable, t, sim.step));
+  return t;
+}
+
+void MeshSurfaceStressServo::init(core::Simulation& sim) {
+  const std::string name = fmt::format("fix {} mesh/surface/stress/servo", id);
+  if (used_by_wall.empty())
+    setup_error(fmt::format("{}: the servo wall needs a contact model; use the mesh in a 'fix … wall/gran … mesh "
+                            "n_meshes 1 meshes {}'",
+                            name, id),
+                defined_at);
+  if (movers > 1)
+    setup_error(fmt::format("{}: another fix (move/mesh) also moves this mesh; the servo does not allow superposition "
+                            "with moving mesh fixes",
+                            name),
+                defined_at);
+  auto check_variable = [&](const script::NumberOrVariable& v) {
+    if (v.is_variable() && (!sim.variables || !sim.variables->is_equal_style(v.variable)))
+      setup_error(fmt::format("{}: variable '{}' does not exist or is not equal-style", name, v.variable), v.span);
+  };
+  check_variable(servo_.target);
+  for (const auto& c : servo_.axis) check_variable(c);
+  axis_ = evaluate_axis(sim);
+  // Largest distance of a node from the axis line through the centre [m].
+  r_max_ = 0;
+  for (const Vec3& node : mesh_.nodes()) r_max_ = std::max(r_max_, norm(cross(axis_, node - state_.centre)));
+  const double skin = sim.neighbor.settings.skin;
+  const double bound = skin / (2.0 * sim.dt);
+  if (servo_.quantity == ServoQuantity::torque && r_max_ == 0.0)
+    setup_error(fmt::format("{}: all mesh nodes are located on the rotation axis", name), defined_at);
+  if (!(servo_.vel_max < bound))
+    setup_error(fmt::format("{}: vel_max = {} must be below skin/(2*dt) = {} (skin {}, dt {}), so the mesh moves less "
+                            "than half the skin per step",
+                            name, servo_.vel_max, bound, skin, sim.dt),
+                servo_.vel_max_span);
+  out_max_ = servo_.quantity == ServoQuantity::torque ? servo_.vel_max / r_max_ : servo_.vel_max;
+  // Smallest radius in the fix group; particles may not exist yet (insertion later).
+  double r_min = 0;
+  bool any = false;
+  for (std::size_t i = 0; i < sim.particles.size(); ++i)
+    if (sim.particles.mask[i] & groupbit) {
+      r_min = any ? std::min(r_min, sim.particles.radius[i]) : sim.particles.radius[i];
+      any = true;
+    }
+  if (servo_.mode == ServoMode::automatic) {
+    const double v_min = any ? servo_.ratio * r_min / sim.dt : servo_.vel_max;
+    if (any && !(v_min < bound))
+      setup_error(fmt::format("{}: the in-contact speed ratio*r_min/dt = {} must be below skin/(2*dt) = {} (ratio {}, "
+                              "r_min {}, dt {})",
+                              name, v_min, bound, servo_.ratio, r_min, sim.dt),
+                  servo_.ratio_span);
+    v_min_ = servo_.quantity == ServoQuantity::torque ? v_min / r_max_ : v_min;
+  }
+}
+
+void MeshSurfaceStressServo::setup(core::Simulation& sim) {
+  set_node_velocities();
+  check_loop_gain(sim);
+}
+
+void MeshSurfaceStressServo::check_loop_gain(core::Simulation& sim) {
+  if (servo_.mode != ServoMode::pid || contact_count() == 0) return;
+  const double target = std::abs(evaluate_target(sim));
+  const double stiffness = stiffness_sum();  // contacts under the wall act in parallel [N/m]
+  const double gain = controller_.gains.kp * servo_.vel_max * stiffness * sim.dt / target;
+  if (gain > 1.0)
+    sim.console.warning(fmt::format(
+        "fix {}: the servo loop gain kp*vel_max*K*dt/|target| = {:.3g} (kp {}, vel_max {} m/s, bed stiffness K ~ {:.3g} "
+        "N/m from {} wall contacts, dt {} s) is above 1: expect oscillation; a monotone approach needs kp < {:.3g}",
+        id, gain, controller_.gains.kp, servo_.vel_max, stiffness, contact_count(), sim.dt,
+        controller_.gains.kp / gain));
+}
+
+void MeshSurfaceStressServo::set_node_velocities() {
+  mesh_.zero_velocities();
+  if (!state_.integrating || state_.velocity == 0.0) return;
+  if (servo_.quantity == ServoQuantity::force)
+    mesh_.add_rigid_velocity(state_.velocity * axis_, Vec3{}, state_.centre);
+  else
+    mesh_.add_rigid_velocity(Vec3{}, state_.velocity * axis_, state_.centre);
+}
+
+void MeshSurfaceStressServo::initial_integrate(core::Simulation& sim) {
+  if (!state_.integrating) return;
+  if (servo_.quantity == ServoQuantity::force) {
+    state_.centre += sim.dt * state_.velocity * axis_;
+    // Place the nodes from their origin by the total displacement: no round-off creep.
+    mesh_.place_translated(state_.centre - state_.centre_origin);
+  } else {
+    state_.angle += sim.dt * state_.velocity;
+    mesh_.place_rotated(axis_, state_.centre, state_.angle);
+  }
+  reference_point_ = state_.centre;
+}
+
+void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
+  if (!state_.integrating) {
+    state_.velocity = 0;
+    set_node_velocities();
+    return;
+  }
+  const Vec3 axis_now = (servo_.axis[0].is_variable() || servo_.axis[1].is_variable() || servo_.axis[2].is_variable())
+                            ? evaluate_axis(sim)
+                            : axis_;
+  const double set_point = -evaluate_target(sim);
+  const double pv = dot(servo_.quantity == ServoQuantity::force ? total_force_ : total_torque_, axis_now);
+  if (!std::isfinite(pv))
+    runtime_error(fmt::format("fix {}: the wall force became non-finite at step {}", id, sim.step));
+  double u = 0;
+  switch (servo_.mode) {
+    case ServoMode::pid: u = controller_.update_pid(pv, set_point, out_max_, sim.dt); break;
+    case ServoMode::automatic:
+      u = controller_.update_auto(pv, set_point, v_min_, out_max_, candidate_count > 0, sim.dt);
+      break;
+    case ServoMode::adaptive: {
+      // Deadbeat-style gain from the measured contact stiffness K and damping γ: choose u so
+      // that the next step's force closes a fraction of the error, pv' ≈ pv − K·u·dt − γ·(u − u_old).
+      constexpr double fraction = 0.3;
+      const double e = set_point - pv;
+      const double k_dt = stiffness_sum() * sim.dt;
+      const double gamma = damping_sum();
+      if (k_dt + gamma > 0)
+        u = (gamma * state_.velocity - fraction * e) / (k_dt + gamma);
+      else
+        u = -out_max_ * std::clamp(e / std::abs(set_point), -1.0, 1.0);
+      u = std::clamp(u, -out_max_, out_max_);
+      controller_.state.error = e;
+      controller_.state.pv_prev = pv;
+      controller_.state.has_pv_prev = true;
+      controller_.state.output = u;
+      break;
+    }
+  }
+  axis_ = axis_now;
+  state_.controller = controller_.state;
+  watch_chatter(sim);
+  state_.velocity = u;
+  last_pv_ = pv;
+  set_node_velocities();
+}
+
+void MeshSurfaceStressServo::watch_chatter(core::Simulation& sim) {
+  const double u = controller_.state.output;
+  const bool reversal = u * state_.velocity < 0 && std::abs(u) >= 0.99 * out_max_;
+  reversal_run_ = reversal ? reversal_run_ + 1 : 0;
+  if (reversal_run_ >= 20 && !chatter_warned_) {
+    chatter_warned_ = true;
+    sim.console.deferred_warning(fmt::format(
+        "fix {}: the servo wall reverses at ±vel_max on every step since step {} (chatter): the force alternates and "
+        "never settles. Gains kp {} ki {} kd {} with vel_max {} are too high for this bed; lower kp·vel_max (a "
+        "stable range is kp·vel_max·K·dt/|target| < 1, here K ~ {:.3g} N/m) or use 'mode adaptive'",
+        id, sim.step - reversal_run_, controller_.gains.kp, controller_.gains.ki, controller_.gains.kd, servo_.vel_max,
+        stiffness_sum()));
+  }
+}
+
+double MeshSurfaceStressServo::vector(core::Simulation& sim, int i) {
+  if (i < 6) return MeshSurface::vector(sim, i);
+  if (i < 9) return state_.centre[i - 6];
+  if (i < 12) return state_.centre[i - 9];
+  switch (i) {
+    case 12: return state_.velocity;
+    case 13: return state_.angle;
+    case 14: return controller_.state.error;
+    default: return state_.integrating ? 1.0 : 0.0;
+  }
+}
+
+std::vector<std::string> MeshSurfaceStressServo::modify_option_names() const {
+  return {"integrate", "target_val", "ctrlParam", "vel_max", "ratio"};
+}
+
+bool MeshSurfaceStressServo::modify_option(script::ArgReader& args) {
+  if (args.done()) return false;
+  std::string option = args.peek().text;
+  if (option.rfind("servo/", 0) == 0) option = option.substr(6);
+  if (option == "integrate") {
+    args.next("integrate");
+    state_.integrating = args.choice("'start' or 'stop'", {"start", "stop"}) == "start";
+    if (!state_.integrating) {
+      state_.velocity = 0;
+      set_node_velocities();  // a wall that does not move does not damp as if it did
+    }
+  } else if (option == "target_val") {
+    args.next("target_val");
+    auto t = args.number_or_variable("a target value (a number or v_name)");
+    if (!t.is_variable() && t.value == 0.0) args.fail(args.previous(), "'target_val' (desired force/torque) has to be != 0.0");
+    servo_.target = t;
+    controller_.reset_integral();
+  } else if (option == "ctrlParam") {
+    args.next("ctrlParam");
+    contact::ServoGains g;
+    g.kp = args.number("kp");
+    g.ki = args.number("ki");
+    g.kd = args.number("kd");
+    if (g.kp < 0 || g.ki < 0 || g.kd < 0) args.fail(args.previous(), "kp, ki and kd must be >= 0");
+    if (servo_.mode == ServoMode::pid && g.kp == 0 && g.ki == 0 && g.kd == 0)
+      args.fail(args.previous(), "kp, ki and kd are all zero: the wall would never move");
+    controller_.gains = g;
+    servo_.gains = g;
+    controller_.reset_integral();
+  } else if (option == "vel_max") {
+    args.next("vel_max");
+    const double v = args.number("a maximum wall speed");
+    if (!(v > 0)) args.fail(args.previous(), "vel_max > 0 required");
+    servo_.vel_max = v;
+    servo_.vel_max_span = args.previous().span;
+  } else if (option == "ratio") {
+    args.next("ratio");
+    const double r = args.number("a ratio");
+    if (!(r > 0)) args.fail(args.previous(), "'ratio' must be > 0");
+    servo_.ratio = r;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void MeshSurfaceStressServo::write_restart(core::StateWriter& out) const {
+  out.put_i32(mesh_.size());
+  std::vector<Vec3> orig;
+  orig.reserve(static_cast<std::size_t>(mesh_.size()) * 3);
+  for (int t = 0; t < mesh_.size(); ++t)
+    for (int k = 0; k < 3; ++k) orig.push_back(mesh_.node_orig(t, k));
+  out.put_vec3s(orig);
+  out.put_vec3(state_.centre);
+  out.put_vec3(state_.centre_origin);
+  out.put_double(state_.velocity);
+  out.put_double(state_.angle);
+  out.put_bool(state_.integrating);
+  out.put_vec3(axis_);
+  const auto& c = controller_.state;
+  out.put_double(c.integral);
+  out.put_double(c.pv_prev);
+  out.put_bool(c.has_pv_prev);
+  out.put_double(c.output);
+  out.put_double(c.error);
+  out.put_bool(c.saturated);
+  out.put_vec3(total_force_);
+  out.put_vec3(total_torque_);
+  out.put_double(stiffness_sum_);
+  out.put_double(damping_sum_);
+  out.put_i32(contacts_);
+  out.put_i64(candidate_count);
+}
+
+void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
+  if (version != 1)
+    io_error(fmt::format("{}: servo section version {} is newer than this servodem reads (1)", in.what(), version));
+  const int n = in.get_i32();
+  if (n != mesh_.size())
+    setup_error(fmt::format("fix {}: the restart file holds a mesh of {} triangle(s) but '{}' has {}", id, n, params_.file,
+                            mesh_.size()),
+                defined_at);
+  std::vector<Vec3> orig = in.get_vec3s();
+  if (orig.size() != static_cast<std::size_t>(n) * 3) io_error(fmt::format("{}: mesh node count mismatch", in.what()));
+  mesh_ = mesh::TriMesh(std::move(orig), mesh_.precision(), mesh_.curvature_cos());
+  state_.centre = in.get_vec3();
+  state_.centre_origin = in.get_vec3();
+  state_.velocity = in.get_double();
+  state_.angle = in.get_double();
+  state_.integrating = in.get_bool();
+  axis_ = in.get_vec3();
+  auto& c = controller_.state;
+  c.integral = in.get_double();
+  c.pv_prev = in.get_double();
+  c.has_pv_prev = in.get_bool();
+  c.output = in.get_double();
+  c.error = in.get_double();
+  c.saturated = in.get_bool();
+  total_force_ = in.get_vec3();
+  total_torque_ = in.get_vec3();
+  stiffness_sum_ = in.get_double();
+  damping_sum_ = in.get_double();
+  contacts_ = in.get_i32();
+  candidate_count = in.get_i64();
+  state_.controller = c;
+  if (servo_.quantity == ServoQuantity::force)
+    mesh_.place_translated(state_.centre - state_.centre_origin);
+  else
+    mesh_.place_rotated(axis_, state_.centre, state_.angle);
+  reference_point_ = state_.centre;
+  triangle_force_.assign(triangle_force_.size(), Vec3{});
+  restored_ = true;
+}
+
+std::unique_ptr<core::Fix> make_mesh_surface_stress_servo(FixArgs& a) {
+  MeshParams mp;
+  StressParams sp;
+  sp.stress = true;
+  ServoParams servo;
+  while (!a.args.done()) {
+    if (parse_mesh_keyword(a.args, mp) || parse_stress_keyword(a.args, sp) || parse_servo_keyword(a.args, servo)) continue;
+    const script::Word& w = a.args.peek();
+    std::vector<std::string> known = mesh_keyword_names();
+    known.insert(known.end(), stress_keyword_names().begin(), stress_keyword_names().end());
+    known.insert(known.end(), servo_keyword_names().begin(), servo_keyword_names().end());
+    a.args.fail(w, fmt::format("unknown keyword '{}' for fix mesh/surface/stress/servo{}", w.text,
+                               did_you_mean(w.text, known)));
+  }
+  check_mesh_params(a, mp, a.style);
+  if (!sp.stress) a.args.fail(a.style, fmt::format("fix {} mesh/surface/stress/servo: stress = 'on' required", a.id));
+  check_servo_params(a, servo);
+  return std::make_unique<MeshSurfaceStressServo>(a, std::move(mp), sp, std::move(servo));
+}
+
+}  // namespace servodem::fix

@@ -1,0 +1,414 @@
+#include "fix/wall_gran.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "contact/contact_law.h"
+#include "mesh/sphere_triangle.h"
+#include "pair/model_words.h"
+#include "util/error.h"
+#include "util/strings.h"
+
+namespace servodem::fix {
+
+WallGranParams parse_wall_gran(FixArgs& a) {
+  WallGranParams p;
+  script::ArgReader& args = a.args;
+  p.settings = pair::parse_model_words(args);
+  bool have_wall = false;
+  while (!args.done()) {
+    if (pair::parse_model_settings(args, p.settings) > 0) continue;
+    const script::Word& w = args.peek();
+    if (w.text == "primitive") {
+      args.next("primitive");
+      if (!args.accept("type")) args.fail_expected("'type'");
+      p.type = static_cast<int>(args.integer("a wall material type"));
+      if (p.type < 1 || p.type > a.sim.ntypes)
+        args.fail(args.previous(), fmt::format("1 <= type <= max type as defined in create_box ({}) required, got {}",
+                                               a.sim.ntypes, p.type));
+      const std::string kind = args.choice("a primitive wall style",
+                                           {"xplane", "yplane", "zplane", "xcylinder", "ycylinder", "zcylinder"});
+      if (kind[1] == 'p') {
+        p.primitive = kind[0] == 'x' ? PrimitiveKind::xplane
+                                     : (kind[0] == 'y' ? PrimitiveKind::yplane : PrimitiveKind::zplane);
+        p.position = args.number("the plane position");
+      } else {
+        p.primitive = kind[0] == 'x' ? PrimitiveKind::xcylinder
+                                     : (kind[0] == 'y' ? PrimitiveKind::ycylinder : PrimitiveKind::zcylinder);
+        p.radius = args.number("the cylinder radius");
+        if (!(p.radius > 0)) args.fail(args.previous(), "the cylinder radius must be > 0");
+        p.centre[0] = args.number("the cylinder axis position");
+        p.centre[1] = args.number("the cylinder axis position");
+      }
+      have_wall = true;
+    } else if (w.text == "mesh") {
+      args.next("mesh");
+      if (!args.accept("n_meshes")) args.fail_expected("'n_meshes'");
+      const long long n = args.integer("the number of meshes");
+      if (n < 1) args.fail(args.previous(), "n_meshes must be at least 1");
+      if (!args.accept("meshes")) args.fail_expected("'meshes' followed by the mesh fix IDs");
+      for (long long k = 0; k < n; ++k) {
+        const script::Word& id = args.next("a mesh fix ID");
+        p.mesh_ids.push_back(id.text);
+        p.mesh_spans.push_back(id.span);
+      }
+      p.is_mesh = true;
+      have_wall = true;
+    } else if (w.text == "n_meshes") {
+      args.fail(w, "have to use keyword 'mesh' before using 'n_meshes'");
+    } else if (w.text == "shear") {
+      args.next("shear");
+      const std::string dim = args.choice("a shear direction", {"x", "y", "z"});
+      p.shear_dim = dim[0] - 'x';
+      p.shear_velocity = args.number("a shear velocity");
+    } else if (w.text == "store_force" || w.text == "store_force_contact") {
+      args.next("store_force");
+      args.yes_no();  // accepted: servodem keeps no per-particle wall force arrays
+    } else {
+      std::vector<std::string> known{"primitive", "mesh", "shear", "store_force", "store_force_contact"};
+      for (const auto& s : pair::model_setting_names()) known.push_back(s);
+      args.fail(w, fmt::format("unknown fix wall/gran keyword '{}'{}", w.text, did_you_mean(w.text, known)));
+    }
+  }
+  if (!have_wall) args.fail(a.style, fmt::format("fix {} wall/gran: need to define style 'mesh' or 'primitive'", a.id));
+  if (p.is_mesh && p.shear_dim >= 0) args.fail(a.style, "fix wall/gran: 'shear' applies to primitive walls only");
+  return p;
+}
+
+WallGran::WallGran(FixArgs& a, WallGranParams params)
+    : core::Fix(a.id, "wall/gran", a.groupbit), params_(std::move(params)) {
+  defined_at = a.defined_at;
+  table_.history_size = params_.settings.history_size();
+  previous_.history_size = table_.history_size;
+  table_.clear();
+  previous_.clear();
+  if (params_.is_mesh) {
+    for (const auto& f : a.sim.fixes) {
+      auto* other = dynamic_cast<WallGran*>(f.get());
+      if (other && other->id != id && other->params_.is_mesh)
+        setup_error(fmt::format("fix {} wall/gran: more than one wall of type 'mesh' is not supported (fix {} already "
+                                "is one); put all meshes in one fix",
+                                id, other->id),
+                    defined_at);
+    }
+    for (std::size_t k = 0; k < params_.mesh_ids.size(); ++k) {
+      core::Fix* f = a.sim.find_fix(params_.mesh_ids[k]);
+      if (!f)
+        script_error(params_.mesh_spans[k], fmt::format("could not find the mesh fix ID '{}'", params_.mesh_ids[k]));
+      auto* m = dynamic_cast<MeshSurface*>(f);
+      if (!m) script_error(params_.mesh_spans[k], fmt::format("fix '{}' is not of type mesh/surface", params_.mesh_ids[k]));
+      m->used_by_wall = id;
+    }
+  }
+}
+
+void WallGran::init(core::Simulation& sim) {
+  materials_ = pair::build_materials(sim, params_.settings, fmt::format("fix {} wall/gran", id));
+  meshes_.clear();
+  mesh_offsets_.clear();
+  int offset = 0;
+  for (std::size_t k = 0; k < params_.mesh_ids.size(); ++k) {
+    auto* m = dynamic_cast<MeshSurface*>(sim.find_fix(params_.mesh_ids[k]));
+    if (!m)
+      setup_error(fmt::format("fix {} wall/gran: mesh fix '{}' no longer exists", id, params_.mesh_ids[k]), defined_at);
+    if (m->type() > sim.ntypes)
+      setup_error(fmt::format("fix {}: mesh type {} is above the number of atom types", m->id, m->type()), m->defined_at);
+    meshes_.push_back(m);
+    mesh_offsets_.push_back(offset);
+    offset += m->mesh().size();
+  }
+  if (table_.history_size != params_.settings.history_size()) {
+    table_.history_size = params_.settings.history_size();
+    table_.clear();
+  }
+}
+
+double WallGran::primitive_distance(const Vec3& x, Vec3& n) const {
+  switch (params_.primitive) {
+    case PrimitiveKind::xplane:
+    case PrimitiveKind::yplane:
+    case PrimitiveKind::zplane: {
+      const int d = static_cast<int>(params_.primitive);
+      const double s = x[d] - params_.position;
+      n = Vec3{};
+      n[d] = s >= 0 ? 1.0 : -1.0;
+      return std::abs(s);
+    }
+    default: {
+      const int axis = static_cast<int>(params_.primitive) - 3;
+      // In-plane coordinates as LAMMPS orders them: x → (y, z), y → (x, z), z → (x, y).
+      const int d1 = axis == 0 ? 1 : 0;
+      const int d2 = axis == 2 ? 1 : 2;
+      const double a = x[d1] - params_.centre[0];
+      const double b = x[d2] - params_.centre[1];
+      const double rho = std::sqrt(a * a + b * b);
+      n = Vec3{};
+      if (rho == 0.0) return 1e300;  // on the axis: no defined normal, no contact
+      const double inside = rho < params_.radius ? -1.0 : 1.0;
+      n[d1] = inside * a / rho;
+      n[d2] = inside * b / rho;
+      return std::abs(rho - params_.radius);
+    }
+  }
+}
+
+void WallGran::build_primitive_candidates(core::Simulation& sim, core::ContactTable& out) const {
+  const core::Particles& p = sim.particles;
+  const double cdf = sim.neighbor.settings.contact_distance_factor;
+  const double skin = sim.neighbor.settings.skin;
+  out.dense = false;
+  out.owners.clear();
+  out.offsets.assign(1, 0);
+  out.partners.clear();
+  Vec3 n;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!(p.mask[i] & groupbit)) continue;
+    if (primitive_distance(p.x[i], n) <= p.radius[i] * cdf + skin) {
+      out.owners.push_back(static_cast<std::uint32_t>(i));
+      out.partners.push_back(0);
+      out.offsets.push_back(static_cast<std::uint32_t>(out.partners.size()));
+    }
+  }
+  out.history.assign(out.partners.size() * static_cast<std::size_t>(out.history_size), 0.0);
+}
+
+void WallGran::build_mesh_candidates(core::Simulation& sim, core::ContactTable& out) {
+  const core::Particles& p = sim.particles;
+  const double cdf = sim.neighbor.settings.contact_distance_factor;
+  const double rmax = sim.max_radius();
+  const core::CellGrid& grid = sim.neighbor.grid;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> found;  // (particle, global triangle)
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    MeshSurface& ms = *meshes_[m];
+    const mesh::TriMesh& tm = ms.mesh();
+    const double skin = ms.moving() ? sim.neighbor.settings.skin : 0.5 * sim.neighbor.settings.skin;
+    const double reach_max = rmax * cdf + skin;
+    const std::uint32_t mesh_group = ms.groupbit;
+    std::int64_t count = 0;
+    for (int t = 0; t < tm.size(); ++t) {
+      Vec3 lo = tm.node(t, 0), hi = tm.node(t, 0);
+      for (int k = 1; k < 3; ++k)
+        for (int d = 0; d < 3; ++d) {
+          lo[d] = std::min(lo[d], tm.node(t, k)[d]);
+          hi[d] = std::max(hi[d], tm.node(t, k)[d]);
+        }
+      const Vec3 pad{reach_max, reach_max, reach_max};
+      int clo[3], chi[3];
+      grid.cell_range(lo - pad, hi + pad, clo, chi);
+      for (int iz = clo[2]; iz <= chi[2]; ++iz)
+        for (int iy = clo[1]; iy <= chi[1]; ++iy)
+          for (int ix = clo[0]; ix <= chi[0]; ++ix) {
+            auto [begin, end] = grid.members(grid.index(ix, iy, iz));
+            for (const std::uint32_t* it = begin; it != end; ++it) {
+              const std::uint32_t i = *it;
+              if (!(p.mask[i] & groupbit) || !(p.mask[i] & mesh_group)) continue;
+              if (mesh::near_triangle(tm, t, p.x[i], p.radius[i] * cdf + skin)) {
+                found.emplace_back(i, static_cast<std::uint32_t>(mesh_offsets_[m] + t));
+                ++count;
+              }
+            }
+          }
+    }
+    ms.candidate_count = count;
+  }
+  std::sort(found.begin(), found.end());
+  out.dense = false;
+  out.owners.clear();
+  out.offsets.assign(1, 0);
+  out.partners.clear();
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    if (out.owners.empty() || out.owners.back() != found[k].first) {
+      if (!out.owners.empty()) out.offsets.push_back(static_cast<std::uint32_t>(out.partners.size()));
+      out.owners.push_back(found[k].first);
+    }
+    out.partners.push_back(found[k].second);
+  }
+  if (!out.owners.empty()) out.offsets.push_back(static_cast<std::uint32_t>(out.partners.size()));
+  out.history.assign(out.partners.size() * static_cast<std::size_t>(out.history_size), 0.0);
+}
+
+void WallGran::after_rebuild(core::Simulation& sim, const core::IndexRemap& remap) {
+  std::swap(previous_, table_);
+  table_.history_size = params_.settings.history_size();
+  if (params_.is_mesh) {
+    if (meshes_.empty()) init(sim);
+    build_mesh_candidates(sim, table_);
+    for (MeshSurface* m : meshes_) m->record_build();
+  } else {
+    build_primitive_candidates(sim, table_);
+  }
+  core::IndexRemap r = remap;
+  r.partners_are_particles = false;
+  core::transfer_history(previous_, table_, r);
+}
+
+template <class Law>
+void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
+  core::Particles& p = sim.particles;
+  constexpr int hs = Law::history_size;
+  const contact::PairCoeffs* coeffs = materials_.data();
+  const int ntypes = materials_.ntypes();
+  const int wall_type = params_.type;
+  Vec3 wall_velocity;
+  if (params_.shear_dim >= 0) wall_velocity[params_.shear_dim] = params_.shear_velocity;
+  contact::ContactGeometry g;
+  contact::ContactResult res;
+  std::int64_t touching = 0;
+  for (std::size_t r = 0; r < table_.rows(); ++r) {
+    const std::uint32_t i = table_.owners[r];
+    const std::size_t k = table_.offsets[r];
+    double* hist = hs > 0 ? table_.history.data() + k * hs : nullptr;
+    Vec3 n;
+    const double dist = primitive_distance(p.x[i], n);
+    const double ri = p.radius[i];
+    if (dist >= ri) {
+      if constexpr (hs > 0) {
+        if (update_history) contact::clear_history(hist, hs);
+      }
+      continue;
+    }
+    ++touching;
+    g.n = n;
+    g.delta_n = ri - dist;
+    g.r_eff = ri;
+    g.m_eff = p.mass[i];
+    g.ci = ri - 0.5 * g.delta_n;
+    g.cj = 0;
+    g.ri = ri;
+    g.rj = 0;
+    g.dist = dist;
+    g.v_rel = p.v[i] - wall_velocity;
+    g.omega_i = p.omega[i];
+    g.omega_j = Vec3{};
+    const contact::PairCoeffs& c = coeffs[(p.type[i] - 1) * ntypes + (wall_type - 1)];
+    Law::evaluate(params_.settings, c, g, sim.dt, hist, update_history, res);
+    p.f[i] += res.force_i;
+    p.torque[i] += res.torque_i;
+  }
+  touching_ = touching;
+}
+
+template <class Law>
+void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
+  core::Particles& p = sim.particles;
+  constexpr int hs = Law::history_size;
+  const contact::PairCoeffs* coeffs = materials_.data();
+  const int ntypes = materials_.ntypes();
+  contact::ContactGeometry g;
+  contact::ContactResult res;
+  std::int64_t touching = 0;
+  struct Candidate {
+    mesh::TriangleContact c;
+    int mesh_index;
+    int tri;
+    bool touching;
+    bool keep;
+  };
+  std::vector<Candidate> row;
+  for (std::size_t r = 0; r < table_.rows(); ++r) {
+    const std::uint32_t i = table_.owners[r];
+    const std::uint32_t begin = table_.offsets[r], end = table_.offsets[r + 1];
+    const Vec3 xi = p.x[i];
+    const double ri = p.radius[i];
+    row.resize(end - begin);
+    bool any_touch = false;
+    for (std::uint32_t k = begin; k < end; ++k) {
+      Candidate& cand = row[k - begin];
+      const int global = static_cast<int>(table_.partners[k]);
+      int m = 0;
+      while (m + 1 < static_cast<int>(meshes_.size()) && global >= mesh_offsets_[static_cast<std::size_t>(m) + 1]) ++m;
+      cand.mesh_index = m;
+      cand.tri = global - mesh_offsets_[static_cast<std::size_t>(m)];
+      cand.touching = mesh::closest_point(meshes_[static_cast<std::size_t>(m)]->mesh(), cand.tri, xi, ri, cand.c) &&
+                      cand.c.distance < 0.0;
+      cand.keep = cand.touching;
+      any_touch = any_touch || cand.touching;
+    }
+    if (any_touch) {
+      // A sphere on a flat patch touches the coplanar triangles around a shared edge or
+      // corner with one face contact: keep one, preferring the one whose history continues.
+      for (int pass = 0; pass < 2; ++pass) {
+        for (std::uint32_t a = 0; a < row.size(); ++a) {
+          Candidate& ca = row[a];
+          if (!ca.keep || ca.c.feature != mesh::feature_face) continue;
+          const bool live = hs > 0 && table_.live(begin + a);
+          if ((pass == 0) != live) continue;
+          for (std::uint32_t b = 0; b < row.size(); ++b) {
+            if (b == a) continue;
+            Candidate& cb = row[b];
+            if (!cb.keep || cb.c.feature != mesh::feature_face || cb.mesh_index != ca.mesh_index) continue;
+            if (!meshes_[static_cast<std::size_t>(ca.mesh_index)]->mesh().are_coplanar_neighbours(ca.tri, cb.tri))
+              continue;
+            cb.keep = false;
+          }
+        }
+      }
+    }
+    if constexpr (hs > 0) {
+      if (update_history) {
+        for (std::uint32_t k = begin; k < end; ++k) {
+          Candidate& cand = row[k - begin];
+          if (cand.keep || !table_.live(k)) continue;
+          double* hist = table_.history.data() + static_cast<std::size_t>(k) * hs;
+          // Sliding off onto a coplanar neighbour carries the shear history along.
+          if (!cand.touching) {
+            const mesh::TriMesh& tm = meshes_[static_cast<std::size_t>(cand.mesh_index)]->mesh();
+            for (std::uint32_t b = begin; b < end; ++b) {
+              const Candidate& cb = row[b - begin];
+              if (!cb.keep || cb.c.feature != mesh::feature_face || cb.mesh_index != cand.mesh_index) continue;
+              if (table_.live(b) || !tm.are_coplanar_neighbours(cand.tri, cb.tri)) continue;
+              std::copy_n(hist, hs, table_.history.data() + static_cast<std::size_t>(b) * hs);
+              break;
+            }
+          }
+          contact::clear_history(hist, hs);
+        }
+      }
+    }
+    for (std::uint32_t k = begin; k < end; ++k) {
+      Candidate& cand = row[k - begin];
+      if (!cand.keep) continue;
+      ++touching;
+      MeshSurface& ms = *meshes_[static_cast<std::size_t>(cand.mesh_index)];
+      const mesh::TriMesh& tm = ms.mesh();
+      double* hist = hs > 0 ? table_.history.data() + static_cast<std::size_t>(k) * hs : nullptr;
+      const double dist = ri + cand.c.distance;  // centre to the closest point
+      g.n = cand.c.delta * (-1.0 / dist);
+      g.delta_n = -cand.c.distance;
+      g.r_eff = ri;
+      g.m_eff = p.mass[i];
+      g.ci = ri - 0.5 * g.delta_n;
+      g.cj = 0;
+      g.ri = ri;
+      g.rj = 0;
+      g.dist = dist;
+      g.v_rel = p.v[i] - tm.velocity_at(cand.tri, cand.c.bary);
+      g.omega_i = p.omega[i];
+      g.omega_j = Vec3{};
+      const contact::PairCoeffs& c = coeffs[(p.type[i] - 1) * ntypes + (ms.type() - 1)];
+      Law::evaluate(params_.settings, c, g, sim.dt, hist, update_history, res);
+      p.f[i] += res.force_i;
+      p.torque[i] += res.torque_i;
+      if (ms.stress_enabled() && (p.mask[i] & ms.groupbit))
+        ms.add_contact(cand.tri, res.force_i, xi + cand.c.delta, res.kn, res.gamma_n);
+    }
+  }
+  touching_ = touching;
+}
+
+void WallGran::compute(core::Simulation& sim, bool update_history) {
+  contact::with_contact_law<true>(params_.settings, [&]<class Law>() {
+    if (params_.is_mesh)
+      mesh_forces<Law>(sim, update_history);
+    else
+      primitive_forces<Law>(sim, update_history);
+  });
+}
+
+std::unique_ptr<core::Fix> make_wall_gran(FixArgs& a) {
+  auto params = parse_wall_gran(a);
+  return std::make_unique<WallGran>(a, std::move(params));
+}
+
+}  // namespace servodem::fix

@@ -1,0 +1,81 @@
+#pragma once
+// `fix ID group wall/gran <model words> primitive type T xplane|…|zcylinder …` and
+// `… mesh n_meshes N meshes ID…`: granular walls with the same contact laws as pairs.
+//
+// Candidates (particles near a primitive wall, particle–triangle pairs near a mesh) are
+// rebuilt with the neighbour lists; contact history sits in a ContactTable aligned with
+// them, keyed by (particle, triangle id), so it survives rebuilds, sorting and restarts.
+
+#include <string>
+#include <vector>
+
+#include "contact/materials.h"
+#include "contact/model.h"
+#include "fix/fix_args.h"
+#include "fix/mesh_surface.h"
+
+namespace servodem::fix {
+
+enum class PrimitiveKind { xplane, yplane, zplane, xcylinder, ycylinder, zcylinder };
+
+struct WallGranParams {
+  contact::ModelSettings settings;
+  bool is_mesh = false;
+  // primitive
+  PrimitiveKind primitive = PrimitiveKind::zplane;
+  int type = 0;
+  double position = 0;        ///< plane coordinate [m]
+  double radius = 0;          ///< cylinder radius [m]
+  double centre[2] = {0, 0};  ///< cylinder axis position in the other two coordinates [m]
+  int shear_dim = -1;         ///< `shear x|y|z v`: the wall slides along this axis
+  double shear_velocity = 0;  ///< [m/s]
+  // mesh
+  std::vector<std::string> mesh_ids;
+  std::vector<SourceSpan> mesh_spans;
+};
+
+WallGranParams parse_wall_gran(FixArgs& a);
+
+class WallGran : public core::Fix {
+ public:
+  WallGran(FixArgs& a, WallGranParams params);
+  unsigned stages() const override { return core::stage_post_force; }
+  void init(core::Simulation& sim) override;
+  void post_force(core::Simulation& sim) override { compute(sim, true); }
+  void setup_force(core::Simulation& sim) override { compute(sim, false); }
+  void after_rebuild(core::Simulation& sim, const core::IndexRemap& remap) override;
+  std::size_t memory_bytes() const override { return table_.memory_bytes(); }
+
+  const WallGranParams& params() const { return params_; }
+  const core::ContactTable& contacts() const { return table_; }
+  core::ContactTable& contacts() { return table_; }
+  const std::vector<MeshSurface*>& meshes() const { return meshes_; }
+  /// Global triangle index = mesh offset + triangle id (partners in the contact table).
+  int mesh_offset(std::size_t m) const { return mesh_offsets_[m]; }
+  /// Number of touching contacts in the last force pass.
+  std::int64_t touching() const { return touching_; }
+
+ private:
+  void compute(core::Simulation& sim, bool update_history);
+  void build_primitive_candidates(core::Simulation& sim, core::ContactTable& out) const;
+  void build_mesh_candidates(core::Simulation& sim, core::ContactTable& out);
+  template <class Law>
+  void primitive_forces(core::Simulation& sim, bool update_history);
+  template <class Law>
+  void mesh_forces(core::Simulation& sim, bool update_history);
+  /// Signed distance data of a particle to the primitive: fills n (into the particle) and
+  /// returns the centre-to-wall distance [m].
+  double primitive_distance(const Vec3& x, Vec3& n) const;
+
+  WallGranParams params_;
+  contact::MaterialTable materials_;
+  core::ContactTable table_, previous_;
+  std::vector<MeshSurface*> meshes_;
+  std::vector<int> mesh_offsets_;
+  std::int64_t touching_ = 0;
+  std::vector<std::uint8_t> face_taken_;  // scratch: per candidate of one particle
+};
+
+std::unique_ptr<core::Fix> make_wall_gran(FixArgs& a);
+
+}  // namespace servodem::fix

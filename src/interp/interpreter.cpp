@@ -1,0 +1,372 @@
+#include "interp/interpreter.h"
+
+#include <fmt/format.h>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "util/error.h"
+#include "util/strings.h"
+
+namespace servodem::interp {
+
+struct Interpreter::Frame {
+  explicit Frame(std::shared_ptr<const SourceFile> file) : reader(std::move(file)) {}
+  script::LineReader reader;
+  SourceKind kind = SourceKind::file;
+  SourceSpan included_at;  ///< the file word of the `include` that opened it (invalid: top)
+  std::optional<std::string> searching_label;
+  SourceSpan jump_at;  ///< the label word of the `jump` that started the search
+};
+
+namespace {
+
+// Re-throws an error of reading a file so it points at the word that named the file.
+template <typename F>
+auto at_word(const script::Word& word, F&& f) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    if (e.where()) throw;
+    throw Error(e.kind(), e.message(), word.span, e.notes());
+  }
+}
+
+}  // namespace
+
+Interpreter::Interpreter(Console& console, std::unique_ptr<script::FileReader> reader)
+    : console_(console), reader_(std::move(reader)) {
+  register_builtins();
+}
+
+Interpreter::~Interpreter() = default;
+
+void Interpreter::add_command(std::string name, CommandHandler handler, CommandFlags flags) {
+  commands_[std::move(name)] = Entry{std::move(handler), flags};
+}
+
+bool Interpreter::has_command(std::string_view name) const {
+  return commands_.find(name) != commands_.end();
+}
+
+std::vector<std::string> Interpreter::command_names() const {
+  std::vector<std::string> names;
+  names.reserve(commands_.size());
+  for (const auto& [name, entry] : commands_) names.push_back(name);
+  return names;
+}
+
+void Interpreter::set_expression_context(script::ExpressionContext* context) {
+  variables_.set_context(context);
+}
+
+void Interpreter::define_command_line_variable(const std::string& name,
+                                               const std::vector<std::string>& values) {
+  variables_.define_command_line(name, values);
+}
+
+void Interpreter::set_echo(bool screen, bool log) {
+  echo_screen_ = screen;
+  echo_log_ = log;
+}
+
+void Interpreter::run_file(const std::string& path) { run_source(reader_->read(path)); }
+
+void Interpreter::run_source(std::shared_ptr<const SourceFile> file, SourceKind kind) {
+  const std::size_t depth = frames_.size();
+  auto frame = std::make_unique<Frame>(std::move(file));
+  frame->kind = kind;
+  frames_.push_back(std::move(frame));
+  try {
+    run_frames(depth);
+  } catch (...) {
+    frames_.resize(depth);
+    throw;
+  }
+  frames_.resize(depth);
+}
+
+void Interpreter::run_frames(std::size_t depth) {
+  script::LogicalLine line;
+  while (frames_.size() > depth && !quit_) {
+    Frame& frame = *frames_.back();
+    if (!frame.reader.next(line)) {
+      if (frame.searching_label) {
+        script_error(frame.jump_at, fmt::format("label '{}' not found in '{}'",
+                                                *frame.searching_label, frame.reader.file()->name));
+      }
+      frames_.pop_back();
+      continue;
+    }
+    if (frame.searching_label) {
+      // Nothing is substituted or executed while a jump looks for its label.
+      script::strip_comment(line);
+      std::vector<script::Word> words;
+      try {
+        words = script::split_words(line);
+      } catch (const Error&) {
+        continue;  // a line that does not split cannot be the label
+      }
+      if (words.size() >= 2 && words[0].text == "label" && words[1].text == *frame.searching_label)
+        frame.searching_label.reset();
+      continue;
+    }
+    process(std::move(line));
+  }
+}
+
+void Interpreter::echo_line(const std::string& text) {
+  if (echo_screen_) console_.to_screen(text + "\n");
+  if (echo_log_) console_.to_log(text + "\n");
+}
+
+void Interpreter::process(script::LogicalLine line) {
+  if (echo_screen_ || echo_log_) echo_line(line.text);
+  script::strip_comment(line);
+  if (script::substitute(line, variables_) && (echo_screen_ || echo_log_)) echo_line(line.text);
+  execute(script::split_words(line));
+}
+
+void Interpreter::execute(std::vector<script::Word> words) {
+  if (words.empty()) return;
+  const script::Word& name = words.front();
+  auto it = commands_.find(name.text);
+  if (it == commands_.end())
+    script_error(name.span, fmt::format("unknown command '{}'{}", name.text,
+                                        did_you_mean(name.text, command_names())));
+  // Copy the entry: a handler may replace commands while it runs.
+  const Entry entry = it->second;
+  Command command{name, script::ArgReader(name, {words.begin() + 1, words.end()}), *this, words};
+  if (before_command) before_command(command, entry.flags);
+  entry.handler(command);
+}
+
+void Interpreter::execute_line(const std::string& text) {
+  auto file = SourceFile::from_text("<command>", text);
+  script::LineReader reader(file);
+  script::LogicalLine line;
+  while (reader.next(line)) {
+    script::strip_comment(line);
+    script::substitute(line, variables_);
+    execute(script::split_words(line));
+  }
+}
+
+void Interpreter::execute_word(const script::Word& word) {
+  script::LogicalLine line = script::line_from_word(word);
+  script::strip_comment(line);
+  script::substitute(line, variables_);
+  execute(script::split_words(line));
+}
+
+std::string Interpreter::substitute_word(const script::Word& word) {
+  script::LogicalLine line = script::line_from_word(word);
+  script::substitute(line, variables_);
+  return line.text;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Control commands.
+
+void Interpreter::register_builtins() {
+  const CommandFlags control{.keeps_forces = true};
+  auto bind = [this](void (Interpreter::*method)(Command&)) {
+    return [this, method](Command& c) { (this->*method)(c); };
+  };
+  add_command("include", bind(&Interpreter::cmd_include), control);
+  add_command("label", bind(&Interpreter::cmd_label), control);
+  add_command("jump", bind(&Interpreter::cmd_jump), control);
+  add_command("if", bind(&Interpreter::cmd_if), control);
+  add_command("print", bind(&Interpreter::cmd_print), control);
+  add_command("echo", bind(&Interpreter::cmd_echo), control);
+  add_command("log", bind(&Interpreter::cmd_log), control);
+  add_command("quit", bind(&Interpreter::cmd_quit), control);
+  add_command("variable", bind(&Interpreter::cmd_variable), control);
+  add_command("next", bind(&Interpreter::cmd_next), control);
+  add_command("shell", bind(&Interpreter::cmd_shell), control);
+  // Parallel-only settings: meaningless for a serial program, accepted so scripts run.
+  for (const char* name : {"processors", "communicate", "comm_modify"})
+    add_command(
+        name, [](Command&) {}, control);
+}
+
+void Interpreter::cmd_include(Command& c) {
+  const script::Word& file_word = c.args.next("a file name");
+  c.args.expect_end();
+  for (const auto& frame : frames_) {
+    if (frame->reader.file()->name != file_word.text) continue;
+    Error error(ErrorKind::script, fmt::format("recursive include of '{}'", file_word.text),
+                file_word.span);
+    for (auto f = frames_.rbegin(); f != frames_.rend(); ++f) {
+      if (!(*f)->included_at.valid()) break;
+      error.add_note(fmt::format("'{}' is included at {}", (*f)->reader.file()->name,
+                                 location_string((*f)->included_at)));
+    }
+    throw error;
+  }
+  auto file = at_word(file_word, [&] { return reader_->read(file_word.text); });
+  // The included file runs to its end now, then the including line's caller continues.
+  const std::size_t depth = frames_.size();
+  auto frame = std::make_unique<Frame>(std::move(file));
+  frame->included_at = file_word.span;
+  frames_.push_back(std::move(frame));
+  try {
+    run_frames(depth);
+  } catch (...) {
+    frames_.resize(depth);
+    throw;
+  }
+  frames_.resize(depth);
+}
+
+void Interpreter::cmd_label(Command& c) {
+  c.args.next("a label name");
+  c.args.expect_end();
+}
+
+void Interpreter::cmd_jump(Command& c) {
+  const script::Word& file_word = c.args.next("a file name or SELF");
+  const script::Word* label = c.args.done() ? nullptr : &c.args.next("a label");
+  c.args.expect_end();
+  if (skip_next_jump_) {
+    // The variables of the last `next` ran out: this jump ends the loop.
+    skip_next_jump_ = false;
+    return;
+  }
+  if (frames_.empty()) script_error(file_word.span, "jump can only be used in a script file");
+  Frame& frame = *frames_.back();
+  if (file_word.text == "SELF") {
+    if (frame.kind == SourceKind::standard_input)
+      script_error(file_word.span,
+                   "jump SELF cannot be used when the script is read from standard input");
+    frame.reader.rewind();
+  } else {
+    auto file = at_word(file_word, [&] { return reader_->read(file_word.text); });
+    frame.reader = script::LineReader(std::move(file));
+    frame.kind = SourceKind::file;
+  }
+  if (label) {
+    frame.searching_label = label->text;
+    frame.jump_at = label->span;
+  }
+}
+
+void Interpreter::cmd_if(Command& c) {
+  struct Branch {
+    const script::Word* condition = nullptr;  // null: else
+    std::vector<const script::Word*> commands;
+  };
+  std::vector<Branch> branches;
+  branches.push_back({&c.args.next("a condition"), {}});
+  if (!c.args.accept("then")) c.args.fail_expected("'then'");
+  auto read_commands = [&](Branch& b) {
+    while (!c.args.done() && !c.args.peek_is("elif") && !c.args.peek_is("else"))
+      b.commands.push_back(&c.args.next("a command"));
+    if (b.commands.empty()) c.args.fail_expected("a command");
+  };
+  read_commands(branches.back());
+  while (!c.args.done()) {
+    if (c.args.accept("elif")) {
+      branches.push_back({&c.args.next("a condition"), {}});
+      read_commands(branches.back());
+    } else {
+      c.args.accept("else");
+      branches.push_back({nullptr, {}});
+      read_commands(branches.back());
+      c.args.expect_end();
+    }
+  }
+  for (const Branch& b : branches) {
+    if (b.condition) {
+      script::LogicalLine condition = script::line_from_word(*b.condition);
+      script::substitute(condition, variables_);
+      if (condition.text.find_first_not_of(" \t") == std::string::npos)
+        script_error(b.condition->span, "empty condition in if");
+      if (variables_.evaluate_formula(condition) == 0.0) continue;
+    }
+    ++if_depth_;
+    try {
+      for (const script::Word* command : b.commands) {
+        if (quit_) break;
+        execute_word(*command);
+      }
+    } catch (...) {
+      --if_depth_;
+      throw;
+    }
+    --if_depth_;
+    return;
+  }
+}
+
+void Interpreter::cmd_print(Command& c) {
+  const script::Word& text_word = c.args.next("the text to print");
+  const std::string text = substitute_word(text_word);
+  bool screen = true;
+  const script::Word* file_word = nullptr;
+  bool append = false;
+  bool newline = true;
+  while (!c.args.done()) {
+    const std::string key =
+        c.args.choice("a print keyword", {"file", "append", "screen", "newline", "universe"});
+    if (key == "file" || key == "append") {
+      file_word = &c.args.next("a file name");
+      append = key == "append";
+    } else if (key == "screen") {
+      screen = c.args.yes_no();
+    } else if (key == "newline") {
+      newline = c.args.yes_no();
+    } else {
+      c.args.yes_no();
+    }
+  }
+  if (file_word) {
+    std::FILE* f = std::fopen(file_word->text.c_str(), append ? "a" : "w");
+    if (!f)
+      throw Error(
+          ErrorKind::io,
+          fmt::format("cannot open print file '{}': {}", file_word->text, std::strerror(errno)),
+          file_word->span);
+    std::fprintf(f, "%s%s", text.c_str(), newline ? "\n" : "");
+    std::fclose(f);
+  }
+  const std::string line = newline ? text + "\n" : text;
+  if (screen) console_.to_screen(line);
+  console_.to_log(line);
+}
+
+void Interpreter::cmd_echo(Command& c) {
+  const std::string mode = c.args.choice("an echo mode", {"none", "screen", "log", "both"});
+  c.args.expect_end();
+  set_echo(mode == "screen" || mode == "both", mode == "log" || mode == "both");
+}
+
+void Interpreter::cmd_log(Command& c) {
+  const script::Word& file_word = c.args.next("a log file name");
+  const bool append = c.args.accept("append");
+  c.args.expect_end();
+  at_word(file_word, [&] {
+    console_.open_log(file_word.text, append);
+    return 0;
+  });
+}
+
+void Interpreter::cmd_quit(Command& c) {
+  quit_status_ = c.args.done() ? 0 : static_cast<int>(c.args.integer("an exit status"));
+  c.args.expect_end();
+  quit_ = true;
+}
+
+void Interpreter::cmd_variable(Command& c) { variables_.define(c.args); }
+
+void Interpreter::cmd_next(Command& c) {
+  if (variables_.next(c.args)) skip_next_jump_ = true;
+}
+
+void Interpreter::cmd_shell(Command& c) {
+  script_error(
+      c.name.span,
+      "the shell command is not supported: servodem does not run programs named in scripts");
+}
+
+}  // namespace servodem::interp

@@ -1,0 +1,80 @@
+#pragma once
+// The simulation commands of the script language, bound to one Simulation: the command
+// table rows for units … run, the fix/compute style tables, and the glue that lets
+// formulas read the simulation (ExpressionContext) and fixes read variables.
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "core/simulation.h"
+#include "fix/fix_args.h"
+#include "interp/interpreter.h"
+#include "io/thermo.h"
+
+namespace servodem::interp {
+
+inline constexpr const char* program_version = "servodem 0.1.0";
+
+class SimulationSession {
+ public:
+  SimulationSession(Interpreter& interp, Console& console);
+  ~SimulationSession();
+  core::Simulation& simulation() { return sim_; }
+
+ private:
+  class Context;
+  class VariableBridge;
+  void register_commands();
+  void before_command(const Command& c, const CommandFlags& flags);
+  void require_box(const Command& c) const;
+  void require_no_box(const Command& c) const;
+
+  // commands (sim_commands.cpp)
+  void cmd_units(Command& c);
+  void cmd_atom_style(Command& c);
+  void cmd_atom_modify(Command& c);
+  void cmd_boundary(Command& c);
+  void cmd_newton(Command& c);
+  void cmd_communicate(Command& c);
+  void cmd_region(Command& c);
+  void cmd_create_box(Command& c);
+  void cmd_create_atoms(Command& c);
+  void cmd_read_data(Command& c);
+  void cmd_write_data(Command& c);
+  void cmd_set(Command& c);
+  void cmd_group(Command& c);
+  void cmd_timestep(Command& c);
+  void cmd_neighbor(Command& c);
+  void cmd_neigh_modify(Command& c);
+  void cmd_pair_style(Command& c);
+  void cmd_pair_coeff(Command& c);
+  void cmd_fix(Command& c);
+  void cmd_unfix(Command& c);
+  void cmd_fix_modify(Command& c);
+  void cmd_compute(Command& c);
+  void cmd_uncompute(Command& c);
+  void cmd_thermo(Command& c);
+  void cmd_thermo_style(Command& c);
+  void cmd_thermo_modify(Command& c);
+  void cmd_run(Command& c);
+  void cmd_reset_timestep(Command& c);
+  void cmd_velocity(Command& c);
+
+  void run_steps(const core::RunOptions& options, const SourceSpan& at);
+  std::unique_ptr<core::Compute> make_compute(Command& c, const std::string& id, std::uint32_t groupbit);
+
+  Interpreter& interp_;
+  Console& console_;
+  core::Simulation sim_;
+  io::ThermoSettings thermo_settings_;
+  io::Thermo thermo_{thermo_settings_};
+  SourceSpan thermo_style_at_;
+  std::unique_ptr<Context> context_;
+  std::unique_ptr<VariableBridge> bridge_;
+  std::map<std::string, fix::FixFactory> fix_styles_;
+  bool box_defined_before_ = false;
+  bool pending_restart_ = false;  // read_restart happened; fixes are being redefined
+};
+
+}  // namespace servodem::interp

@@ -1,0 +1,274 @@
+#include "io/thermo.h"
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fmt/format.h>
+#include <fstream>
+#include <string>
+
+#include "util/error.h"
+#include "util/strings.h"
+
+namespace servodem::io {
+
+namespace {
+
+double kinetic_energy(const core::Simulation& sim) {
+  const core::Particles& p = sim.particles;
+  double ke = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) ke += p.mass[i] * norm2(p.v[i]);
+  return 0.5 * ke;
+}
+
+double rotational_energy(const core::Simulation& sim) {
+  const core::Particles& p = sim.particles;
+  double e = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) e += 0.4 * p.mass[i] * p.radius[i] * p.radius[i] * norm2(p.omega[i]);
+  return 0.5 * e;
+}
+
+double elapsed_seconds(const core::Simulation& sim) {
+  if (!sim.running) return 0.0;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - sim.run_started).count();
+}
+
+struct Builtin {
+  const char* name;
+  const char* header;
+  bool integer;
+  double (*value)(core::Simulation&);
+};
+
+const Builtin builtins[] = {
+    {"step", "Step", true, [](core::Simulation& s) { return static_cast<double>(s.step); }},
+    {"elapsed", "Elapsed", true, [](core::Simulation& s) { return static_cast<double>(s.step - s.run_first_step); }},
+    {"elaplong", "Elaplong", true, [](core::Simulation& s) { return static_cast<double>(s.step - s.run_first_step); }},
+    {"dt", "Dt", false, [](core::Simulation& s) { return s.dt; }},
+    {"time", "Time", false, [](core::Simulation& s) { return s.time(); }},
+    {"cpu", "CPU", false, [](core::Simulation& s) { return elapsed_seconds(s); }},
+    {"tpcpu", "T/CPU", false,
+     [](core::Simulation& s) {
+       const double t = elapsed_seconds(s);
+       return t > 0 ? (s.time() - s.run_first_step * s.dt) / t : 0.0;
+     }},
+    {"spcpu", "S/CPU", false,
+     [](core::Simulation& s) {
+       const double t = elapsed_seconds(s);
+       return t > 0 ? static_cast<double>(s.step - s.run_first_step) / t : 0.0;
+     }},
+    {"cpuremain", "CPULeft", false,
+     [](core::Simulation& s) {
+       const double t = elapsed_seconds(s);
+       const double done = static_cast<double>(s.step - s.run_first_step);
+       return done > 0 ? t / done * static_cast<double>(s.run_last_step - s.step) : 0.0;
+     }},
+    {"atoms", "Atoms", true, [](core::Simulation& s) { return static_cast<double>(s.particles.size()); }},
+    {"ke", "KinEng", false, [](core::Simulation& s) { return kinetic_energy(s); }},
+    {"erotate", "RotKEng", false, [](core::Simulation& s) { return rotational_energy(s); }},
+    {"vol", "Volume", false, [](core::Simulation& s) { return s.box.volume(); }},
+    {"lx", "Lx", false, [](core::Simulation& s) { return s.box.length(0); }},
+    {"ly", "Ly", false, [](core::Simulation& s) { return s.box.length(1); }},
+    {"lz", "Lz", false, [](core::Simulation& s) { return s.box.length(2); }},
+    {"xlo", "Xlo", false, [](core::Simulation& s) { return s.box.lo.x; }},
+    {"xhi", "Xhi", false, [](core::Simulation& s) { return s.box.hi.x; }},
+    {"ylo", "Ylo", false, [](core::Simulation& s) { return s.box.lo.y; }},
+    {"yhi", "Yhi", false, [](core::Simulation& s) { return s.box.hi.y; }},
+    {"zlo", "Zlo", false, [](core::Simulation& s) { return s.box.lo.z; }},
+    {"zhi", "Zhi", false, [](core::Simulation& s) { return s.box.hi.z; }},
+    {"nbuild", "Nbuild", true, [](core::Simulation& s) { return static_cast<double>(s.neighbor.builds); }},
+};
+
+// "c_ID" / "f_ID[3]" → prefix, id, index (0 scalar).
+bool split_reference(const std::string& kw, char& prefix, std::string& id, int& index) {
+  if (kw.size() < 3 || kw[1] != '_' || (kw[0] != 'c' && kw[0] != 'f' && kw[0] != 'v')) return false;
+  prefix = kw[0];
+  const std::string rest = kw.substr(2);
+  const auto open = rest.find('[');
+  index = 0;
+  if (open == std::string::npos) {
+    id = rest;
+    return !id.empty();
+  }
+  if (rest.back() != ']') return false;
+  id = rest.substr(0, open);
+  const auto n = parse_integer(rest.substr(open + 1, rest.size() - open - 2));
+  if (!n || *n < 1) return false;
+  index = static_cast<int>(*n);
+  return !id.empty();
+}
+
+}  // namespace
+
+const std::vector<std::string>& thermo_keyword_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& b : builtins) n.emplace_back(b.name);
+    return n;
+  }();
+  return names;
+}
+
+std::optional<double> thermo_keyword_value(core::Simulation& sim, const std::string& keyword) {
+  for (const auto& b : builtins)
+    if (keyword == b.name) return b.value(sim);
+  return std::nullopt;
+}
+
+ThermoColumn make_thermo_column(core::Simulation& sim, const std::string& keyword,
+                                const std::function<void(const std::string&)>& error) {
+  ThermoColumn c;
+  c.keyword = keyword;
+  for (const auto& b : builtins) {
+    if (keyword == b.name) {
+      c.header = b.header;
+      c.integer = b.integer;
+      auto fn = b.value;
+      c.value = [fn](core::Simulation& s) { return fn(s); };
+      c.extensive = keyword == "ke" || keyword == "erotate";
+      return c;
+    }
+  }
+  char prefix = 0;
+  std::string id;
+  int index = 0;
+  if (!split_reference(keyword, prefix, id, index)) {
+    error(fmt::format("unknown thermo keyword '{}'{}", keyword, did_you_mean(keyword, thermo_keyword_names())));
+    return c;
+  }
+  c.header = keyword;
+  if (prefix == 'c') {
+    core::Compute* comp = sim.find_compute(id);
+    if (!comp) error(fmt::format("could not find thermo compute ID '{}'", id));
+    if (index == 0 && !comp->has_scalar()) error(fmt::format("thermo compute '{}' does not compute a scalar", id));
+    if (index > 0 && index > comp->vector_size())
+      error(fmt::format("thermo compute vector '{}' is accessed out of range ([{}] of {})", keyword, index,
+                        comp->vector_size()));
+    c.extensive = comp->extensive();
+    c.value = [comp, index](core::Simulation& s) { return index == 0 ? comp->scalar(s) : comp->vector(s, index - 1); };
+  } else if (prefix == 'f') {
+    core::Fix* f = sim.find_fix(id);
+    if (!f) error(fmt::format("could not find thermo fix ID '{}'", id));
+    if (index == 0 && !f->has_scalar()) error(fmt::format("thermo fix '{}' does not compute a scalar", id));
+    if (index > 0 && index > f->vector_size())
+      error(fmt::format("thermo fix vector '{}' is accessed out of range ([{}] of {})", keyword, index, f->vector_size()));
+    c.extensive = f->vector_extensive();
+    c.value = [f, index](core::Simulation& s) { return index == 0 ? f->scalar(s) : f->vector(s, index - 1); };
+  } else {
+    if (index != 0) error(fmt::format("thermo variable '{}' cannot be indexed", keyword));
+    if (!sim.variables || !sim.variables->is_equal_style(id))
+      error(fmt::format("thermo custom variable '{}' is not an equal-style variable", id));
+    c.value = [id](core::Simulation& s) { return s.variables->evaluate_equal(id); };
+  }
+  return c;
+}
+
+void Thermo::configure(core::Simulation& sim, const std::function<void(const std::string&)>& error) {
+  columns_.clear();
+  for (const auto& k : settings_.keywords) columns_.push_back(make_thermo_column(sim, k, error));
+}
+
+std::int64_t Thermo::next_print(core::Simulation& sim) const {
+  std::int64_t every = settings_.every;
+  if (!settings_.every_variable.empty() && sim.variables)
+    every = static_cast<std::int64_t>(sim.variables->evaluate_equal(settings_.every_variable));
+  if (every <= 0) return sim.run_last_step;
+  const std::int64_t next = (sim.step / every + 1) * every;
+  return std::min(next, sim.run_last_step);
+}
+
+std::string Thermo::row(core::Simulation& sim) {
+  std::string line;
+  const double natoms = static_cast<double>(sim.particles.size());
+  char buffer[128];
+  for (std::size_t k = 0; k < columns_.size(); ++k) {
+    const ThermoColumn& c = columns_[k];
+    double v = c.value(sim);
+    if (settings_.norm && c.extensive && natoms > 0) v /= natoms;
+    auto custom = settings_.format_column.find(static_cast<int>(k) + 1);
+    if (custom != settings_.format_column.end()) {
+      if (c.integer)
+        std::snprintf(buffer, sizeof buffer, custom->second.c_str(), static_cast<long long>(v));
+      else
+        std::snprintf(buffer, sizeof buffer, custom->second.c_str(), v);
+    } else if (c.integer) {
+      std::string f = settings_.format_int;
+      // Step counts are 64-bit: widen %d to %lld.
+      const auto d = f.rfind('d');
+      if (d != std::string::npos && (d == 0 || f[d - 1] != 'l')) f.insert(d, "ll");
+      std::snprintf(buffer, sizeof buffer, f.c_str(), static_cast<long long>(v));
+    } else {
+      std::snprintf(buffer, sizeof buffer, settings_.format_float.c_str(), v);
+    }
+    line += buffer;
+    line += ' ';
+  }
+  line += '\n';
+  return line;
+}
+
+void Thermo::run_setup(core::Simulation& sim) {
+  sim.console.flush_deferred();
+  const double mbytes = static_cast<double>(simulation_memory_bytes(sim)) / (1024.0 * 1024.0);
+  std::string header = fmt::format("Memory usage per processor = {:.4g} Mbytes\n", mbytes);
+  for (const auto& c : columns_) header += c.integer ? fmt::format("{:>8} ", c.header) : fmt::format("{:>14} ", c.header);
+  header += '\n';
+  sim.console.to_both(header);
+  in_block_ = true;
+  sim.console.to_both(row(sim));
+  last_printed_ = sim.step;
+  next_step_ = next_print(sim);
+  if (settings_.flush) sim.console.flush();
+}
+
+void Thermo::after_step(core::Simulation& sim) {
+  if (sim.step != next_step_) return;
+  sim.console.to_both(row(sim));
+  last_printed_ = sim.step;
+  next_step_ = next_print(sim);
+  if (settings_.flush) sim.console.flush();
+}
+
+void Thermo::run_end(core::Simulation& sim) {
+  in_block_ = false;
+  const core::Timing& t = sim.timing;
+  const std::int64_t steps = sim.step - sim.run_first_step;
+  std::string out = fmt::format("Loop time of {:.6g} on 1 procs for {} steps with {} atoms\n\n", t.total, steps,
+                                sim.particles.size());
+  const double total = t.total > 0 ? t.total : 1.0;
+  const auto line = [&](const char* name, double v) {
+    out += fmt::format("{:<5} time (%) = {:.6g} ({:.6g})\n", name, v, 100.0 * v / total);
+  };
+  line("Pair", t.pair);
+  line("Neigh", t.neighbor);
+  line("Walls", t.walls);
+  line("Integ", t.integrate);
+  line("Outpt", t.output);
+  line("Other", t.other);
+  const double ps = steps > 0 && sim.particles.size() > 0 ? t.total / (static_cast<double>(steps) * sim.particles.size()) : 0;
+  out += fmt::format("\nNeighbor list builds = {}\nCost = {:.4g} ns per particle-step\n", sim.run_neighbor_builds, ps * 1e9);
+  if (sim.lost_particles > 0) out += fmt::format("Lost particles = {}\n", sim.lost_particles);
+  out += '\n';
+  sim.console.to_both(out);
+  sim.console.flush_deferred();
+  sim.console.flush();
+}
+
+std::size_t peak_memory_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) return static_cast<std::size_t>(std::stoull(line.substr(6))) * 1024;
+  return 0;
+}
+
+std::size_t simulation_memory_bytes(const core::Simulation& sim) {
+  std::size_t bytes = sim.particles.memory_bytes() + sim.pair_contacts.memory_bytes() +
+                      sim.previous_pair_contacts.memory_bytes() + sim.neighbor.grid.memory_bytes() +
+                      sim.neighbor.x_at_build.capacity() * sizeof(Vec3) +
+                      sim.neighbor.ids_at_build.capacity() * sizeof(core::ParticleId);
+  for (const auto& f : sim.fixes) bytes += f->memory_bytes();
+  return bytes;
+}
+
+}  // namespace servodem::io

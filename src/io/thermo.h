@@ -1,0 +1,73 @@
+#pragma once
+// Thermo output: the header, numeric rows every N steps and the run summary, in the
+// LIGGGHTS log layout that lammps-logfile and pizza.py parse (see shared/spec/output.md).
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/simulation.h"
+
+namespace servodem::io {
+
+/// One thermo column: how to get the value and how to print it.
+struct ThermoColumn {
+  std::string keyword;  ///< as written, e.g. "step", "f_servo[3]"
+  std::string header;   ///< column name in the header line
+  bool integer = false;
+  std::function<double(core::Simulation&)> value;
+  bool extensive = false;  ///< divided by the atom count with `thermo_modify norm yes`
+};
+
+/// Builds a column for one keyword or throws with `error(message)`; `variable` evaluates v_name.
+ThermoColumn make_thermo_column(core::Simulation& sim, const std::string& keyword,
+                                const std::function<void(const std::string&)>& error);
+
+/// Names of the built-in keywords (for "did you mean").
+const std::vector<std::string>& thermo_keyword_names();
+
+/// The value of a built-in thermo keyword (for equal-style formulas), nullopt if unknown.
+std::optional<double> thermo_keyword_value(core::Simulation& sim, const std::string& keyword);
+
+struct ThermoSettings {
+  std::int64_t every = 0;         ///< print every N steps; 0: first and last only
+  std::string every_variable;     ///< `thermo v_name`
+  std::vector<std::string> keywords{"step", "atoms", "ke", "cpu"};  ///< LIGGGHTS' style `one`
+  bool norm = false;
+  bool flush = false;
+  std::string format_float = "%14.8g";
+  std::string format_int = "%8d";
+  std::map<int, std::string> format_column;  ///< 1-based column → printf format
+  std::string csv_path;  ///< also write the table as CSV (servodem extension)
+};
+
+class Thermo : public core::StepObserver {
+ public:
+  Thermo(ThermoSettings& settings) : settings_(settings) {}
+  /// Rebuilds the columns (after thermo_style / thermo_modify); errors via `error`.
+  void configure(core::Simulation& sim, const std::function<void(const std::string&)>& error);
+  void run_setup(core::Simulation& sim) override;
+  void after_step(core::Simulation& sim) override;
+  void run_end(core::Simulation& sim) override;
+  /// Whether a run is printing a block now (warnings must wait).
+  bool in_block() const { return in_block_; }
+
+ private:
+  std::string row(core::Simulation& sim);
+  std::int64_t next_print(core::Simulation& sim) const;
+
+  ThermoSettings& settings_;
+  std::vector<ThermoColumn> columns_;
+  std::int64_t next_step_ = 0;
+  std::int64_t last_printed_ = -1;
+  bool in_block_ = false;
+};
+
+/// Peak resident memory of this process [bytes] (VmHWM), 0 where unknown.
+std::size_t peak_memory_bytes();
+/// Bytes held by the simulation's own arrays.
+std::size_t simulation_memory_bytes(const core::Simulation& sim);
+
+}  // namespace servodem::io

@@ -1,0 +1,158 @@
+#pragma once
+// Sphere–triangle contact geometry (spec §7.1) and the mesh neighbour-list candidate test
+// (§7.2). Header-only so the wall kernel inlines it: no allocation, no virtual calls, one
+// square root only for edge and corner contacts that are within reach.
+
+#include <cmath>
+
+#include "mesh/tri_mesh.h"
+#include "util/vec3.h"
+
+namespace servodem::mesh {
+
+/// Distance reported for "no contact" (inactive feature), as LIGGGHTS' LARGE_TRIMESH [m].
+inline constexpr double no_contact_distance = 1e6;
+
+/// Tolerance [m] for an edge projection falling beyond the edge's end node.
+inline constexpr double edge_end_tolerance = 1e-10;
+
+enum TriangleFeature : int { feature_face = 0, feature_edge = 1, feature_corner = 2 };
+
+struct TriangleContact {
+  double distance;    ///< |closest − centre| − R, negative = overlap [m]
+  Vec3 delta;         ///< closest point − centre [m]
+  double bary[3];     ///< barycentric weights of the closest point (for the wall velocity)
+  int feature;        ///< feature_face, feature_edge or feature_corner
+  int feature_index;  ///< edge k (corner k → k+1) or corner k; -1 for the face
+};
+
+namespace detail {
+
+inline bool finish_point(const Vec3& closest, const Vec3& centre, double radius, double reach,
+                         TriangleContact& out) {
+  out.delta = closest - centre;
+  const double d2 = norm2(out.delta);
+  out.distance = std::sqrt(d2) - radius;
+  return d2 <= reach * reach;
+}
+
+inline bool corner_contact(const TriMesh& m, int t, int k, const Vec3& centre, double radius,
+                           double reach, TriangleContact& out) {
+  out.feature = feature_corner;
+  out.feature_index = k;
+  if (!m.corner_active(t, k)) {
+    out.distance = no_contact_distance;
+    return false;
+  }
+  out.bary[0] = out.bary[1] = out.bary[2] = 0.0;
+  out.bary[k] = 1.0;
+  return finish_point(m.node(t, k), centre, radius, reach, out);
+}
+
+// Point on edge k at distance u [m] from its start node (0 ≤ u ≤ length).
+inline bool edge_point_contact(const TriMesh& m, int t, int k, double u, const Vec3& centre,
+                               double radius, double reach, TriangleContact& out) {
+  out.feature = feature_edge;
+  out.feature_index = k;
+  if (!m.edge_active(t, k)) {
+    out.distance = no_contact_distance;
+    return false;
+  }
+  const double len = m.edge_len(t, k);
+  u = u < 0.0 ? 0.0 : (u > len ? len : u);
+  const double f = u / len;
+  const int k1 = k == 2 ? 0 : k + 1;
+  out.bary[k] = 1.0 - f;
+  out.bary[k1] = f;
+  out.bary[3 - k - k1] = 0.0;
+  return finish_point(m.node(t, k) + u * m.edge_vec(t, k), centre, radius, reach, out);
+}
+
+// The projection falls outside edge k only: project onto edge k, clamping to its end nodes.
+inline bool edge_contact(const TriMesh& m, int t, int k, const Vec3& centre, double radius,
+                         double reach, TriangleContact& out) {
+  const double u = dot(centre - m.node(t, k), m.edge_vec(t, k));
+  if (u < -edge_end_tolerance) return corner_contact(m, t, k, centre, radius, reach, out);
+  if (u > m.edge_len(t, k) + edge_end_tolerance)
+    return corner_contact(m, t, k == 2 ? 0 : k + 1, centre, radius, reach, out);
+  return edge_point_contact(m, t, k, u, centre, radius, reach, out);
+}
+
+// The projection is behind corner k. If the corner is obtuse the closest point may lie on
+// one of its two edges; the true closest feature decides which active flag applies.
+inline bool corner_region(const TriMesh& m, int t, int k, const Vec3& centre, double radius,
+                          double reach, TriangleContact& out) {
+  if (m.obtuse_corner(t) == k) {
+    const int kprev = k == 0 ? 2 : k - 1;
+    const Vec3 r = centre - m.node(t, k);
+    const double u = dot(r, m.edge_vec(t, k));       // along edge k, away from corner k
+    const double w = -dot(r, m.edge_vec(t, kprev));  // along edge kprev, away from corner k
+    if (u > edge_end_tolerance || w > edge_end_tolerance) {
+      if (u >= w) return edge_point_contact(m, t, k, u, centre, radius, reach, out);
+      return edge_point_contact(m, t, kprev, m.edge_len(t, kprev) - w, centre, radius, reach, out);
+    }
+  }
+  return corner_contact(m, t, k, centre, radius, reach, out);
+}
+
+}  // namespace detail
+
+/// Closest point of triangle `tri` to a sphere (centre [m], radius [m]), two-sided.
+/// Returns true when the closest feature (face, edge or corner) is active and
+/// `out.distance` ≤ `cutoff` [m] (0: touching or overlapping). On false, `out.distance` is
+/// either no_contact_distance (inactive feature) or a value > cutoff (possibly only a lower
+/// bound: the plane distance), and the other fields are unspecified.
+inline bool closest_point(const TriMesh& m, int tri, const Vec3& centre, double radius,
+                          TriangleContact& out, double cutoff = 0.0) {
+  const TriFace& f = m.face(tri);
+  const Vec3 r = centre - f.n0;
+  const Vec3& n = f.normal;
+  const double s = dot(r, n);  // signed distance from the plane
+  const double reach = radius + cutoff;
+  if (std::abs(s) > reach) {
+    out.distance = std::abs(s) - radius;
+    return false;
+  }
+  const double b1 = dot(r, f.g1);
+  const double b2 = dot(r, f.g2);
+  const double b0 = 1.0 - b1 - b2;
+  const double eps = f.eps;
+  const int mask = int(b0 > -eps) | (int(b1 > -eps) << 1) | (int(b2 > -eps) << 2);
+  switch (mask) {
+    case 3:
+      return detail::edge_contact(m, tri, 0, centre, radius, reach, out);
+    case 6:
+      return detail::edge_contact(m, tri, 1, centre, radius, reach, out);
+    case 5:
+      return detail::edge_contact(m, tri, 2, centre, radius, reach, out);
+    case 1:
+      return detail::corner_region(m, tri, 0, centre, radius, reach, out);
+    case 2:
+      return detail::corner_region(m, tri, 1, centre, radius, reach, out);
+    case 4:
+      return detail::corner_region(m, tri, 2, centre, radius, reach, out);
+    default:
+      break;  // 7: face (0 cannot happen: the weights sum to 1)
+  }
+  out.feature = feature_face;
+  out.feature_index = -1;
+  out.bary[0] = b0;
+  out.bary[1] = b1;
+  out.bary[2] = b2;
+  out.delta = -s * n;
+  out.distance = std::abs(s) - radius;
+  return out.distance <= cutoff;
+}
+
+/// Mesh neighbour-list candidate test (§7.2): the centre [m] is within `reach` [m] of the
+/// triangle's plane and no farther than `reach` outside any of its three edges (in plane).
+/// reach = r·contact_distance_factor + skin (full skin for a moving mesh, half for a static).
+inline bool near_triangle(const TriMesh& m, int tri, const Vec3& centre, double reach) {
+  const TriFace& f = m.face(tri);
+  if (std::abs(dot(centre - f.n0, f.normal)) > reach) return false;
+  for (int k = 0; k < 3; ++k)
+    if (dot(centre - m.node(tri, k), m.edge_normal(tri, k)) > reach) return false;
+  return true;
+}
+
+}  // namespace servodem::mesh

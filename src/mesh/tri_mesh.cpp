@@ -1,0 +1,352 @@
+#include "mesh/tri_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <unordered_map>
+#include <utility>
+
+namespace servodem::mesh {
+
+namespace {
+
+struct CellKey {
+  std::int64_t i, j, k;
+  bool operator==(const CellKey&) const = default;
+};
+
+struct CellKeyHash {
+  std::size_t operator()(const CellKey& c) const {
+    std::uint64_t h = static_cast<std::uint64_t>(c.i) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<std::uint64_t>(c.j) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(c.k) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h);
+  }
+};
+
+bool nodes_equal(const Vec3& a, const Vec3& b, double precision) {
+  return std::abs(a.x - b.x) <= precision && std::abs(a.y - b.y) <= precision &&
+         std::abs(a.z - b.z) <= precision;
+}
+
+}  // namespace
+
+// A hash grid of cell size `precision` finds candidates in the 27 surrounding cells.
+std::vector<int> deduplicate_nodes(std::span<const Vec3> corners, double precision, int& n_nodes) {
+  std::vector<int> index(corners.size());
+  std::vector<Vec3> unique;
+  unique.reserve(corners.size() / 2 + 1);
+  const double h = precision > 0.0 ? precision : 1e-300;
+  auto cell_of = [h](const Vec3& p) {
+    return CellKey{static_cast<std::int64_t>(std::floor(p.x / h)),
+                   static_cast<std::int64_t>(std::floor(p.y / h)),
+                   static_cast<std::int64_t>(std::floor(p.z / h))};
+  };
+  std::unordered_map<CellKey, int, CellKeyHash> head;  // cell → first node in the cell
+  std::vector<int> next;                               // chain of nodes in the same cell
+  head.reserve(corners.size());
+  for (std::size_t c = 0; c < corners.size(); ++c) {
+    const Vec3& p = corners[c];
+    const CellKey cell = cell_of(p);
+    int found = -1;
+    for (int di = -1; di <= 1 && found < 0; ++di)
+      for (int dj = -1; dj <= 1 && found < 0; ++dj)
+        for (int dk = -1; dk <= 1 && found < 0; ++dk) {
+          auto it = head.find(CellKey{cell.i + di, cell.j + dj, cell.k + dk});
+          if (it == head.end()) continue;
+          for (int nidx = it->second; nidx >= 0; nidx = next[nidx])
+            if (nodes_equal(unique[nidx], p, precision)) {
+              found = nidx;
+              break;
+            }
+        }
+    if (found < 0) {
+      found = static_cast<int>(unique.size());
+      unique.push_back(p);
+      auto [it, inserted] = head.try_emplace(cell, found);
+      next.push_back(inserted ? -1 : it->second);
+      it->second = found;
+    }
+    index[c] = found;
+  }
+  n_nodes = static_cast<int>(unique.size());
+  return index;
+}
+
+Vec3 rotate_point(const Vec3& p, const Vec3& a, const Vec3& origin, double angle) {
+  if (angle == 0.0) return p;
+  const Vec3 r = p - origin;
+  const double c = std::cos(angle), s = std::sin(angle);
+  // Rodrigues: r cosθ + (a × r) sinθ + a (a·r)(1 − cosθ)
+  return origin + c * r + s * cross(a, r) + (dot(a, r) * (1.0 - c)) * a;
+}
+
+TriMesh::TriMesh(std::vector<Vec3> corners, double precision, double curvature_cos,
+                 std::vector<int> file_index)
+    : n_(static_cast<int>(corners.size() / 3)),
+      precision_(precision),
+      curvature_cos_(curvature_cos),
+      node_(std::move(corners)) {
+  node_.resize(3 * static_cast<std::size_t>(n_));
+  node_orig_ = node_;
+  node_vel_.assign(node_.size(), Vec3{});
+  if (file_index.size() == static_cast<std::size_t>(n_)) {
+    file_index_ = std::move(file_index);
+  } else {
+    file_index_.resize(n_);
+    std::iota(file_index_.begin(), file_index_.end(), 1);
+  }
+  const std::size_t n3 = node_.size();
+  edge_vec_.resize(n3);
+  edge_normal_.resize(n3);
+  edge_len_.resize(n3);
+  face_.resize(n_);
+  centroid_.resize(n_);
+  area_.resize(n_);
+  bound_radius_.resize(n_);
+  compute_geometry();
+  build_topology();
+}
+
+void TriMesh::compute_geometry() {
+  for (int t = 0; t < n_; ++t) {
+    const Vec3* p = &node_[3 * t];
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e = p[k == 2 ? 0 : k + 1] - p[k];
+      const double len = norm(e);
+      edge_len_[3 * t + k] = len;
+      edge_vec_[3 * t + k] = e / len;
+    }
+    const Vec3 v0 = p[1] - p[0], v1 = p[2] - p[0];
+    const Vec3 c = cross(v0, p[2] - p[1]);  // LIGGGHTS: (n1−n0)×(n2−n1)
+    const double cn = norm(c);
+    area_[t] = 0.5 * cn;
+    const Vec3 n = c / cn;
+    face_[t].normal = n;
+    int obtuse = -1;
+    for (int k = 0; k < 3; ++k) {
+      Vec3 en = cross(edge_vec_[3 * t + k], n);
+      edge_normal_[3 * t + k] = en / norm(en);
+      // corner k lies between edge k (outgoing) and edge k−1 (incoming)
+      if (dot(edge_vec_[3 * t + k], edge_vec_[3 * t + (k == 0 ? 2 : k - 1)]) > 0.0) obtuse = k;
+    }
+    face_[t].obtuse = static_cast<std::int8_t>(obtuse);
+    const double d00 = dot(v0, v0), d01 = dot(v0, v1), d11 = dot(v1, v1);
+    const double inv = 1.0 / (d00 * d11 - d01 * d01);
+    face_[t].g1 = (d11 * inv) * v0 - (d01 * inv) * v1;
+    face_[t].g2 = (d00 * inv) * v1 - (d01 * inv) * v0;
+  }
+  compute_positions_only();
+  for (int t = 0; t < n_; ++t) {
+    double rb2 = 0.0;
+    for (int k = 0; k < 3; ++k) rb2 = std::max(rb2, norm2(node_[3 * t + k] - centroid_[t]));
+    bound_radius_[t] = std::sqrt(rb2);
+    face_[t].eps = precision_ / (2.0 * bound_radius_[t]);
+  }
+}
+
+void TriMesh::compute_positions_only() {
+  if (node_.empty()) {
+    box_ = Box3{};
+    return;
+  }
+  box_.lo = box_.hi = node_[0];
+  for (const Vec3& p : node_) {
+    box_.lo = {std::min(box_.lo.x, p.x), std::min(box_.lo.y, p.y), std::min(box_.lo.z, p.z)};
+    box_.hi = {std::max(box_.hi.x, p.x), std::max(box_.hi.y, p.y), std::max(box_.hi.z, p.z)};
+  }
+  for (int t = 0; t < n_; ++t) {
+    centroid_[t] = (node_[3 * t] + node_[3 * t + 1] + node_[3 * t + 2]) / 3.0;
+    face_[t].n0 = node_[3 * t];
+  }
+}
+
+void TriMesh::build_topology() {
+  node_index_ = deduplicate_nodes(node_, precision_, n_nodes_);
+  auto coplanar = [this](int a, int b) {
+    return std::abs(dot(face_[a].normal, face_[b].normal)) >= curvature_cos_;
+  };
+
+  // --- edges: group the 3n directed edges by their (sorted) node pair ---
+  for (TriFace& f : face_) f.active = 0x3F;
+  struct EdgeRef {
+    std::uint64_t key;
+    int slot;  // 3*t+k
+  };
+  std::vector<EdgeRef> edges;
+  edges.reserve(node_.size());
+  for (int t = 0; t < n_; ++t)
+    for (int k = 0; k < 3; ++k) {
+      std::uint64_t a = static_cast<std::uint32_t>(node_index_[3 * t + k]);
+      std::uint64_t b = static_cast<std::uint32_t>(node_index_[3 * t + (k == 2 ? 0 : k + 1)]);
+      if (a > b) std::swap(a, b);
+      edges.push_back({(a << 32) | b, 3 * t + k});
+    }
+  std::sort(edges.begin(), edges.end(), [](const EdgeRef& x, const EdgeRef& y) {
+    return x.key != y.key ? x.key < y.key : x.slot < y.slot;
+  });
+  n_overlapping_ = 0;
+  for (std::size_t g = 0; g < edges.size();) {
+    std::size_t end = g + 1;
+    while (end < edges.size() && edges[end].key == edges[g].key) ++end;
+    for (std::size_t i = g; i < end; ++i)
+      for (std::size_t j = i + 1; j < end; ++j) {
+        const int si = edges[i].slot, sj = edges[j].slot;  // si < sj, so ti ≤ tj
+        const int ti = si / 3, ki = si % 3, tj = sj / 3, kj = sj % 3;
+        bool flat = coplanar(ti, tj);
+        if (flat) {
+          // Both opposite corners on the same side of the edge: the faces fold onto each
+          // other, which LIGGGHTS treats as a real (non-coplanar) edge.
+          const Vec3& ref = node_[si];
+          const Vec3& en = edge_normal_[si];
+          const double d1 = dot(node_[3 * ti + (ki + 2) % 3] - ref, en);
+          const double d2 = dot(node_[3 * tj + (kj + 2) % 3] - ref, en);
+          if (d1 * d2 > 0.0) {
+            flat = false;
+            ++n_overlapping_;
+          }
+        }
+        face_[ti].active &= static_cast<std::uint8_t>(~(1u << ki));
+        if (flat) face_[tj].active &= static_cast<std::uint8_t>(~(1u << kj));
+      }
+    g = end;
+  }
+
+  // --- node → corners table (CSR) ---
+  std::vector<int> node_offset(n_nodes_ + 1, 0);
+  for (int idx : node_index_) ++node_offset[idx + 1];
+  std::partial_sum(node_offset.begin(), node_offset.end(), node_offset.begin());
+  std::vector<int> node_slots(node_.size());
+  {
+    std::vector<int> fill(node_offset.begin(), node_offset.end() - 1);
+    for (int s = 0; s < 3 * n_; ++s) node_slots[fill[node_index_[s]]++] = s;  // ascending
+  }
+
+  // --- corners: per node, per edge-connected fan of elements sharing it ---
+  std::vector<int> fan;  // union-find parent over the node's slot list
+  for (int nd = 0; nd < n_nodes_; ++nd) {
+    const int b = node_offset[nd], e = node_offset[nd + 1], m = e - b;
+    fan.resize(m);
+    std::iota(fan.begin(), fan.end(), 0);
+    auto find = [&fan](int x) {
+      while (fan[x] != x) x = fan[x] = fan[fan[x]];
+      return x;
+    };
+    auto other_nodes = [this](int slot, int& n1, int& n2) {
+      const int t = slot / 3, k = slot % 3;
+      n1 = node_index_[3 * t + (k + 1) % 3];
+      n2 = node_index_[3 * t + (k + 2) % 3];
+    };
+    for (int i = 0; i < m; ++i)
+      for (int j = i + 1; j < m; ++j) {
+        int a1, a2, b1, b2;
+        other_nodes(node_slots[b + i], a1, a2);
+        other_nodes(node_slots[b + j], b1, b2);
+        if (a1 == b1 || a1 == b2 || a2 == b1 || a2 == b2) fan[find(i)] = find(j);
+      }
+    for (int root = 0; root < m; ++root) {
+      if (find(root) != root) continue;
+      bool any_active = false, collinear = false;
+      int max_slot = -1;
+      for (int i = 0; i < m; ++i) {
+        if (find(i) != root) continue;
+        const int si = node_slots[b + i], t = si / 3, k = si % 3, kp = (k + 2) % 3;
+        max_slot = std::max(max_slot, si);
+        if (edge_active(t, k) || edge_active(t, kp)) any_active = true;
+        // the two edges at this corner against those of the other fan members
+        const Vec3 ei[2] = {edge_vec_[3 * t + k], edge_vec_[3 * t + kp]};
+        const int fi[2] = {node_index_[3 * t + (k + 1) % 3], node_index_[3 * t + kp]};
+        if (std::abs(dot(ei[0], ei[1])) > curvature_cos_) collinear = true;
+        for (int j = i + 1; j < m && !collinear; ++j) {
+          if (find(j) != root) continue;
+          const int sj = node_slots[b + j], u = sj / 3, l = sj % 3, lp = (l + 2) % 3;
+          const Vec3 ej[2] = {edge_vec_[3 * u + l], edge_vec_[3 * u + lp]};
+          const int fj[2] = {node_index_[3 * u + (l + 1) % 3], node_index_[3 * u + lp]};
+          for (int x = 0; x < 2; ++x)
+            for (int y = 0; y < 2; ++y)
+              if (fi[x] != fj[y] && std::abs(dot(ei[x], ej[y])) > curvature_cos_) collinear = true;
+        }
+      }
+      for (int i = 0; i < m; ++i) {
+        if (find(i) != root) continue;
+        const int si = node_slots[b + i];
+        if (collinear || !any_active || si != max_slot)
+          face_[si / 3].active &= static_cast<std::uint8_t>(~(1u << (3 + si % 3)));
+      }
+    }
+  }
+
+  // --- coplanar triangles sharing at least one node ---
+  coplanar_offset_.assign(n_ + 1, 0);
+  coplanar_.clear();
+  std::vector<int> cand;
+  for (int t = 0; t < n_; ++t) {
+    cand.clear();
+    for (int k = 0; k < 3; ++k) {
+      const int nd = node_index_[3 * t + k];
+      for (int s = node_offset[nd]; s < node_offset[nd + 1]; ++s) {
+        const int u = node_slots[s] / 3;
+        if (u != t && coplanar(t, u)) cand.push_back(u);
+      }
+    }
+    std::sort(cand.begin(), cand.end());
+    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+    coplanar_.insert(coplanar_.end(), cand.begin(), cand.end());
+    coplanar_offset_[t + 1] = static_cast<int>(coplanar_.size());
+  }
+}
+
+bool TriMesh::are_coplanar_neighbours(int a, int b) const {
+  const auto list = coplanar_neighbours(a);
+  return std::binary_search(list.begin(), list.end(), b);
+}
+
+void TriMesh::zero_velocities() { std::fill(node_vel_.begin(), node_vel_.end(), Vec3{}); }
+
+void TriMesh::add_rigid_velocity(const Vec3& v, const Vec3& omega, const Vec3& centre) {
+  for (std::size_t s = 0; s < node_.size(); ++s)
+    node_vel_[s] += v + cross(omega, node_[s] - centre);
+}
+
+void TriMesh::place_translated(const Vec3& d) {
+  for (std::size_t s = 0; s < node_.size(); ++s) node_[s] = node_orig_[s] + d;
+  if (orientation_is_orig_) {
+    compute_positions_only();
+  } else {
+    compute_geometry();
+    orientation_is_orig_ = true;
+  }
+}
+
+void TriMesh::place_rotated(const Vec3& axis, const Vec3& point, double angle) {
+  for (std::size_t s = 0; s < node_.size(); ++s)
+    node_[s] = rotate_point(node_orig_[s], axis, point, angle);
+  compute_geometry();
+  orientation_is_orig_ = angle == 0.0;
+}
+
+void TriMesh::incremental_translate(const Vec3& dx) {
+  for (Vec3& p : node_) p += dx;
+  compute_positions_only();
+}
+
+void TriMesh::incremental_rotate(const Vec3& axis, const Vec3& point, double angle) {
+  for (Vec3& p : node_) p = rotate_point(p, axis, point, angle);
+  compute_geometry();
+  orientation_is_orig_ = false;
+}
+
+void TriMesh::rebase() {
+  node_orig_ = node_;
+  orientation_is_orig_ = true;
+}
+
+double TriMesh::max_displacement(std::span<const Vec3> reference) const {
+  double m2 = 0.0;
+  const std::size_t n = std::min(reference.size(), node_.size());
+  for (std::size_t s = 0; s < n; ++s) m2 = std::max(m2, norm2(node_[s] - reference[s]));
+  return std::sqrt(m2);
+}
+
+}  // namespace servodem::mesh

@@ -1,0 +1,191 @@
+#pragma once
+// A triangle mesh wall as the contact kernels see it: structure-of-arrays storage with the
+// per-triangle geometry precomputed (edge vectors and lengths, in-plane edge normals, facet
+// normal, barycentric gradients, bounding sphere), the shared-feature `active` flags of the
+// LIGGGHTS rule (spec §7.1) and the list of coplanar neighbours per triangle. The fields the
+// contact test reads first (corner 0, normal, barycentric gradients, tolerance, flags) are
+// packed per triangle in a TriFace: with particles in random order this cut the cost per
+// particle–triangle pair from about 12.5 to 9.4 ns.
+//
+// Triangle ids are stable: 0..n-1 in file order (after healing removed bad triangles).
+// Corner k of triangle t is stored at index 3*t+k; edge k runs from corner k to corner k+1.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "util/vec3.h"
+
+namespace servodem::mesh {
+
+/// Coplanarity threshold: faces whose normals have |cos| at least this count as coplanar
+/// (LIGGGHTS default, `curvature` keyword stores cos of its angle).
+inline constexpr double default_curvature_cos = 1.0 - 1e-5;
+
+/// Default node-merging distance [m] (`precision` keyword, LIGGGHTS default 1e-8).
+inline constexpr double default_precision = 1e-8;
+
+/// Axis-aligned box [m].
+struct Box3 {
+  Vec3 lo, hi;
+};
+
+/// What the contact test reads first for a triangle, packed into two cache lines so a
+/// particle's candidate triangles cost few misses.
+struct alignas(64) TriFace {
+  Vec3 n0;                  ///< corner 0 [m]
+  Vec3 normal;              ///< unit facet normal
+  Vec3 g1, g2;              ///< barycentric gradients: b1 = g1·(p−n0), b2 = g2·(p−n0) [1/m]
+  double eps = 0.0;         ///< barycentric tolerance precision / (2·bounding radius)
+  std::uint8_t active = 0;  ///< bit k: edge k active; bit 3+k: corner k active
+  std::int8_t obtuse = -1;  ///< index of the obtuse corner, or -1
+};
+
+class TriMesh {
+ public:
+  TriMesh() = default;
+
+  /// Builds the mesh from `corners` (3 per triangle, in file order) [m]. Nodes closer than
+  /// `precision` [m] are merged for the topology (the corner positions themselves are kept
+  /// as given). `curvature_cos` is the coplanarity threshold (|cos| between normals).
+  /// Degenerate or duplicate triangles must have been removed before (see mesh_io.h).
+  /// `file_index` gives each triangle's 1-based position in the file (empty: t+1).
+  explicit TriMesh(std::vector<Vec3> corners, double precision = default_precision,
+                   double curvature_cos = default_curvature_cos, std::vector<int> file_index = {});
+
+  /// Optional name shown in messages (the file it was read from).
+  std::string source;
+
+  // ---- sizes ----
+  int size() const { return n_; }                          ///< number of triangles
+  int node_count() const { return n_nodes_; }              ///< deduplicated nodes
+  double precision() const { return precision_; }          ///< [m]
+  double curvature_cos() const { return curvature_cos_; }  ///< |cos| coplanarity threshold
+
+  // ---- per corner (index 3*t+k) ----
+  /// Current position of corner k of triangle t [m].
+  const Vec3& node(int t, int k) const { return node_[3 * t + k]; }
+  /// Run-start (or last `rebase()`) position of corner k of triangle t [m].
+  const Vec3& node_orig(int t, int k) const { return node_orig_[3 * t + k]; }
+  /// Index of corner k of triangle t in the deduplicated node table (0..node_count()-1).
+  int node_index(int t, int k) const { return node_index_[3 * t + k]; }
+  /// All current corner positions, 3 per triangle [m].
+  std::span<const Vec3> nodes() const { return node_; }
+
+  // ---- per edge (index 3*t+k, edge k from corner k to corner k+1) ----
+  /// Unit vector along edge k of triangle t.
+  const Vec3& edge_vec(int t, int k) const { return edge_vec_[3 * t + k]; }
+  /// Length of edge k of triangle t [m].
+  double edge_len(int t, int k) const { return edge_len_[3 * t + k]; }
+  /// Unit in-plane normal of edge k, pointing out of the triangle.
+  const Vec3& edge_normal(int t, int k) const { return edge_normal_[3 * t + k]; }
+
+  // ---- per triangle ----
+  /// Unit facet normal from the vertex order, (n1−n0)×(n2−n1) normalised.
+  const Vec3& normal(int t) const { return face_[t].normal; }
+  /// Area [m²].
+  double area(int t) const { return area_[t]; }
+  /// Centroid (mean of the corners) [m].
+  const Vec3& centroid(int t) const { return centroid_[t]; }
+  /// Largest distance from the centroid to a corner [m].
+  double bounding_radius(int t) const { return bound_radius_[t]; }
+  /// In-plane gradients of barycentric weights 1 and 2: b1 = g1·(p−n0), b2 = g2·(p−n0) [1/m].
+  const Vec3& bary_grad1(int t) const { return face_[t].g1; }
+  const Vec3& bary_grad2(int t) const { return face_[t].g2; }
+  /// Barycentric tolerance ε = precision / (2·bounding radius) (dimensionless).
+  double bary_eps(int t) const { return face_[t].eps; }
+  /// Index (0..2) of the obtuse corner, or -1 if none.
+  int obtuse_corner(int t) const { return face_[t].obtuse; }
+  /// Position of triangle t in the file, 1-based as users count (differs from t+1 only
+  /// when healing removed triangles).
+  int file_index(int t) const { return file_index_[t]; }
+
+  /// Active flags (spec §7.1): bit k = edge k active, bit 3+k = corner k active.
+  std::uint8_t active_bits(int t) const { return face_[t].active; }
+  bool edge_active(int t, int k) const { return (face_[t].active >> k) & 1u; }
+  bool corner_active(int t, int k) const { return (face_[t].active >> (3 + k)) & 1u; }
+  /// The packed per-triangle record used by closest_point().
+  const TriFace& face(int t) const { return face_[t]; }
+
+  /// Triangles coplanar with t that share at least one node with it (t itself excluded),
+  /// ascending ids. Lets the caller count a face contact once on a flat patch.
+  std::span<const int> coplanar_neighbours(int t) const {
+    return {coplanar_.data() + coplanar_offset_[t],
+            static_cast<std::size_t>(coplanar_offset_[t + 1] - coplanar_offset_[t])};
+  }
+  bool are_coplanar_neighbours(int a, int b) const;
+
+  /// Pairs of coplanar triangles that share an edge but lie on the same side of it (folded
+  /// onto each other); their shared edge is treated as a non-coplanar one.
+  int overlapping_pairs() const { return n_overlapping_; }
+
+  /// Bounding box of the current nodes [m].
+  const Box3& bounding_box() const { return box_; }
+
+  // ---- nodal velocity (for the wall velocity at a contact) ----
+  /// Velocity of corner k of triangle t [m/s].
+  const Vec3& node_velocity(int t, int k) const { return node_vel_[3 * t + k]; }
+  Vec3& node_velocity(int t, int k) { return node_vel_[3 * t + k]; }
+  std::span<Vec3> node_velocities() { return node_vel_; }
+  void zero_velocities();
+  /// Adds a rigid-body velocity field v(x) = v + ω × (x − centre) to every corner
+  /// (v [m/s], ω [rad/s], centre [m]).
+  void add_rigid_velocity(const Vec3& v, const Vec3& omega, const Vec3& centre);
+  /// Wall velocity at barycentric weights `bary` on triangle t [m/s].
+  Vec3 velocity_at(int t, const double bary[3]) const {
+    const Vec3* v = &node_vel_[3 * t];
+    return bary[0] * v[0] + bary[1] * v[1] + bary[2] * v[2];
+  }
+
+  // ---- motion ----
+  /// Nodes = originals + total displacement [m]. Orientation data unchanged.
+  void place_translated(const Vec3& total_displacement);
+  /// Nodes = originals rotated by `angle_rad` [rad] about the axis through `point_on_axis`
+  /// [m] along `unit_axis` (right-hand rule). Recomputes all derived data.
+  void place_rotated(const Vec3& unit_axis, const Vec3& point_on_axis, double angle_rad);
+  /// Nodes += dx [m] (move/mesh style, accumulates).
+  void incremental_translate(const Vec3& dx);
+  /// Rotates the current nodes by `angle_rad` [rad] about the axis through `point_on_axis`
+  /// [m] along `unit_axis`. Recomputes all derived data.
+  void incremental_rotate(const Vec3& unit_axis, const Vec3& point_on_axis, double angle_rad);
+  /// The current nodes become the originals.
+  void rebase();
+  /// Largest |node − reference| [m] over all corners; `reference` as returned by nodes().
+  double max_displacement(std::span<const Vec3> reference) const;
+
+ private:
+  void compute_geometry();        // everything derived from node_
+  void compute_positions_only();  // centroid, box: after a pure translation
+  void build_topology();          // node table, active flags, coplanar lists
+
+  int n_ = 0;
+  int n_nodes_ = 0;
+  int n_overlapping_ = 0;
+  bool orientation_is_orig_ = true;  // derived orientation data matches node_orig_
+  double precision_ = default_precision;
+  double curvature_cos_ = default_curvature_cos;
+
+  std::vector<Vec3> node_, node_orig_, node_vel_;
+  std::vector<int> node_index_;
+  std::vector<Vec3> edge_vec_, edge_normal_;
+  std::vector<double> edge_len_;
+  std::vector<TriFace> face_;
+  std::vector<Vec3> centroid_;
+  std::vector<double> area_, bound_radius_;
+  std::vector<int> file_index_;
+  std::vector<int> coplanar_offset_, coplanar_;
+  Box3 box_;
+};
+
+/// Merges points closer than `precision` [m] (in every coordinate) into one node each:
+/// returns a node index per point, numbered in order of first appearance; `n_nodes` is set
+/// to the number of distinct nodes.
+std::vector<int> deduplicate_nodes(std::span<const Vec3> points, double precision, int& n_nodes);
+
+/// Rotates point p by `angle_rad` [rad] about the axis through `point_on_axis` [m] along
+/// `unit_axis` (Rodrigues, right-hand rule).
+Vec3 rotate_point(const Vec3& p, const Vec3& unit_axis, const Vec3& point_on_axis,
+                  double angle_rad);
+
+}  // namespace servodem::mesh

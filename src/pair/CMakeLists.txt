@@ -1,0 +1,1 @@
+servodem_layer(pair DEPS servodem_core servodem_contact servodem_script)

@@ -1,0 +1,136 @@
+#include "pair/model_words.h"
+
+#include <fmt/format.h>
+
+#include "util/error.h"
+#include "util/strings.h"
+
+namespace servodem::pair {
+
+using contact::CohesionModel;
+using contact::ModelSettings;
+using contact::NormalModel;
+using contact::RollingModel;
+using contact::TangentialModel;
+
+ModelSettings parse_model_words(script::ArgReader& args) {
+  ModelSettings s;
+  if (!args.accept("model")) args.fail_expected("'model' followed by hertz or hooke");
+  const std::string normal = args.choice("a normal model", {"hertz", "hooke"});
+  s.normal = normal == "hooke" ? NormalModel::hooke : NormalModel::hertz;
+  while (!args.done()) {
+    if (args.accept("tangential")) {
+      const std::string t = args.choice("a tangential model", {"no_history", "history", "off"});
+      s.tangential = t == "history" ? TangentialModel::history
+                                    : (t == "off" ? TangentialModel::off : TangentialModel::no_history);
+    } else if (args.accept("cohesion")) {
+      const std::string c = args.choice("a cohesion model", {"off", "sjkr"});
+      s.cohesion = c == "sjkr" ? CohesionModel::sjkr : CohesionModel::off;
+    } else if (args.accept("rolling_friction")) {
+      const std::string r = args.choice("a rolling friction model", {"off", "cdt", "epsd2"});
+      s.rolling = r == "cdt" ? RollingModel::cdt : (r == "epsd2" ? RollingModel::epsd2 : RollingModel::off);
+    } else if (args.accept("surface")) {
+      args.choice("a surface model", {"default"});
+    } else {
+      break;
+    }
+  }
+  return s;
+}
+
+const std::vector<std::string>& model_setting_names() {
+  static const std::vector<std::string> names{"tangential_damping", "limitForce", "ktToKnUser",
+                                              "torsionTorque", "tangential_reduce"};
+  return names;
+}
+
+int parse_model_settings(script::ArgReader& args, ModelSettings& s) {
+  int count = 0;
+  while (!args.done()) {
+    bool* target = nullptr;
+    const std::string& word = args.peek().text;
+    if (word == "tangential_damping") target = &s.tangential_damping;
+    else if (word == "limitForce") target = &s.limit_force;
+    else if (word == "ktToKnUser") target = &s.kt_to_kn_user;
+    else if (word == "torsionTorque") target = &s.torsion_torque;
+    else if (word == "tangential_reduce") target = &s.tangential_reduce;
+    else break;
+    args.next("a setting");
+    *target = args.choice("'on' or 'off'", {"on", "off"}) == "on";
+    ++count;
+  }
+  return count;
+}
+
+namespace {
+
+std::vector<double> per_type(const core::Simulation& sim, const std::string& name, int ntypes,
+                             const std::string& caller, bool required) {
+  const core::GlobalProperty* p = sim.find_property(name);
+  if (!p) {
+    if (required)
+      setup_error(fmt::format("could not find a fix property/global storing '{}' as requested by {}; define "
+                              "it with 'fix ID all property/global {} peratomtype …'",
+                              name, caller, name));
+    return {};
+  }
+  if (p->style != "peratomtype" && p->style != "atomtype" && p->style != "vector")
+    setup_error(fmt::format("fix {} property/global {}: style peratomtype required, got '{}'", p->fix_id, name,
+                            p->style),
+                p->defined_at);
+  if (static_cast<int>(p->values.size()) < ntypes)
+    setup_error(fmt::format("fix {} property/global {}: {} value(s) given but there are {} atom types (as "
+                            "used by {})",
+                            p->fix_id, name, p->values.size(), ntypes, caller),
+                p->defined_at);
+  return p->values;
+}
+
+contact::TypePairMatrix per_pair(const core::Simulation& sim, const std::string& name, int ntypes,
+                                 const std::string& caller, bool required) {
+  const core::GlobalProperty* p = sim.find_property(name);
+  if (!p) {
+    if (required)
+      setup_error(fmt::format("could not find a fix property/global storing '{}' as requested by {}; define "
+                              "it with 'fix ID all property/global {} peratomtypepair N …'",
+                              name, caller, name));
+    return {};
+  }
+  if (p->style != "peratomtypepair" && p->style != "atomtypepair" && p->style != "matrix")
+    setup_error(fmt::format("fix {} property/global {}: style peratomtypepair required, got '{}'", p->fix_id,
+                            name, p->style),
+                p->defined_at);
+  if (p->columns < ntypes)
+    setup_error(fmt::format("fix {} property/global {}: a {}x{} matrix is given but there are {} atom types "
+                            "(as used by {})",
+                            p->fix_id, name, p->columns, p->columns, ntypes, caller),
+                p->defined_at);
+  return contact::TypePairMatrix{p->columns, p->values};
+}
+
+}  // namespace
+
+contact::MaterialTable build_materials(const core::Simulation& sim, const ModelSettings& settings,
+                                       const std::string& caller) {
+  const int ntypes = sim.ntypes;
+  contact::MaterialProperties props;
+  props.youngs_modulus = per_type(sim, "youngsModulus", ntypes, caller, true);
+  props.poisson_ratio = per_type(sim, "poissonsRatio", ntypes, caller, true);
+  props.restitution = per_pair(sim, "coefficientRestitution", ntypes, caller, true);
+  props.friction = per_pair(sim, "coefficientFriction", ntypes, caller,
+                            settings.tangential != TangentialModel::off);
+  props.rolling_friction =
+      per_pair(sim, "coefficientRollingFriction", ntypes, caller, settings.rolling != RollingModel::off);
+  props.cohesion_energy_density =
+      per_pair(sim, "cohesionEnergyDensity", ntypes, caller, settings.cohesion != CohesionModel::off);
+  if (const core::GlobalProperty* v = sim.find_property("characteristicVelocity")) {
+    props.has_characteristic_velocity = true;
+    props.characteristic_velocity = v->values.empty() ? 0.0 : v->values[0];
+  }
+  props.soft_particles = sim.find_property("soft_particles") != nullptr;
+  props.hard_particles = sim.find_property("hard_particles") != nullptr;
+  props.si_units = sim.units == "si";
+  return contact::MaterialTable::build(props, settings, ntypes, caller);
+}
+
+}  // namespace servodem::pair

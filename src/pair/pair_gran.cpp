@@ -1,0 +1,120 @@
+#include "pair/pair_gran.h"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "contact/contact_law.h"
+#include "pair/model_words.h"
+#include "util/error.h"
+#include "util/strings.h"
+
+namespace servodem::pair {
+
+PairGranParams parse_pair_gran(script::ArgReader& args) {
+  PairGranParams p;
+  p.settings = parse_model_words(args);
+  parse_model_settings(args, p.settings);
+  if (!args.done()) {
+    const auto& w = args.peek();
+    std::vector<std::string> known = model_setting_names();
+    for (const char* m : {"tangential", "cohesion", "rolling_friction", "surface"}) known.emplace_back(m);
+    args.fail(w, fmt::format("unknown pair_style gran setting or wrong keyword order: '{}'{}", w.text,
+                             did_you_mean(w.text, known)));
+  }
+  return p;
+}
+
+void PairGran::init(core::Simulation& sim) {
+  materials_ = build_materials(sim, params_.settings, "pair_style gran");
+}
+
+namespace {
+
+template <class Law, bool Periodic>
+void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings,
+                   const contact::MaterialTable& materials, bool update_history) {
+  core::Particles& p = sim.particles;
+  core::ContactTable& table = sim.pair_contacts;
+  constexpr int hs = Law::history_size;
+  const std::size_t n = p.size();
+  const Vec3* x = p.x.data();
+  const Vec3* v = p.v.data();
+  const Vec3* omega = p.omega.data();
+  Vec3* f = p.f.data();
+  Vec3* torque = p.torque.data();
+  const double* radius = p.radius.data();
+  const double* mass = p.mass.data();
+  const int* type = p.type.data();
+  const std::uint32_t* offsets = table.offsets.data();
+  const std::uint32_t* partners = table.partners.data();
+  double* history = hs > 0 ? table.history.data() : nullptr;
+  const int ntypes = materials.ntypes();
+  const contact::PairCoeffs* coeffs = materials.data();
+  const double dt = sim.dt;
+  const core::Box& box = sim.box;
+
+  contact::ContactGeometry g;
+  contact::ContactResult r;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t begin = offsets[i], end = offsets[i + 1];
+    if (begin == end) continue;
+    const Vec3 xi = x[i];
+    const double ri = radius[i];
+    const double mi = mass[i];
+    const contact::PairCoeffs* row = coeffs + static_cast<std::ptrdiff_t>(type[i] - 1) * ntypes;
+    Vec3 fi = f[i];
+    Vec3 ti = torque[i];
+    for (std::uint32_t k = begin; k < end; ++k) {
+      const std::uint32_t j = partners[k];
+      Vec3 d = xi - x[j];
+      if constexpr (Periodic) core::minimum_image(d, box);
+      const double rsq = norm2(d);
+      const double rj = radius[j];
+      const double radsum = ri + rj;
+      if (rsq >= radsum * radsum) {
+        // Apart: a later touch starts with fresh history (LIGGGHTS resets it too).
+        if constexpr (hs > 0) {
+          if (update_history) contact::clear_history(history + static_cast<std::size_t>(k) * hs, hs);
+        }
+        continue;
+      }
+      const double dist = std::sqrt(rsq);
+      const double inv = 1.0 / dist;
+      g.n = d * inv;
+      g.delta_n = radsum - dist;
+      g.r_eff = ri * rj / radsum;
+      const double mj = mass[j];
+      g.m_eff = mi * mj / (mi + mj);
+      g.ci = ri - 0.5 * g.delta_n;
+      g.cj = rj - 0.5 * g.delta_n;
+      g.ri = ri;
+      g.rj = rj;
+      g.dist = dist;
+      g.v_rel = v[i] - v[j];
+      g.omega_i = omega[i];
+      g.omega_j = omega[j];
+      Law::evaluate(settings, row[type[j] - 1], g, dt,
+                    hs > 0 ? history + static_cast<std::size_t>(k) * hs : nullptr, update_history, r);
+      fi += r.force_i;
+      f[j] -= r.force_i;
+      ti += r.torque_i;
+      torque[j] += r.torque_j;
+    }
+    f[i] = fi;
+    torque[i] = ti;
+  }
+}
+
+}  // namespace
+
+void PairGran::compute(core::Simulation& sim, bool update_history) {
+  const bool periodic = sim.box.any_periodic();
+  contact::with_contact_law<false>(params_.settings, [&]<class Law>() {
+    if (periodic)
+      compute_pairs<Law, true>(sim, params_.settings, materials_, update_history);
+    else
+      compute_pairs<Law, false>(sim, params_.settings, materials_, update_history);
+  });
+}
+
+}  // namespace servodem::pair

@@ -1,0 +1,32 @@
+#pragma once
+// `pair_style gran model …`: granular particle–particle contacts over the half pair list.
+
+#include "contact/materials.h"
+#include "contact/model.h"
+#include "core/simulation.h"
+#include "script/args.h"
+
+namespace servodem::pair {
+
+struct PairGranParams {
+  contact::ModelSettings settings;
+};
+
+/// Parses the words after `pair_style gran`.
+PairGranParams parse_pair_gran(script::ArgReader& args);
+
+class PairGran : public core::PairStyle {
+ public:
+  explicit PairGran(PairGranParams params) : params_(std::move(params)) {}
+  int history_size() const override { return params_.settings.history_size(); }
+  void init(core::Simulation& sim) override;
+  void compute(core::Simulation& sim, bool update_history) override;
+  const contact::ModelSettings& settings() const { return params_.settings; }
+  const contact::MaterialTable& materials() const { return materials_; }
+
+ private:
+  PairGranParams params_;
+  contact::MaterialTable materials_;
+};
+
+}  // namespace servodem::pair

@@ -1,0 +1,144 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "contact/servo_controller.h"
+
+using namespace servodem::contact;
+
+namespace {
+
+ServoController pid(double kp, double ki, double kd) {
+  return ServoController(ServoGains{kp, ki, kd});
+}
+
+}  // namespace
+
+TEST_CASE("servo defaults are LIGGGHTS' gains") {
+  const ServoController c;
+  CHECK(c.gains.kp == 0.01);
+  CHECK(c.gains.ki == 0.0);
+  CHECK(c.gains.kd == 0.0);
+  CHECK_FALSE(c.state.has_pv_prev);
+}
+
+TEST_CASE("zero error gives zero output, for every gain") {
+  ServoController c = pid(0.5, 3.0, 0.2);
+  // Target T = 20 N ⇒ s = -20; the wall already feels pv = -20.
+  for (int step = 0; step < 5; ++step) CHECK(c.update_pid(-20.0, -20.0, 0.1, 1e-4) == 0.0);
+  CHECK(c.state.integral == 0.0);
+  CHECK(c.state.output == 0.0);
+}
+
+TEST_CASE("each gain on its own") {
+  const double s = -10.0, vmax = 2.0, dt = 1e-3;
+  SUBCASE("kp: u = -vmax kp e / |s|") {
+    ServoController c = pid(0.3, 0.0, 0.0);
+    // pv = -4: e = s - pv = -6.
+    CHECK(c.update_pid(-4.0, s, vmax, dt) == doctest::Approx(-2.0 * 0.3 * -6.0 / 10.0));
+    CHECK(c.state.error == -6.0);
+  }
+  SUBCASE("ki: u = -vmax ki (sum of e dt) / |s|") {
+    ServoController c = pid(0.0, 50.0, 0.0);
+    double u = 0.0;
+    for (int step = 0; step < 3; ++step) u = c.update_pid(-4.0, s, vmax, dt);
+    CHECK(c.state.integral == doctest::Approx(-6.0 * 3e-3));
+    CHECK(u == doctest::Approx(-2.0 * 50.0 * -18e-3 / 10.0));
+  }
+  SUBCASE("kd: derivative of the measurement, no kick on the first update") {
+    ServoController c = pid(0.0, 0.0, 0.01);
+    CHECK(c.update_pid(-4.0, s, vmax, dt) == 0.0);  // pv_prev taken from this pv
+    CHECK(c.state.has_pv_prev);
+    CHECK(c.state.pv_prev == -4.0);
+    // pv falls by 0.5 in one step: D = -(pv - pv_prev)/dt = 500.
+    CHECK(c.update_pid(-4.5, s, vmax, dt) == doctest::Approx(-2.0 * 0.01 * 500.0 / 10.0));
+    // A change of set point alone gives no derivative kick.
+    CHECK(c.update_pid(-4.5, -30.0, vmax, dt) == 0.0);
+  }
+  SUBCASE("free flight with the default kp moves at 1 % of vel_max toward the target") {
+    ServoController c;
+    CHECK(c.update_pid(0.0, -10.0, 0.5, dt) == doctest::Approx(0.005));
+    ServoController d;
+    CHECK(d.update_pid(0.0, 10.0, 0.5, dt) == doctest::Approx(-0.005));
+  }
+}
+
+TEST_CASE("step response of a P controller on a spring bed settles without overshoot") {
+  // Plant: the wall presses a bed of stiffness K; the force on the wall along the axis is
+  // pv = -K x, x the wall travel along the axis. Loop factor 1 - K vmax kp dt / T = 0.9.
+  const double target = 10.0, k_bed = 1e4, vmax = 1.0, dt = 1e-3;
+  ServoController c = pid(0.1, 0.0, 0.0);
+  double x = 0.0, pv = 0.0, prev_error = target;
+  for (int step = 0; step < 200; ++step) {
+    const double u = c.update_pid(pv, -target, vmax, dt);
+    x += u * dt;
+    pv = -k_bed * x;
+    const double error = target + pv;  // remaining force to reach
+    CHECK(error > 0.0);                // never overshoots
+    CHECK(error <= prev_error);        // monotone approach
+    prev_error = error;
+  }
+  CHECK(-pv == doctest::Approx(target).epsilon(1e-6));
+}
+
+TEST_CASE("saturation with anti-windup: positive target, ki > 0, no reversal") {
+  // LIGGGHTS back-calculates with the signed set point and gives +1.0, -0.999, -0.998, ...
+  ServoController c = pid(1.0, 1.0, 0.0);
+  for (int step = 0; step < 1000; ++step) {
+    CHECK(c.update_pid(0.0, -10.0, 1.0, 1e-3) == 1.0);
+    CHECK(c.state.saturated);
+    // The unclamped output equals the clamp: kp e + ki I = -sgn(u)|s|.
+    CHECK(c.gains.kp * c.state.error + c.gains.ki * c.state.integral ==
+          doctest::Approx(-10.0).epsilon(1e-12));
+  }
+  // No wound-up integral: reaching the target stops the wall at once.
+  CHECK(c.update_pid(-10.0, -10.0, 1.0, 1e-3) == doctest::Approx(0.0).scale(1.0));
+  CHECK_FALSE(c.state.saturated);
+}
+
+TEST_CASE("saturation with anti-windup: negative target") {
+  ServoController c = pid(1.0, 1.0, 0.0);
+  for (int step = 0; step < 1000; ++step) CHECK(c.update_pid(0.0, 10.0, 1.0, 1e-3) == -1.0);
+  CHECK(c.update_pid(10.0, 10.0, 1.0, 1e-3) == doctest::Approx(0.0).scale(1.0));
+}
+
+TEST_CASE("anti-windup includes the kd term") {
+  ServoController c = pid(1.0, 2.0, 0.05);
+  c.update_pid(-1.0, -10.0, 1.0, 1e-3);
+  const double u = c.update_pid(0.0, -10.0, 1.0, 1e-3);  // the bed lets go: D = -1000
+  CHECK(u == 1.0);
+  const double d = -1000.0;
+  CHECK(c.gains.kp * c.state.error + c.gains.ki * c.state.integral + c.gains.kd * d ==
+        doctest::Approx(-10.0).epsilon(1e-12));
+}
+
+TEST_CASE("reset_integral clears only the integral") {
+  ServoController c = pid(0.1, 1.0, 0.0);
+  c.update_pid(-3.0, -10.0, 1.0, 1e-3);
+  CHECK(c.state.integral != 0.0);
+  c.reset_integral();
+  CHECK(c.state.integral == 0.0);
+  CHECK(c.state.pv_prev == -3.0);
+}
+
+TEST_CASE("auto mode gain schedule") {
+  const double v_min = 2.0;
+  CHECK(auto_mode_gain(0.0, v_min) == doctest::Approx(0.2));
+  CHECK(auto_mode_gain(-0.9, v_min) == doctest::Approx(0.2));
+  CHECK(auto_mode_gain(0.95, v_min) == doctest::Approx(1.1));
+  CHECK(auto_mode_gain(-0.95, v_min) == doctest::Approx(1.1));
+  CHECK(auto_mode_gain(1.0, v_min) == doctest::Approx(2.0));
+  CHECK(auto_mode_gain(-3.0, v_min) == doctest::Approx(2.0));
+
+  ServoController c;
+  // Cruise: no particle in reach, gain vmax, clamp vmax. T = 10 ⇒ e_n = -1 in free flight.
+  CHECK(c.update_auto(0.0, -10.0, v_min, 0.5, false, 1e-3) == doctest::Approx(0.5));
+  CHECK(c.update_auto(-40.0, -10.0, v_min, 0.5, false, 1e-3) == -0.5);  // e_n = 3: clamped
+  // In contact: gain from the schedule, clamp v_min.
+  CHECK(c.update_auto(0.0, -10.0, v_min, 0.5, true, 1e-3) == doctest::Approx(2.0));
+  CHECK(c.update_auto(-5.0, -10.0, v_min, 0.5, true, 1e-3) == doctest::Approx(0.2 * 0.5));
+  CHECK(c.state.error == doctest::Approx(-0.5));
+  CHECK(c.update_auto(-9.5, -10.0, v_min, 0.5, true, 1e-3) == doctest::Approx(0.2 * 0.05));
+  CHECK(c.update_auto(-25.0, -10.0, v_min, 0.5, true, 1e-3) == -2.0);  // over-compressed
+  CHECK(c.state.pv_prev == -25.0);
+}

@@ -1,0 +1,224 @@
+#include "mesh/tri_mesh.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <utility>
+
+#include "mesh_fixtures.h"
+
+using servodem::Vec3;
+using servodem::mesh::TriMesh;
+namespace mt = servodem::mesh::testing;
+
+namespace {
+
+// For every deduplicated edge: how many triangles hold it and on how many it is active.
+std::map<std::pair<int, int>, std::pair<int, int>> edge_census(const TriMesh& m) {
+  std::map<std::pair<int, int>, std::pair<int, int>> census;
+  for (int t = 0; t < m.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      int a = m.node_index(t, k), b = m.node_index(t, (k + 1) % 3);
+      if (a > b) std::swap(a, b);
+      auto& c = census[{a, b}];
+      ++c.first;
+      c.second += m.edge_active(t, k) ? 1 : 0;
+    }
+  return census;
+}
+
+// For every node: number of active corners over all triangles.
+std::map<int, int> corner_census(const TriMesh& m) {
+  std::map<int, int> census;
+  for (int t = 0; t < m.size(); ++t)
+    for (int k = 0; k < 3; ++k) census[m.node_index(t, k)] += m.corner_active(t, k) ? 1 : 0;
+  return census;
+}
+
+bool near(const Vec3& a, const Vec3& b, double tol) { return norm(a - b) <= tol; }
+
+}  // namespace
+
+TEST_CASE("derived geometry of one triangle") {
+  const TriMesh m({{0, 0, 0}, {2, 0, 0}, {0, 1, 0}});
+  REQUIRE(m.size() == 1);
+  CHECK(m.node_count() == 3);
+  CHECK(m.normal(0) == Vec3{0, 0, 1});
+  CHECK(m.area(0) == doctest::Approx(1.0).epsilon(1e-15));
+  CHECK(m.edge_len(0, 0) == 2.0);
+  CHECK(m.edge_len(0, 2) == 1.0);
+  CHECK(m.edge_vec(0, 0) == Vec3{1, 0, 0});
+  CHECK(m.edge_normal(0, 0) == Vec3{0, -1, 0});  // outward, in plane
+  CHECK(m.edge_normal(0, 2) == Vec3{-1, 0, 0});
+  CHECK(m.obtuse_corner(0) == -1);
+  CHECK(near(m.centroid(0), {2.0 / 3, 1.0 / 3, 0}, 1e-15));
+  CHECK(m.bounding_radius(0) == doctest::Approx(std::sqrt(16.0 / 9 + 1.0 / 9)));
+  CHECK(m.bary_eps(0) == doctest::Approx(1e-8 / (2 * m.bounding_radius(0))));
+  // barycentric gradients reproduce the corners
+  CHECK(dot(m.bary_grad1(0), Vec3{2, 0, 0}) == doctest::Approx(1.0));
+  CHECK(dot(m.bary_grad2(0), Vec3{2, 0, 0}) == doctest::Approx(0.0));
+  CHECK(dot(m.bary_grad2(0), Vec3{0, 1, 0}) == doctest::Approx(1.0));
+  CHECK(m.bounding_box().lo == Vec3{0, 0, 0});
+  CHECK(m.bounding_box().hi == Vec3{2, 1, 0});
+  // an isolated triangle has every edge and corner active
+  CHECK(m.active_bits(0) == 0x3F);
+  CHECK(m.coplanar_neighbours(0).empty());
+
+  const TriMesh obtuse({{0, 0, 0}, {2, 0, 0}, {1, 0.2, 0}});
+  CHECK(obtuse.obtuse_corner(0) == 2);
+  // clockwise order flips the normal
+  const TriMesh flipped({{0, 0, 0}, {0, 1, 0}, {2, 0, 0}});
+  CHECK(flipped.normal(0) == Vec3{0, 0, -1});
+}
+
+TEST_CASE("active flags: flat square of 2 triangles") {
+  const TriMesh m(mt::grid_corners(1, 1, 1.0, 0.0));
+  REQUIRE(m.size() == 2);
+  CHECK(m.node_count() == 4);
+  // tri 0 = (0,0)(1,0)(1,1): boundary edges 0, 1 and its private corner 1
+  CHECK(m.active_bits(0) == 0b010011);
+  // tri 1 = (0,0)(1,1)(0,1): boundary edges 1, 2; corners 0 and 1 (shared, larger id), 2
+  CHECK(m.active_bits(1) == 0b111110);
+  CHECK(!m.edge_active(0, 2));  // the diagonal, on both
+  CHECK(!m.edge_active(1, 0));
+  REQUIRE(m.coplanar_neighbours(0).size() == 1);
+  CHECK(m.coplanar_neighbours(0)[0] == 1);
+  CHECK(m.are_coplanar_neighbours(1, 0));
+}
+
+TEST_CASE("active flags: flat square of 8 triangles") {
+  const TriMesh m(mt::grid_corners(2, 2, 0.5, 0.0));
+  REQUIRE(m.size() == 8);
+  CHECK(m.node_count() == 9);
+  for (const auto& [edge, c] : edge_census(m)) {
+    CAPTURE(edge.first);
+    CAPTURE(edge.second);
+    if (c.first == 1)
+      CHECK(c.second == 1);  // boundary edge
+    else
+      CHECK(c.second == 0);  // every inner edge inactive on both faces
+  }
+  // only the 4 corners of the square have an active corner, on exactly one triangle
+  int active_nodes = 0;
+  for (int t = 0; t < m.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (m.corner_active(t, k)) {
+        const Vec3& p = m.node(t, k);
+        CHECK((p.x == 0.0 || p.x == 1.0));
+        CHECK((p.y == 0.0 || p.y == 1.0));
+        ++active_nodes;
+      }
+  CHECK(active_nodes == 4);
+  // the centre node (1,1)·0.5 is shared by 6 triangles, all coplanar neighbours of each other
+  // triangle 0 touches 1 (diagonal), 2 and 3 via (0.5, 0) and 3, 4, 6, 7 via the centre
+  const auto nb = m.coplanar_neighbours(0);
+  CHECK(std::vector<int>(nb.begin(), nb.end()) == std::vector<int>{1, 2, 3, 4, 6, 7});
+  for (int t = 0; t < 8; ++t)
+    for (int u : m.coplanar_neighbours(t)) CHECK(m.are_coplanar_neighbours(u, t));
+}
+
+TEST_CASE("active flags: folded mesh has the fold edge active on exactly one face") {
+  const TriMesh m(mt::fold_corners());
+  REQUIRE(m.size() == 4);
+  // fold edge = edge 2 of triangle 1 and edge 2 of triangle 3: active on the larger id
+  CHECK(!m.edge_active(1, 2));
+  CHECK(m.edge_active(3, 2));
+  // flat diagonals inactive on both faces
+  CHECK(!m.edge_active(0, 2));
+  CHECK(!m.edge_active(1, 0));
+  CHECK(!m.edge_active(2, 2));
+  CHECK(!m.edge_active(3, 0));
+  // the fold end nodes: fold edge and floor/wall boundary edges are not collinear → one
+  // active corner each; floor and wall are not coplanar
+  const auto corners = corner_census(m);
+  for (const auto& [node, n] : corners) CHECK(n <= 1);
+  CHECK(!m.are_coplanar_neighbours(1, 3));
+  CHECK(m.are_coplanar_neighbours(0, 1));
+  CHECK(m.are_coplanar_neighbours(2, 3));
+}
+
+TEST_CASE("active flags: cube") {
+  const TriMesh m(mt::cube_corners());
+  REQUIRE(m.size() == 12);
+  CHECK(m.node_count() == 8);
+  int cube_edges = 0, diagonals = 0;
+  for (const auto& [edge, c] : edge_census(m)) {
+    REQUIRE(c.first == 2);
+    if (c.second == 1)
+      ++cube_edges;
+    else if (c.second == 0)
+      ++diagonals;
+  }
+  CHECK(cube_edges == 12);
+  CHECK(diagonals == 6);
+  const auto corners = corner_census(m);
+  REQUIRE(corners.size() == 8);
+  for (const auto& [node, n] : corners) CHECK(n == 1);
+  // each face's two triangles are coplanar neighbours; opposite faces share no node
+  for (int f = 0; f < 6; ++f) CHECK(m.are_coplanar_neighbours(2 * f, 2 * f + 1));
+  CHECK(!m.are_coplanar_neighbours(0, 2));  // bottom vs top: parallel but no shared node
+  CHECK(m.coplanar_neighbours(0).size() == 1);
+}
+
+TEST_CASE("node merging uses the precision") {
+  std::vector<Vec3> c = mt::grid_corners(1, 1, 1.0, 0.0);
+  c[3] = c[3] + Vec3{4e-9, -4e-9, 0};  // within 1e-8: same node
+  CHECK(TriMesh(c).node_count() == 4);
+  c[3] = c[0] + Vec3{2e-8, 0, 0};  // beyond: a separate node, the diagonal is no longer shared
+  const TriMesh apart(c);
+  CHECK(apart.node_count() == 5);
+  CHECK(apart.edge_active(0, 2));
+  CHECK(TriMesh(c, 1e-7).node_count() == 4);
+}
+
+TEST_CASE("moving: total translation and rotation from the originals") {
+  TriMesh m(mt::grid_corners(2, 1, 0.5, 0.1));
+  const Vec3 n0 = m.normal(0);
+  m.place_translated({0.1, 0.2, 0.3});
+  CHECK(m.node(1, 2) == m.node_orig(1, 2) + Vec3{0.1, 0.2, 0.3});
+  CHECK(m.normal(0) == n0);
+  CHECK(near(m.bounding_box().lo, {0.1, 0.2, 0.4}, 1e-15));
+  CHECK(near(m.centroid(0), (m.node(0, 0) + m.node(0, 1) + m.node(0, 2)) / 3.0, 0));
+  CHECK(m.max_displacement(std::vector<Vec3>(m.nodes().begin(), m.nodes().end())) == 0.0);
+
+  // quarter turn about the x axis through (0, 0, 0.1): z-normal becomes −y
+  m.place_rotated({1, 0, 0}, {0, 0, 0.1}, std::numbers::pi / 2);
+  CHECK(near(m.normal(0), {0, -1, 0}, 1e-15));
+  CHECK(near(m.node(0, 2), {0.5, 0, 0.6}, 1e-15));  // (0.5, 0.5, 0.1) → (0.5, 0, 0.6)
+  CHECK(near(m.edge_normal(0, 0), {0, 0, -1}, 1e-15));
+  CHECK(m.bounding_box().hi.z == doctest::Approx(0.6));
+
+  // back to a pure translation: orientation data must be the original again
+  m.place_translated({0, 0, 0});
+  CHECK(m.normal(0) == n0);
+  CHECK(m.node(0, 2) == m.node_orig(0, 2));
+
+  // 360 incremental 1° steps drift a little; the total placement does not
+  TriMesh inc(mt::grid_corners(2, 1, 0.5, 0.1));
+  for (int i = 0; i < 360; ++i)
+    inc.incremental_rotate({0, 0, 1}, {0.3, 0.2, 0}, std::numbers::pi / 180);
+  std::vector<Vec3> orig;
+  for (int t = 0; t < inc.size(); ++t)
+    for (int k = 0; k < 3; ++k) orig.push_back(inc.node_orig(t, k));
+  CHECK(inc.max_displacement(orig) < 1e-13);
+  inc.incremental_translate({1, 0, 0});
+  CHECK(inc.max_displacement(orig) == doctest::Approx(1.0));
+  inc.rebase();
+  CHECK(inc.node_orig(0, 0) == inc.node(0, 0));
+}
+
+TEST_CASE("nodal velocity: rigid field and barycentric interpolation") {
+  TriMesh m({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  m.add_rigid_velocity({1, 0, 0}, {0, 0, 2}, {0, 0, 0});  // v + ω × x
+  CHECK(m.node_velocity(0, 0) == Vec3{1, 0, 0});
+  CHECK(m.node_velocity(0, 1) == Vec3{1, 2, 0});
+  CHECK(m.node_velocity(0, 2) == Vec3{-1, 0, 0});
+  const double bary[3] = {0.5, 0.25, 0.25};
+  // linear field: interpolation is exact at (0.25, 0.25, 0)
+  CHECK(near(m.velocity_at(0, bary), Vec3{1, 0, 0} + cross(Vec3{0, 0, 2}, Vec3{0.25, 0.25, 0}),
+             1e-15));
+  m.zero_velocities();
+  CHECK(m.node_velocity(0, 1) == Vec3{});
+}
