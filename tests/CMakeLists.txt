@@ -23,5 +23,13 @@ servodem_unit_tests(fix DEPS servodem_fix)
 servodem_unit_tests(io DEPS servodem_io)
 servodem_unit_tests(interp DEPS servodem_interp)
 
-add_subdirectory(scripts)
 add_subdirectory(bench)
+
+# End-to-end tests: the real binary on scripts (tests/e2e/*.cpp).
+file(GLOB e2e_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp)
+add_executable(test_e2e ${CMAKE_CURRENT_SOURCE_DIR}/unit/doctest_main.cpp ${e2e_sources})
+target_link_libraries(test_e2e PRIVATE doctest::doctest servodem_warnings)
+target_compile_definitions(test_e2e PRIVATE SERVODEM_BINARY="$<TARGET_FILE:servodem>"
+  SERVODEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_e2e servodem)
+add_test(NAME e2e COMMAND test_e2e)

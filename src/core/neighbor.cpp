@@ -7,18 +7,25 @@ namespace servodem::core {
 
 void CellGrid::bin(const Particles& p, const Box& box, double min_cell) {
   lo_ = box.lo;
-  bool periodic[3];
+  const std::size_t n = p.size();
+  // At most a few cells per particle (and a floor for tiny systems): an empty box with a
+  // tiny cutoff must not allocate billions of cells.
+  const double max_cells = 8.0 * static_cast<double>(n) + 1000.0;
+  double cell = std::max(min_cell, 1e-300);
+  for (;;) {
+    double total = 1;
+    for (int d = 0; d < 3; ++d) total *= std::max(1.0, std::floor(std::max(box.length(d), 1e-300) / cell));
+    if (total <= max_cells) break;
+    cell *= std::cbrt(total / max_cells) * 1.0001;
+  }
   for (int d = 0; d < 3; ++d) {
     const double len = std::max(box.length(d), 1e-300);
-    periodic[d] = box.periodic(d);
-    // Cap the grid so a tiny cutoff in a huge box cannot exhaust memory.
-    const double cells = std::clamp(std::floor(len / std::max(min_cell, 1e-300)), 1.0, 1024.0);
-    n_[d] = static_cast<int>(cells);
+    periodic_[d] = box.periodic(d);
+    n_[d] = static_cast<int>(std::max(1.0, std::floor(len / cell)));
     width_[d] = len / n_[d];
     inv_width_[d] = 1.0 / width_[d];
   }
   const std::size_t ncell = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
-  const std::size_t n = p.size();
   cell_.resize(n);
   start_.assign(ncell + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -29,37 +36,6 @@ void CellGrid::bin(const Particles& p, const Box& box, double min_cell) {
   sorted_.resize(n);
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_[i]]++] = static_cast<std::uint32_t>(i);
-
-  const bool same = stencil_dims_[0] == n_[0] && stencil_dims_[1] == n_[1] && stencil_dims_[2] == n_[2] &&
-                    stencil_periodic_[0] == periodic[0] && stencil_periodic_[1] == periodic[1] &&
-                    stencil_periodic_[2] == periodic[2];
-  if (same) return;
-  stencils_.assign(ncell, {});
-  for (int iz = 0; iz < n_[2]; ++iz)
-    for (int iy = 0; iy < n_[1]; ++iy)
-      for (int ix = 0; ix < n_[0]; ++ix) {
-        std::vector<int>& s = stencils_[static_cast<std::size_t>(index(ix, iy, iz))];
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-              int c[3] = {ix + dx, iy + dy, iz + dz};
-              bool skip = false;
-              for (int d = 0; d < 3; ++d) {
-                if (c[d] < 0 || c[d] >= n_[d]) {
-                  if (!periodic[d]) skip = true;
-                  c[d] = (c[d] + n_[d]) % n_[d];
-                }
-              }
-              if (skip) continue;
-              const int cell = index(c[0], c[1], c[2]);
-              if (std::find(s.begin(), s.end(), cell) == s.end()) s.push_back(cell);
-            }
-        std::sort(s.begin(), s.end());
-      }
-  for (int d = 0; d < 3; ++d) {
-    stencil_dims_[d] = n_[d];
-    stencil_periodic_[d] = periodic[d];
-  }
 }
 
 int CellGrid::cell_of(const Vec3& x) const {
@@ -82,9 +58,7 @@ void CellGrid::cell_range(const Vec3& lo, const Vec3& hi, int range_lo[3], int r
 }
 
 std::size_t CellGrid::memory_bytes() const {
-  std::size_t stencil = 0;
-  for (const auto& s : stencils_) stencil += s.capacity() * sizeof(int) + sizeof(s);
-  return (start_.capacity() + sorted_.capacity() + cell_.capacity()) * 4 + stencil;
+  return (start_.capacity() + sorted_.capacity() + cell_.capacity()) * 4;
 }
 
 void NeighborSearch::build(const Particles& p, const Box& box, double max_radius, ContactTable& pairs,
@@ -105,7 +79,7 @@ void NeighborSearch::build(const Particles& p, const Box& box, double max_radius
       const Vec3 xi = p.x[i];
       const double ri = p.radius[i];
       const int cell = grid.cell_of(xi);
-      for (int c : grid.stencil(cell)) {
+      grid.for_each_neighbor_cell(cell, [&](int c) {
         auto [begin, end] = grid.members(c);
         // Members are ascending, so skip those not above i in one search.
         const std::uint32_t* it = std::upper_bound(begin, end, static_cast<std::uint32_t>(i));
@@ -116,7 +90,7 @@ void NeighborSearch::build(const Particles& p, const Box& box, double max_radius
           const double reach = (ri + p.radius[j]) * cdf + skin;
           if (norm2(d) < reach * reach) row.push_back(j);
         }
-      }
+      });
       std::sort(row.begin(), row.end());
       pairs.partners.insert(pairs.partners.end(), row.begin(), row.end());
       pairs.offsets[i + 1] = static_cast<std::uint32_t>(pairs.partners.size());

@@ -26,8 +26,18 @@ class CellGrid {
   /// Bins all particles into cells at least `min_cell` [m] wide spanning the box.
   void bin(const Particles& p, const Box& box, double min_cell);
   int cell_of(const Vec3& x) const;
-  /// Cells around (and including) `cell`, each once even for small periodic grids.
-  const std::vector<int>& stencil(int cell) const { return stencils_[static_cast<std::size_t>(cell)]; }
+  /// Calls f(neighbour cell) for the cells around (and including) `cell`, each once even
+  /// for small periodic grids. Computed on the fly: a stored stencil would cost ~130 bytes
+  /// per cell.
+  template <class F>
+  void for_each_neighbor_cell(int cell, F&& f) const {
+    const int ix = cell % n_[0], iy = (cell / n_[0]) % n_[1], iz = cell / (n_[0] * n_[1]);
+    int ox[3], oy[3], oz[3];
+    const int nx = offsets(0, ix, ox), ny = offsets(1, iy, oy), nz = offsets(2, iz, oz);
+    for (int c = 0; c < nz; ++c)
+      for (int b = 0; b < ny; ++b)
+        for (int a = 0; a < nx; ++a) f(index(ox[a], oy[b], oz[c]));
+  }
   /// Particles of a cell, ascending local index.
   std::pair<const std::uint32_t*, const std::uint32_t*> members(int cell) const {
     return {sorted_.data() + start_[static_cast<std::size_t>(cell)],
@@ -47,10 +57,23 @@ class CellGrid {
   double width_[3] = {1, 1, 1};
   double inv_width_[3] = {1, 1, 1};
   int n_[3] = {1, 1, 1};
+  // Cell coordinates next to i along dimension d (wrapped when periodic, each once).
+  int offsets(int d, int i, int out[3]) const {
+    int count = 0;
+    for (int o = -1; o <= 1; ++o) {
+      int j = i + o;
+      if (j < 0 || j >= n_[d]) {
+        if (!periodic_[d]) continue;
+        j = (j + n_[d]) % n_[d];
+      }
+      bool seen = false;
+      for (int k = 0; k < count; ++k) seen = seen || out[k] == j;
+      if (!seen) out[count++] = j;
+    }
+    return count;
+  }
   std::vector<std::uint32_t> start_, sorted_, cell_;
-  std::vector<std::vector<int>> stencils_;
-  int stencil_dims_[3] = {0, 0, 0};
-  bool stencil_periodic_[3] = {false, false, false};
+  bool periodic_[3] = {false, false, false};
 };
 
 class NeighborSearch {

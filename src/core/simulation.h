@@ -76,6 +76,11 @@ struct Timing {
 class Simulation {
  public:
   explicit Simulation(Console& out) : console(out) {}
+  /// Fixes go first: some unregister themselves from tables below them.
+  ~Simulation() {
+    fixes.clear();
+    computes.clear();
+  }
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 

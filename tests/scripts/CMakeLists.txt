@@ -1,1 +1,0 @@
-# Script-level tests are added here as features land.
