@@ -123,6 +123,8 @@ class Simulation {
   Timing timing;
   std::chrono::steady_clock::time_point run_started;
   std::int64_t run_neighbor_builds = 0;
+  /// Touching particle pairs in the last force pass (for the contacts-per-particle figure).
+  std::int64_t touching_pairs = 0;
 
   double time() const { return atime + static_cast<double>(step - atimestep) * dt; }
   void set_timestep(double new_dt);

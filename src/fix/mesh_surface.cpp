@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "fix/move_mesh.h"
 #include "mesh/mesh_io.h"
 #include "util/error.h"
 #include "util/strings.h"
@@ -173,6 +174,12 @@ MeshSurface::MeshSurface(FixArgs& a, MeshParams mesh_params, StressParams stress
 }
 
 void MeshSurface::init(core::Simulation& sim) {
+  // Movers recount themselves in their init; a mesh whose movers were all unfixed stops, and
+  // keeps no stale wall velocity.
+  if (movers > 0 && count_mesh_movers(sim, id) == 0) {
+    movers = 0;
+    mesh_.zero_velocities();
+  }
   if (used_by_wall.empty())
     sim.console.warning(fmt::format("fix {}: the mesh is not used by any fix wall/gran, so nothing touches it", id));
 }
@@ -203,6 +210,33 @@ double MeshSurface::vector(core::Simulation&, int i) {
   if (i < 3) return total_force_[i];
   if (i < 6) return total_torque_[i - 3];
   return reference_point_[i - 6];
+}
+
+void MeshSurface::write_restart(core::StateWriter& out) const {
+  out.put_i32(mesh_.size());
+  out.put_vec3(total_force_);
+  out.put_vec3(total_torque_);
+  out.put_double(stiffness_sum_);
+  out.put_double(damping_sum_);
+  out.put_i32(contacts_);
+  out.put_vec3s(triangle_force_);
+}
+
+void MeshSurface::read_restart(core::StateReader& in, int version) {
+  if (version != 1)
+    io_error(fmt::format("{}: {} section version {} is newer than this servodem reads (1)", in.what(), style, version));
+  const int n = in.get_i32();
+  if (n != mesh_.size())
+    setup_error(fmt::format("fix {} {}: the restart file holds a mesh of {} triangle(s) but '{}' has {}", id, style, n,
+                            params_.file, mesh_.size()),
+                defined_at);
+  total_force_ = in.get_vec3();
+  total_torque_ = in.get_vec3();
+  stiffness_sum_ = in.get_double();
+  damping_sum_ = in.get_double();
+  contacts_ = in.get_i32();
+  std::vector<Vec3> forces = in.get_vec3s();
+  if (forces.size() == triangle_force_.size()) triangle_force_ = std::move(forces);
 }
 
 std::unique_ptr<core::Fix> make_mesh_surface(FixArgs& a) {

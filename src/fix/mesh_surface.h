@@ -67,6 +67,12 @@ class MeshSurface : public core::Fix {
   double vector(core::Simulation& sim, int i) override;
   bool vector_extensive() const override { return true; }
 
+  /// Restart (stress meshes): the last force pass's accumulators, which the thermo row of the
+  /// first step after a restart prints, and the triangle count to catch another mesh file.
+  bool has_restart_state() const override { return stress_.stress; }
+  void write_restart(core::StateWriter& out) const override;
+  void read_restart(core::StateReader& in, int version) override;
+
   mesh::TriMesh& mesh() { return mesh_; }
   const mesh::TriMesh& mesh() const { return mesh_; }
   int type() const { return params_.type; }

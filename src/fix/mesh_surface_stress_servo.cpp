@@ -373,6 +373,10 @@ void MeshSurfaceStressServo::write_restart(core::StateWriter& out) const {
   out.put_double(damping_sum_);
   out.put_i32(contacts_);
   out.put_i64(candidate_count);
+  out.put_vec3s(triangle_force_);
+  out.put_double(last_pv_);
+  out.put_i32(reversal_run_);
+  out.put_bool(chatter_warned_);
 }
 
 void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
@@ -411,7 +415,11 @@ void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
   else
     mesh_.place_rotated(axis_, state_.centre, state_.angle);
   reference_point_ = state_.centre;
-  triangle_force_.assign(triangle_force_.size(), Vec3{});
+  std::vector<Vec3> forces = in.get_vec3s();
+  if (forces.size() == triangle_force_.size()) triangle_force_ = std::move(forces);
+  last_pv_ = in.get_double();
+  reversal_run_ = in.get_i32();
+  chatter_warned_ = in.get_bool();
   restored_ = true;
 }
 

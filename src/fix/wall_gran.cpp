@@ -79,6 +79,7 @@ WallGranParams parse_wall_gran(FixArgs& a) {
 WallGran::WallGran(FixArgs& a, WallGranParams params)
     : core::Fix(a.id, "wall/gran", a.groupbit), params_(std::move(params)) {
   defined_at = a.defined_at;
+  sim_ = &a.sim;
   table_.history_size = params_.settings.history_size();
   previous_.history_size = table_.history_size;
   table_.clear();
@@ -404,6 +405,118 @@ void WallGran::compute(core::Simulation& sim, bool update_history) {
     else
       primitive_forces<Law>(sim, update_history);
   });
+}
+
+void WallGran::write_restart(core::StateWriter& out) const {
+  out.put_bool(params_.is_mesh);
+  const int hs = table_.history_size;
+  out.put_i32(hs);
+  out.put_u64(params_.mesh_ids.size());
+  for (const auto& mid : params_.mesh_ids) {
+    out.put_string(mid);
+    const auto* m = dynamic_cast<const MeshSurface*>(sim_->find_fix(mid));
+    out.put_i32(m ? m->mesh().size() : -1);
+  }
+  // Owners are local indices at the last neighbour build.
+  const core::Particles& p = sim_->particles;
+  const std::vector<core::ParticleId>& at_build = sim_->neighbor.ids_at_build.empty() ? p.id : sim_->neighbor.ids_at_build;
+  std::vector<core::ParticleId> ids;
+  std::vector<std::uint32_t> partners;
+  std::vector<double> history;
+  if (hs > 0 && table_.history.size() == table_.entries() * static_cast<std::size_t>(hs)) {
+    for (std::size_t r = 0; r < table_.rows(); ++r) {
+      const std::uint32_t owner = table_.owner_of_row(r);
+      if (owner >= at_build.size() || p.index_of(at_build[owner]) < 0) continue;
+      for (std::size_t k = table_.offsets[r]; k < table_.offsets[r + 1]; ++k) {
+        if (!table_.live(k)) continue;
+        ids.push_back(at_build[owner]);
+        partners.push_back(table_.partners[k]);
+        const double* h = table_.history.data() + k * static_cast<std::size_t>(hs);
+        history.insert(history.end(), h, h + hs);
+      }
+    }
+  }
+  out.put_u64(ids.size());
+  out.put_raw(ids.data(), ids.size() * sizeof(core::ParticleId));
+  out.put_raw(partners.data(), partners.size() * sizeof(std::uint32_t));
+  out.put_raw(history.data(), history.size() * sizeof(double));
+}
+
+void WallGran::read_restart(core::StateReader& in, int version) {
+  if (version != 1)
+    io_error(fmt::format("{}: wall/gran section version {} is newer than this servodem reads (1)", in.what(), version));
+  const std::string name = fmt::format("fix {} wall/gran", id);
+  const bool was_mesh = in.get_bool();
+  if (was_mesh != params_.is_mesh)
+    setup_error(fmt::format("{}: the restart file holds the state of a {} wall under this ID, but it is now defined as a "
+                            "{} wall; redefine it as before or use another fix ID",
+                            name, was_mesh ? "mesh" : "primitive", params_.is_mesh ? "mesh" : "primitive"),
+                defined_at);
+  const int hs = in.get_i32();
+  if (hs != params_.settings.history_size())
+    setup_error(fmt::format("{}: the restart file holds {} history value(s) per contact, the redefined contact model "
+                            "keeps {}; redefine the wall with the same model words",
+                            name, hs, params_.settings.history_size()),
+                defined_at);
+  const std::uint64_t nmesh = in.get_count(12);
+  if (nmesh != params_.mesh_ids.size())
+    setup_error(fmt::format("{}: the restart file holds a wall with {} mesh(es), now it has {}", name, nmesh,
+                            params_.mesh_ids.size()),
+                defined_at);
+  for (std::size_t k = 0; k < nmesh; ++k) {
+    const std::string mid = in.get_string();
+    const int ntri = in.get_i32();
+    if (mid != params_.mesh_ids[k])
+      setup_error(fmt::format("{}: mesh {} was '{}' in the restart file, now it is '{}'", name, k + 1, mid,
+                              params_.mesh_ids[k]),
+                  defined_at);
+    const auto* m = dynamic_cast<const MeshSurface*>(sim_->find_fix(mid));
+    if (m && m->mesh().size() != ntri)
+      setup_error(fmt::format("{}: mesh '{}' had {} triangle(s) when the restart file was written, now fix {} has {} "
+                              "(another mesh file?); the stored contact history cannot be matched",
+                              name, mid, ntri, mid, m->mesh().size()),
+                  m->defined_at);
+  }
+  const std::size_t entry_bytes = sizeof(core::ParticleId) + sizeof(std::uint32_t) + sizeof(double) * static_cast<std::size_t>(hs);
+  const std::uint64_t count = in.get_count(entry_bytes);
+  if (in.remaining() != count * entry_bytes)
+    io_error(fmt::format("{}: {} bytes for {} wall contacts", in.what(), in.remaining(), count));
+  std::vector<core::ParticleId> ids(count);
+  std::vector<std::uint32_t> partners(count);
+  std::vector<double> history(count * static_cast<std::size_t>(hs));
+  in.get_raw(ids.data(), ids.size() * sizeof(core::ParticleId));
+  in.get_raw(partners.data(), partners.size() * sizeof(std::uint32_t));
+  in.get_raw(history.data(), history.size() * sizeof(double));
+  int triangles = 0;
+  for (const auto& mid : params_.mesh_ids)
+    if (const auto* m = dynamic_cast<const MeshSurface*>(sim_->find_fix(mid))) triangles += m->mesh().size();
+  // The table in the current local order; the first neighbour build transfers it.
+  std::vector<std::pair<std::uint64_t, std::size_t>> order;  // (owner << 32 | partner, entry)
+  order.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::int64_t i = sim_->particles.index_of(ids[k]);
+    if (i < 0) io_error(fmt::format("{}: a wall contact of particle id {}, which the file does not hold", in.what(), ids[k]));
+    if (params_.is_mesh ? partners[k] >= static_cast<std::uint32_t>(triangles) : partners[k] != 0)
+      io_error(fmt::format("{}: a wall contact with triangle {} out of range", in.what(), partners[k]));
+    order.emplace_back((static_cast<std::uint64_t>(i) << 32) | partners[k], k);
+  }
+  std::sort(order.begin(), order.end());
+  table_.clear();
+  table_.dense = false;
+  table_.history_size = hs;
+  for (std::size_t e = 0; e < order.size(); ++e) {
+    const auto owner = static_cast<std::uint32_t>(order[e].first >> 32);
+    if (e > 0 && order[e].first == order[e - 1].first)
+      io_error(fmt::format("{}: the wall contact of particle id {} appears twice", in.what(), ids[order[e].second]));
+    if (table_.owners.empty() || table_.owners.back() != owner) {
+      if (!table_.owners.empty()) table_.offsets.push_back(static_cast<std::uint32_t>(table_.partners.size()));
+      table_.owners.push_back(owner);
+    }
+    table_.partners.push_back(static_cast<std::uint32_t>(order[e].first & 0xffffffffu));
+    const double* h = history.data() + order[e].second * static_cast<std::size_t>(hs);
+    table_.history.insert(table_.history.end(), h, h + hs);
+  }
+  if (!table_.owners.empty()) table_.offsets.push_back(static_cast<std::uint32_t>(table_.partners.size()));
 }
 
 std::unique_ptr<core::Fix> make_wall_gran(FixArgs& a) {

@@ -46,6 +46,12 @@ class WallGran : public core::Fix {
   void after_rebuild(core::Simulation& sim, const core::IndexRemap& remap) override;
   std::size_t memory_bytes() const override { return table_.memory_bytes(); }
 
+  /// Restart: the live contact history keyed by particle id and (mesh, triangle id), plus the
+  /// mesh list with triangle counts so a redefinition with another mesh is caught.
+  bool has_restart_state() const override { return true; }
+  void write_restart(core::StateWriter& out) const override;
+  void read_restart(core::StateReader& in, int version) override;
+
   const WallGranParams& params() const { return params_; }
   const core::ContactTable& contacts() const { return table_; }
   core::ContactTable& contacts() { return table_; }
@@ -74,6 +80,7 @@ class WallGran : public core::Fix {
   std::vector<int> mesh_offsets_;
   std::int64_t touching_ = 0;
   std::vector<std::uint8_t> face_taken_;  // scratch: per candidate of one particle
+  const core::Simulation* sim_ = nullptr;  // particle ids and mesh fixes for restarts
 };
 
 std::unique_ptr<core::Fix> make_wall_gran(FixArgs& a);

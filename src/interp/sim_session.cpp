@@ -124,11 +124,15 @@ SimulationSession::SimulationSession(Interpreter& interp, Console& console)
 
 SimulationSession::~SimulationSession() { interp_.set_expression_context(nullptr); }
 
-void SimulationSession::before_command(const Command&, const CommandFlags& flags) {
+void SimulationSession::before_command(const Command& c, const CommandFlags& flags) {
   // A command that may change the physics makes the stored forces stale; the next run's
   // setup recomputes them. Output and control commands keep them, so `run N` twice or a
   // restart continues exactly.
-  if (!flags.keeps_forces && !pending_restart_) sim_.forces_current = false;
+  // After read_restart the script redefines pair style, fixes and groups: the stored forces
+  // stay valid (a fix that was not in the file resets them in claim_restart_state).
+  const std::string& name = c.name.text;
+  const bool redefinition = name == "fix" || name == "pair_style" || name == "pair_coeff" || name == "group";
+  if (!flags.keeps_forces && !(pending_restart_ && redefinition)) sim_.forces_current = false;
 }
 
 void SimulationSession::require_box(const Command& c) const {
@@ -179,6 +183,10 @@ void SimulationSession::register_commands() {
       {"run", &SimulationSession::cmd_run, true},
       {"reset_timestep", &SimulationSession::cmd_reset_timestep, true},
       {"velocity", &SimulationSession::cmd_velocity, false},
+      {"dump", &SimulationSession::cmd_dump, true},
+      {"dump_modify", &SimulationSession::cmd_dump_modify, true},
+      {"undump", &SimulationSession::cmd_undump, true},
+      {"thermo_log", &SimulationSession::cmd_thermo_log, true},
   };
   for (const Row& r : rows) {
     Handler h = r.handler;
@@ -186,6 +194,7 @@ void SimulationSession::register_commands() {
     flags.keeps_forces = r.keeps_forces;
     interp_.add_command(r.name, [this, h](Command& c) { (this->*h)(c); }, flags);
   }
+  register_output();
 }
 
 // ---- setup commands -------------------------------------------------------------------------
@@ -608,6 +617,7 @@ void SimulationSession::cmd_fix(Command& c) {
                     [this](const script::Word& w) { return interp_.substitute_word(w); }};
   std::unique_ptr<core::Fix> f = it->second(args);
   f->defined_at = c.name.span;
+  if (pending_restart_) claim_restart_state(*f);
   sim_.fixes.insert(sim_.fixes.begin() + static_cast<std::ptrdiff_t>(std::min(position, sim_.fixes.size())), std::move(f));
   sim_.request_rebuild();
 }
@@ -765,11 +775,12 @@ void SimulationSession::cmd_thermo_style(Command& c) {
     while (!c.args.done()) {
       const script::Word& w = c.args.next("a thermo keyword");
       // Check now, so the error points at the word.
-      io::make_thermo_column(sim_, w.text, [&](const std::string& msg) {
-        // References to fixes and computes defined later are checked at the run.
-        if (msg.rfind("could not find", 0) == 0) return;
-        c.args.fail(w, msg);
-      });
+      // Check now, so the error points at the word; references to fixes, computes and
+      // variables defined later are checked at the next run.
+      const bool reference = w.text.size() > 2 && w.text[1] == '_' &&
+                             (w.text[0] == 'c' || w.text[0] == 'f' || w.text[0] == 'v');
+      if (!reference)
+        io::make_thermo_column(sim_, w.text, [&](const std::string& msg) { c.args.fail(w, msg); });
       keywords.push_back(w.text);
     }
     if (keywords.empty()) c.args.fail_expected("at least one thermo keyword");
@@ -816,6 +827,7 @@ void SimulationSession::run_steps(const core::RunOptions& options, const SourceS
   thermo_.configure(sim_, [&](const std::string& msg) {
     script_error(thermo_style_at_.valid() ? thermo_style_at_ : at, msg);
   });
+  if (pending_restart_) finish_pending_restart();
   pending_restart_ = false;
   sim_.run(options);
 }

@@ -6,10 +6,14 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/simulation.h"
 #include "fix/fix_args.h"
 #include "interp/interpreter.h"
+#include "io/dump_base.h"
+#include "io/dump_thermo.h"
+#include "io/progress.h"
 #include "io/thermo.h"
 
 namespace servodem::interp {
@@ -21,6 +25,8 @@ class SimulationSession {
   SimulationSession(Interpreter& interp, Console& console);
   ~SimulationSession();
   core::Simulation& simulation() { return sim_; }
+  /// `-thermo FILE`: the thermo table alone in FILE (CSV when it ends in .csv); "none" stops it.
+  void set_thermo_log(const std::string& path, bool append = false);
 
  private:
   class Context;
@@ -61,6 +67,23 @@ class SimulationSession {
   void cmd_reset_timestep(Command& c);
   void cmd_velocity(Command& c);
 
+  // output commands (sim_output.cpp)
+  void register_output();
+  void cmd_dump(Command& c);
+  void cmd_dump_modify(Command& c);
+  void cmd_undump(Command& c);
+  void cmd_thermo_log(Command& c);
+
+  // restart files (sim_restart.cpp)
+  void cmd_write_restart(Command& c);
+  void cmd_restart(Command& c);
+  void cmd_read_restart(Command& c);
+  /// After `read_restart`: gives a newly defined fix its stored section (same ID and style).
+  void claim_restart_state(core::Fix& f);
+  /// At the first run after `read_restart`: warns about state nobody claimed.
+  void finish_pending_restart();
+  struct RestartState;
+
   void run_steps(const core::RunOptions& options, const SourceSpan& at);
   std::unique_ptr<core::Compute> make_compute(Command& c, const std::string& id, std::uint32_t groupbit);
 
@@ -75,6 +98,11 @@ class SimulationSession {
   std::map<std::string, fix::FixFactory> fix_styles_;
   bool box_defined_before_ = false;
   bool pending_restart_ = false;  // read_restart happened; fixes are being redefined
+  std::shared_ptr<RestartState> restart_;  // pending sections, `restart N` schedule
+  // Output (sim_output.cpp): dumps in definition order, the thermo-only file, the progress line.
+  std::vector<std::unique_ptr<io::Dump>> dumps_;
+  std::unique_ptr<io::ThermoLog> thermo_log_;
+  std::unique_ptr<io::ProgressLine> progress_;
 };
 
 }  // namespace servodem::interp

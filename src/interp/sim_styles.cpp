@@ -5,9 +5,14 @@
 
 #include "fix/fix_args.h"
 #include "fix/gravity.h"
+#include "fix/insert_pack.h"
+#include "fix/particledistribution_discrete.h"
+#include "fix/particletemplate_sphere.h"
 #include "fix/mesh_surface.h"
 #include "fix/mesh_surface_stress_servo.h"
+#include "fix/move_mesh.h"
 #include "fix/nve_sphere.h"
+#include "fix/print.h"
 #include "fix/property_global.h"
 #include "fix/wall_gran.h"
 
@@ -18,11 +23,17 @@ std::map<std::string, fix::FixFactory> make_fix_styles() {
       {"property/global", fix::make_property_global},
       {"nve/sphere", fix::make_nve_sphere},
       {"gravity", fix::make_gravity},
+      {"particletemplate/sphere", fix::make_particletemplate_sphere},
+      {"particledistribution/discrete", fix::make_particledistribution_discrete},
+      {"particledistribution/discrete/numberbased", fix::make_particledistribution_discrete_numberbased},
+      {"insert/pack", fix::make_insert_pack},
       {"wall/gran", fix::make_wall_gran},
       {"mesh/surface", fix::make_mesh_surface},
       {"mesh/surface/planar", fix::make_mesh_surface},
       {"mesh/surface/stress", fix::make_mesh_surface},
       {"mesh/surface/stress/servo", fix::make_mesh_surface_stress_servo},
+      {"move/mesh", fix::make_move_mesh},
+      {"print", fix::make_print},
   };
 }
 

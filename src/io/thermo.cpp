@@ -246,7 +246,12 @@ void Thermo::run_end(core::Simulation& sim) {
   line("Outpt", t.output);
   line("Other", t.other);
   const double ps = steps > 0 && sim.particles.size() > 0 ? t.total / (static_cast<double>(steps) * sim.particles.size()) : 0;
-  out += fmt::format("\nNeighbor list builds = {}\nCost = {:.4g} ns per particle-step\n", sim.run_neighbor_builds, ps * 1e9);
+  const double per_particle = sim.particles.empty() ? 0.0 : static_cast<double>(sim.touching_pairs) / sim.particles.size();
+  out += fmt::format("\nNeighbor list builds = {}\nPair list entries = {} ({:.3g} per particle), touching = {:.3g} per particle\n",
+                     sim.run_neighbor_builds, sim.pair_contacts.entries(),
+                     sim.particles.empty() ? 0.0 : static_cast<double>(sim.pair_contacts.entries()) / sim.particles.size(),
+                     2.0 * per_particle);
+  out += fmt::format("Cost = {:.4g} ns per particle-step\n", ps * 1e9);
   if (sim.lost_particles > 0) out += fmt::format("Lost particles = {}\n", sim.lost_particles);
   out += '\n';
   sim.console.to_both(out);

@@ -55,6 +55,7 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
 
   contact::ContactGeometry g;
   contact::ContactResult r;
+  std::int64_t touching = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t begin = offsets[i], end = offsets[i + 1];
     if (begin == end) continue;
@@ -74,10 +75,15 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
       if (rsq >= radsum * radsum) {
         // Apart: a later touch starts with fresh history (LIGGGHTS resets it too).
         if constexpr (hs > 0) {
-          if (update_history) contact::clear_history(history + static_cast<std::size_t>(k) * hs, hs);
+          // Most entries within the skin are not touching and already clear: read, not write.
+          double* h = history + static_cast<std::size_t>(k) * hs;
+          bool live = false;
+          for (int c = 0; c < hs; ++c) live = live || h[c] != 0.0;
+          if (update_history && live) contact::clear_history(h, hs);
         }
         continue;
       }
+      ++touching;
       const double dist = std::sqrt(rsq);
       const double inv = 1.0 / dist;
       g.n = d * inv;
@@ -103,6 +109,7 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
     f[i] = fi;
     torque[i] = ti;
   }
+  sim.touching_pairs = touching;
 }
 
 }  // namespace

@@ -1,0 +1,51 @@
+#include "io/dump_mesh_vtk.h"
+
+#include <cmath>
+
+#include "mesh/mesh_export.h"
+
+namespace servodem::io {
+
+void DumpMeshVtk::write_snapshot(core::Simulation& sim, const std::string& path) {
+  std::vector<const mesh::TriMesh*> list;
+  std::size_t n = 0;
+  for (const MeshSource& m : meshes_) {
+    list.push_back(m.mesh);
+    n += static_cast<std::size_t>(m.mesh->size());
+  }
+  std::vector<double> pressure, shear, area, meshid;
+  std::vector<Vec3> stress, vel;
+  if (fields_.stress) pressure.reserve(n), shear.reserve(n);
+  for (const MeshSource& m : meshes_) {
+    const mesh::TriMesh& t = *m.mesh;
+    const bool has_f = m.triangle_forces && m.triangle_forces->size() == static_cast<std::size_t>(t.size());
+    for (int k = 0; k < t.size(); ++k) {
+      const Vec3 f = has_f ? (*m.triangle_forces)[static_cast<std::size_t>(k)] : Vec3{};
+      const double a = t.area(k);
+      const double inv = a > 0 ? 1.0 / a : 0.0;
+      if (fields_.stress) {
+        const double fn = dot(f, t.normal(k));
+        pressure.push_back(std::abs(fn) * inv);
+        shear.push_back(norm(f - fn * t.normal(k)) * inv);
+      }
+      if (fields_.stresscomponents) stress.push_back(f * inv);
+      if (fields_.vel) vel.push_back((t.node_velocity(k, 0) + t.node_velocity(k, 1) + t.node_velocity(k, 2)) / 3.0);
+      if (fields_.id) meshid.push_back(static_cast<double>(t.file_index(k)));
+      if (fields_.area) area.push_back(a);
+    }
+  }
+  std::vector<mesh::CellScalars> scalars;
+  std::vector<mesh::CellVectors> vectors;
+  if (fields_.stress) {
+    scalars.push_back({"pressure", pressure});
+    scalars.push_back({"shearstress", shear});
+  }
+  if (fields_.id) scalars.push_back({"meshid", meshid});
+  if (fields_.area) scalars.push_back({"area", area});
+  if (fields_.stresscomponents) vectors.push_back({"stress", stress});
+  if (fields_.vel) vectors.push_back({"v", vel});
+  mesh::write_vtk_file(path, list, scalars, vectors, "LIGGGHTS mesh/VTK export (servodem)");
+  index_.add(path, sim.time());
+}
+
+}  // namespace servodem::io

@@ -1,0 +1,37 @@
+#pragma once
+// `dump ID group mesh/vtk N post/mesh_*.vtk [stress] [stresscomponents] [vel] [id] [area]
+// [mesh-fix-IDs…]`: the meshes as a legacy VTK unstructured grid with per-triangle data named
+// as LIGGGHTS' face output names it:
+//   stress           → pressure, shearstress: |normal| and tangential wall force per area [Pa]
+//   stresscomponents → stress: wall force per area, 3 components [Pa]
+//   vel              → v: mean of the corner velocities [m/s]
+//   id               → meshid: 1-based triangle position in its file
+//   area             → area [m²]
+// Stress values need `stress on` on the mesh fix (else 0). Per-step patterns also get a
+// `.vtk.series` index so ParaView opens the series as one.
+
+#include "io/dump_mesh_stl.h"
+
+namespace servodem::io {
+
+struct MeshVtkFields {
+  bool stress = false, stresscomponents = false, vel = false, id = false, area = false;
+};
+
+class DumpMeshVtk : public Dump {
+ public:
+  DumpMeshVtk(DumpSettings settings, MeshVtkFields fields, MeshResolver resolver)
+      : Dump(std::move(settings)), fields_(fields), resolver_(std::move(resolver)), index_(settings_.pattern) {}
+  void init(core::Simulation& sim) override { meshes_ = resolver_(sim); }
+
+ protected:
+  void write_snapshot(core::Simulation& sim, const std::string& path) override;
+
+ private:
+  MeshVtkFields fields_;
+  MeshResolver resolver_;
+  std::vector<MeshSource> meshes_;
+  TimeSeriesIndex index_;
+};
+
+}  // namespace servodem::io

@@ -1,0 +1,43 @@
+#pragma once
+// `thermo_log FILE` and `-thermo FILE`: the thermo table alone in a file (the header line and
+// the rows of every run, with the log's formats), or, for a FILE ending in `.csv`, a CSV table
+// (one header line per change of columns, values in the log's digits) for plotting tools.
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "io/thermo.h"
+
+namespace servodem::io {
+
+class ThermoLog : public core::StepObserver {
+ public:
+  /// Opens (or appends to) `path`; throws Error(io) naming it. `settings` are the session's.
+  ThermoLog(const ThermoSettings& settings, const std::string& path, bool append);
+  ~ThermoLog() override;
+  ThermoLog(const ThermoLog&) = delete;
+  ThermoLog& operator=(const ThermoLog&) = delete;
+
+  void run_setup(core::Simulation& sim) override;
+  void after_step(core::Simulation& sim) override;
+  void run_end(core::Simulation& sim) override;
+  bool csv() const { return csv_; }
+
+ private:
+  void print_row(core::Simulation& sim);
+  std::int64_t next_print(core::Simulation& sim) const;
+
+  const ThermoSettings& settings_;
+  std::FILE* file_ = nullptr;
+  bool csv_ = false;
+  std::vector<ThermoColumn> columns_;
+  std::string last_header_;
+  std::int64_t next_step_ = 0;
+};
+
+/// One thermo row formatted as the log prints it (formats of `settings`), without newline.
+std::string format_thermo_row(core::Simulation& sim, const ThermoSettings& settings,
+                              const std::vector<ThermoColumn>& columns, bool csv);
+
+}  // namespace servodem::io

@@ -1,0 +1,96 @@
+// The script-language example prints exactly what its README says, and a run's log has the
+// layout that lammps-logfile and pizza.py's log.py rely on (shared/spec/output.md).
+#include <doctest/doctest.h>
+#include <sstream>
+
+#include "e2e_support.h"
+
+TEST_CASE("the script-language example prints what its README shows") {
+  e2e::TempDir dir;
+  dir.copy_from_repo("examples/script_language/in.loops");
+  dir.copy_from_repo("examples/script_language/settings.inc");
+  const auto r = e2e::run(dir, {"-in", "in.loops", "-log", "none"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.empty());
+  CHECK(r.out ==
+        "servodem 0.1.0 (LIGGGHTS 3.8 input language)\n"
+        "included settings.inc (scale 2.5)\n"
+        "step 1: 1 is small\n"
+        "step 2: 4 is four\n"
+        "step 3: 9 is large\n"
+        "immediate: 7.8540 and servo/hello\n"
+        "triple \"quotes\" keep 'both' kinds\n"
+        "Total wall time: 0:00:00\n");
+}
+
+namespace {
+const char* two_runs = R"(units si
+atom_style granular
+boundary f f f
+region box block 0 1 0 1 0 1 units box
+create_box 1 box
+create_atoms 1 single 0.5 0.5 0.5
+set atom 1 diameter 0.01 density 1000
+fix grav all gravity 9.81 vector 0 0 -1
+fix integ all nve/sphere
+timestep 1e-4
+thermo 10
+thermo_style custom step atoms ke v_h
+variable h equal z[1]
+run 25
+print "between runs"
+run 20
+)";
+}
+
+TEST_CASE("the log parses as lammps-logfile and pizza.py expect") {
+  e2e::TempDir dir;
+  dir.write("in.log", two_runs);
+  const auto r = e2e::run(dir, {"-in", "in.log"});
+  REQUIRE(r.exit_code == 0);
+  std::istringstream in(r.log);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  int blocks = 0;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    if (lines[k].rfind("Memory usage per processor = ", 0) != 0) continue;
+    ++blocks;
+    REQUIRE(k + 1 < lines.size());
+    // The header follows the memory line directly and names the columns as written.
+    std::istringstream h(lines[k + 1]);
+    std::vector<std::string> names;
+    for (std::string w; h >> w;) names.push_back(w);
+    CHECK(names == std::vector<std::string>{"Step", "Atoms", "KinEng", "v_h"});
+    // Rows are numbers only, up to the "Loop time" line.
+    std::size_t j = k + 2;
+    int rows = 0;
+    for (; j < lines.size() && lines[j].rfind("Loop time of ", 0) != 0; ++j) {
+      std::istringstream row(lines[j]);
+      double v;
+      int count = 0;
+      while (row >> v) ++count;
+      CHECK_MESSAGE(count == 4, lines[j]);
+      CHECK(row.eof());
+      ++rows;
+    }
+    REQUIRE(j < lines.size());
+    CHECK(lines[j].find(" on 1 procs for ") != std::string::npos);
+    CHECK(rows == 4);  // 0 10 20 25, then 25 30 40 45 (multiples of N, first and last)
+  }
+  CHECK(blocks == 2);
+  const auto b = e2e::thermo_blocks(r.log);
+  REQUIRE(b.size() == 2);
+  CHECK(b[0].rows.back()[0] == 25);
+  CHECK(b[1].rows.front()[0] == 25);
+  CHECK(b[1].rows.back()[0] == 45);
+}
+
+TEST_CASE("the same script gives the same digits twice") {
+  e2e::TempDir a, b;
+  a.write("in.log", two_runs);
+  b.write("in.log", two_runs);
+  const auto ra = e2e::run(a, {"-in", "in.log"});
+  const auto rb = e2e::run(b, {"-in", "in.log"});
+  REQUIRE(ra.exit_code == 0);
+  CHECK(e2e::thermo_row_lines(ra.log) == e2e::thermo_row_lines(rb.log));
+}
