@@ -20,6 +20,8 @@
 
 #include "interp/interpreter.h"
 #include "interp/sim_session.h"
+#include "io/data_file.h"
+#include "io/restart.h"
 #include "script/lexer.h"
 #include "util/console.h"
 #include "util/error.h"
@@ -35,6 +37,7 @@ struct CommandLine {
   std::string log = "log.servodem";
   std::string echo;
   std::string screen;
+  std::string thermo;  ///< -thermo FILE: the thermo table alone
 };
 
 // LIGGGHTS users type single-dash long options (-in, -var, -log, -echo, -screen) and LAMMPS'
@@ -43,7 +46,7 @@ struct CommandLine {
 std::vector<std::string> normalise_arguments(int argc, char** argv, CommandLine& cl) {
   static const std::map<std::string, std::string> aliases{
       {"-in", "--in"},     {"-i", "--in"},         {"-log", "--log"},   {"-l", "--log"},
-      {"-echo", "--echo"}, {"-e", "--echo"},       {"-screen", "--screen"}, {"-sc", "--screen"},
+      {"-echo", "--echo"}, {"-e", "--echo"},       {"-screen", "--screen"}, {"-sc", "--screen"}, {"-thermo", "--thermo"},
       {"-help", "--help"}, {"-h", "--help"},       {"-version", "--version"}};
   std::vector<std::string> out;
   for (int k = 1; k < argc; ++k) {
@@ -68,9 +71,44 @@ std::vector<std::string> normalise_arguments(int argc, char** argv, CommandLine&
   return out;
 }
 
+// `servodem restart-info FILE` and `servodem restart2data FILE OUT`: inspection and export
+// of restart files without a script. Returns -1 if argv is not one of these.
+int restart_tool(int argc, char** argv) {
+  if (argc < 2) return -1;
+  const std::string tool = argv[1];
+  if (tool != "restart-info" && tool != "restart2data") return -1;
+  const bool info = tool == "restart-info";
+  if (argc != (info ? 3 : 4)) {
+    std::fprintf(stderr, "usage: servodem restart-info FILE\n       servodem restart2data FILE OUT\n");
+    return exit_code::usage;
+  }
+  try {
+    const io::RestartFile file = io::read_restart_file(argv[2]);
+    if (info) {
+      std::fputs(io::describe_restart(file).c_str(), stdout);
+      return exit_code::success;
+    }
+    Console console;
+    console.set_screen(nullptr);
+    core::Simulation sim(console);
+    const io::RestartMeta meta = io::restore_meta(sim, file);
+    io::restore_particles(sim, file, meta);
+    io::write_data(sim, argv[3], std::string(interp::program_version));
+    std::printf("wrote %s: %zu atoms, %d atom type(s), step %lld, box (%s) from %s\n", argv[3], sim.particles.size(),
+                sim.ntypes, static_cast<long long>(sim.step), sim.box.boundary_text().c_str(), argv[2]);
+    std::printf("not in a data file: the boundary styles (give them with 'boundary' before read_data), groups, the "
+                "contact history and fix state such as the servo controller\n");
+    return exit_code::success;
+  } catch (const Error& e) {
+    std::fputs(e.format().c_str(), stderr);
+    return exit_code_for(e.kind());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const int code = restart_tool(argc, argv); code >= 0) return code;
   CommandLine cl;
   CLI::App app{"servodem: a fast, exact serial DEM program that runs LIGGGHTS-style input scripts"};
   app.set_version_flag("--version", std::string(interp::program_version));
@@ -80,6 +118,7 @@ int main(int argc, char** argv) {
   app.add_option("--log", cl.log, "log file, or 'none' (default log.servodem)");
   app.add_option("--echo", cl.echo, "echo input lines: none, screen, log or both")
       ->check(CLI::IsMember({"none", "screen", "log", "both"}));
+  app.add_option("--thermo", cl.thermo, "also write the thermo table alone to FILE (CSV if it ends in .csv)");
   app.add_option("--screen", cl.screen, "'none' to silence the screen output")->check(CLI::IsMember({"none"}));
   app.footer("Also: -var NAME VALUE... (repeatable) defines an index variable. LIGGGHTS' single-dash spellings "
              "(-in, -var, -log, -echo, -screen) work as well. See man servodem.");
@@ -110,6 +149,7 @@ int main(int argc, char** argv) {
     interp::Interpreter interpreter(console, std::make_unique<script::DiskFileReader>());
     interp::SimulationSession session(interpreter, console);
     for (const auto& [name, values] : cl.variables) interpreter.define_command_line_variable(name, values);
+    if (!cl.thermo.empty()) session.set_thermo_log(cl.thermo);
     if (cl.echo == "none") interpreter.set_echo(false, false);
     else if (cl.echo == "screen") interpreter.set_echo(true, false);
     else if (cl.echo == "both") interpreter.set_echo(true, true);

@@ -48,7 +48,7 @@ bool parse_servo_keyword(script::ArgReader& args, ServoParams& p) {
     p.has_vel_max = true;
   } else if (word == "kp" || word == "ki" || word == "kd") {
     args.next(word);
-    const double k = args.number(fmt::format("a value for '{}'", word));
+    const double k = args.number("a number");
     if (k < 0) args.fail(args.previous(), fmt::format("'{}' must be >= 0, got {}", word, k));
     (word == "kp" ? p.gains.kp : (word == "ki" ? p.gains.ki : p.gains.kd)) = k;
     p.gain_span = args.previous().span;

@@ -38,13 +38,9 @@ DumpCustom::~DumpCustom() {
 }
 
 void DumpCustom::open(core::Simulation& sim) {
-  if (is_multifile(settings_.pattern)) {
-    Dump::open(sim);
-    return;
-  }
-  if (file_) std::fclose(file_);
-  file_ = nullptr;
-  file_ = open_output(settings_.pattern, settings_.append, "dump file");
+  // Only checked here: the file is created at the first snapshot, so `dump_modify append`
+  // given after the dump line still appends.
+  Dump::open(sim);
 }
 
 void DumpCustom::run_end(core::Simulation&) {
@@ -69,8 +65,9 @@ std::string DumpCustom::header(const core::Simulation& sim, std::size_t count) c
 
 void DumpCustom::write_snapshot(core::Simulation& sim, const std::string& path) {
   gather(sim);
-  std::FILE* f = file_;
-  if (!f) f = open_output(path, false, "dump file");
+  const bool single = !is_multifile(settings_.pattern);
+  if (single && !file_) file_ = open_output(path, settings_.append, "dump file");
+  std::FILE* f = single ? file_ : open_output(path, false, "dump file");
   text_ = header(sim, selected_.size());
   const std::size_t ncol = columns_.size();
   for (std::uint32_t i : selected_) {

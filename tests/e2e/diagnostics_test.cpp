@@ -1,0 +1,261 @@
+// Diagnostics of the simulation commands: bad input → the exact message (file:line:col,
+// the line, a caret under the word, notes) and exit code. Script errors exit 2, I/O 5.
+#include <doctest/doctest.h>
+
+#include "e2e_support.h"
+
+namespace {
+struct Case {
+  const char* script;
+  int exit_code;
+  const char* message;
+};
+const Case cases[] = {
+    {R"X(units metal
+)X",
+     2,
+     R"X(in.0:1:7: error: units metal is not consistent with granular models; use si or cgs
+units metal
+      ^~~~~
+)X"},
+    {R"X(units si
+atom_style granular
+boundary f f x
+)X",
+     2,
+     R"X(in.1:3:14: error: unknown boundary style 'x'; expected p, f, s or m
+boundary f f x
+             ^
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 2 boxx
+)X",
+     2,
+     R"X(in.2:2:14: error: create_box: region 'boxx' does not exist, did you mean 'box'?
+create_box 2 boxx
+             ^~~~
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+create_atoms 3 single 0.5 0.5 0.5
+)X",
+     2,
+     R"X(in.3:3:14: error: atom type 3 is outside 1..1
+create_atoms 3 single 0.5 0.5 0.5
+             ^
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix g all gravty 9.81 vector 0 0 -1
+)X",
+     2,
+     R"X(in.4:3:11: error: unknown fix style 'gravty', did you mean 'gravity'?
+fix g all gravty 9.81 vector 0 0 -1
+          ^~~~~~
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix g all gravity 9.81 vector 0 0 0
+)X",
+     2,
+     R"X(in.5:3:35: error: gravity direction vector = 0
+fix g all gravity 9.81 vector 0 0 0
+                                  ^
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix g nobody gravity 9.81 vector 0 0 -1
+)X",
+     2,
+     R"X(in.6:3:7: error: unknown group 'nobody'
+fix g nobody gravity 9.81 vector 0 0 -1
+      ^~~~~~
+)X"},
+    {R"X(timestep -1
+)X",
+     2,
+     R"X(in.7:1:10: error: the time step must be > 0
+timestep -1
+         ^~
+)X"},
+    {R"X(neighbor 0.001 bins
+)X",
+     2,
+     R"X(in.8:1:16: error: expected a neighbor style after '0.001', got 'bins', did you mean 'bin'?
+neighbor 0.001 bins
+               ^~~~
+note: allowed: bin, nsq, multi
+)X"},
+    {R"X(thermo_style custom step atoms kineng
+)X",
+     2,
+     R"X(in.9:1:32: error: unknown thermo keyword 'kineng'
+thermo_style custom step atoms kineng
+                               ^~~~~~
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+run 10.5
+)X",
+     2,
+     R"X(in.10:3:5: error: expected the number of steps after 'run', got '10.5'
+run 10.5
+    ^~~~
+)X"},
+    {R"X(unfix nothing
+)X",
+     2,
+     R"X(in.11:1:7: error: could not find fix ID 'nothing' to delete
+unfix nothing
+      ^~~~~~~
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+set atom 1 diameter -1
+)X",
+     2,
+     R"X(in.12:3:21: error: invalid diameter in set command (must be >= 0)
+set atom 1 diameter -1
+                    ^~
+)X"},
+    {R"X(pair_style gran model hertzz
+)X",
+     2,
+     R"X(in.13:1:23: error: expected a normal model after 'model', got 'hertzz', did you mean 'hertz'?
+pair_style gran model hertzz
+                      ^~~~~~
+note: allowed: hertz, hooke
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix w all wall/gran model hertz tangential history primitive type 2 zplane 0
+)X",
+     2,
+     R"X(in.14:3:67: error: 1 <= type <= max type as defined in create_box (1) required, got 2
+fix w all wall/gran model hertz tangential history primitive type 2 zplane 0
+                                                                  ^
+)X"},
+    {R"X(run 10
+)X",
+     2,
+     R"X(in.15:1:1: error: run: no simulation box yet; define one with create_box or read_data first
+run 10
+^~~
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+run 10
+run 5
+create_box 1 box
+)X",
+     2,
+     R"X(in.16:5:1: error: cannot create_box after the simulation box is defined
+create_box 1 box
+^~~~~~~~~~
+)X"},
+    {R"X(region box block 1 0 0 1 0 1
+)X",
+     2,
+     R"X(in.17:1:20: error: illegal region block: xlo > xhi
+region box block 1 0 0 1 0 1
+                   ^
+)X"},
+    {R"X(read_data missing.data
+)X",
+     5,
+     R"X(in.18:1:11: error: cannot open data file 'missing.data': No such file or directory
+read_data missing.data
+          ^~~~~~~~~~~~
+)X"},
+    {R"X(thermo_modify lost sometimes
+)X",
+     2,
+     R"X(in.19:1:20: error: expected a lost policy after 'lost', got 'sometimes'
+thermo_modify lost sometimes
+                   ^~~~~~~~~
+note: allowed: ignore, warn, error
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix_modify nofix integrate stop
+)X",
+     2,
+     R"X(in.20:3:12: error: could not find fix_modify ID 'nofix'
+fix_modify nofix integrate stop
+           ^~~~~
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+compute c all reduce max zz
+)X",
+     2,
+     R"X(in.21:3:26: error: expected a per-particle field, c_ID or v_name, got 'zz', did you mean 'z'?
+compute c all reduce max zz
+                         ^~
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 1 target_val -20 vel_max 0.5 kp fast
+)X",
+     2,
+     R"X(in.22:3:126: error: expected a number after 'kp', got 'fast'
+fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 1 target_val -20 vel_max 0.5 kp fast
+                                                                                                                             ^~~~
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 1 vel_max 0.5
+)X",
+     2,
+     R"X(in.23:3:11: error: fix s mesh/surface/stress/servo: missing 'target_val' (the desired force or torque, e.g. 'target_val -20')
+fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 1 vel_max 0.5
+          ^~~~~~~~~~~~~~~~~~~~~~~~~
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 0 target_val 5 vel_max 0.5
+)X",
+     2,
+     R"X(in.24:3:85: error: the servo 'axis' has zero length
+fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 0 target_val 5 vel_max 0.5
+                                                                                    ^~~~
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV force dim z target_val 5 vel_max 0.5
+)X",
+     2,
+     R"X(in.25:3:85: error: the servo keyword 'dim' was replaced by 'axis' in LIGGGHTS 3.0; write 'axis x y z'
+fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV force dim z target_val 5 vel_max 0.5
+                                                                                    ^~~
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix s all mesh/surface/stress/servo file nothere.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 1 target_val 5 vel_max 0.5
+)X",
+     5,
+     R"X(in.26:3:42: error: fix s: mesh file 'nothere.stl' not found
+fix s all mesh/surface/stress/servo file nothere.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 1 target_val 5 vel_max 0.5
+                                         ^~~~~~~~~~~
+)X"},
+};
+}  // namespace
+
+TEST_CASE("simulation commands report bad input at the word, with what was expected") {
+  int index = 0;
+  for (const Case& c : cases) {
+    e2e::TempDir dir;
+    dir.copy_from_repo("tests/data/mesh_plate.stl", "plate.stl");
+    dir.write("in.bad", c.script);
+    const auto r = e2e::run(dir, {"-in", "in.bad", "-log", "none", "-screen", "none"});
+    std::string expected = c.message;
+    // The cases were written with the script named in.N; the test names it in.bad.
+    const auto colon = expected.find(':');
+    expected = "in.bad" + expected.substr(colon);
+    CAPTURE(index);
+    CAPTURE(c.script);
+    CHECK(r.exit_code == c.exit_code);
+    CHECK(r.err == expected);
+    ++index;
+  }
+}
