@@ -8,7 +8,8 @@ endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# -fno-math-errno: sqrt needs no errno fallback call (results are unchanged).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SERVODEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

@@ -22,9 +22,12 @@ std::uint32_t GroupTable::define(const std::string& name) {
 }
 
 void Simulation::set_timestep(double new_dt) {
-  // Keep time continuous across a change of dt, as LIGGGHTS does.
-  atime = time();
-  atimestep = step;
+  // Keep time continuous across a change of dt, as LIGGGHTS does. The same dt again (a
+  // script after read_restart) keeps the time base, so time prints the same digits.
+  if (new_dt != dt) {
+    atime = time();
+    atimestep = step;
+  }
   dt = new_dt;
   dt_set = true;
 }
@@ -160,51 +163,67 @@ void Simulation::remove_particles(const std::vector<char>& remove) {
 
 bool Simulation::boundary_pass() {
   const std::size_t n = particles.size();
-  std::vector<char> lost;
-  bool any_lost = false;
+  // Bounds a particle may not cross: fixed sides only (others are ±inf, never crossed).
+  Vec3 lo_fixed, hi_fixed;
+  for (int d = 0; d < 3; ++d) {
+    lo_fixed[d] = box.boundary[d][0] == BoundaryStyle::fixed ? box.lo[d] : -HUGE_VAL;
+    hi_fixed[d] = box.boundary[d][1] == BoundaryStyle::fixed ? box.hi[d] : HUGE_VAL;
+  }
   const bool periodic = box.any_periodic();
-  bool fixed[3][2];
-  for (int d = 0; d < 3; ++d)
-    for (int s = 0; s < 2; ++s) fixed[d][s] = box.boundary[d][s] == BoundaryStyle::fixed;
   const bool track_x_build = neighbor.x_at_build.size() == n;
+  const Vec3* x = particles.x.data();
+  const Vec3* v = particles.v.data();
+  std::size_t first_lost = n;
   for (std::size_t i = 0; i < n; ++i) {
-    Vec3& x = particles.x[i];
-    if (!std::isfinite(x.x + x.y + x.z) || !std::isfinite(particles.v[i].x + particles.v[i].y + particles.v[i].z)) {
+    // One sum catches NaN and infinity in any of the six components.
+    const double sum = x[i].x + x[i].y + x[i].z + v[i].x + v[i].y + v[i].z;
+    const bool outside = (x[i].x < lo_fixed.x) | (x[i].x > hi_fixed.x) | (x[i].y < lo_fixed.y) |
+                         (x[i].y > hi_fixed.y) | (x[i].z < lo_fixed.z) | (x[i].z > hi_fixed.z);
+    if (!std::isfinite(sum)) {
       runtime_error(fmt::format(
           "particle {} has a non-finite position or velocity at step {}; the time step {} s is probably "
           "too large for the contact stiffness (see fix check/timestep/gran), or particles were "
           "created overlapping",
           particles.id[i], step, dt));
     }
-    for (int d = 0; d < 3; ++d) {
-      if (periodic && box.periodic(d)) {
+    if (outside && first_lost == n) first_lost = i;
+  }
+  if (periodic) {
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec3& xi = particles.x[i];
+      for (int d = 0; d < 3; ++d) {
+        if (!box.periodic(d)) continue;
         const double len = box.length(d);
         // Wrap every step, not only at rebuilds, so the digits do not depend on rebuild timing.
-        if (x[d] < box.lo[d]) {
-          x[d] += len;
+        if (xi[d] < box.lo[d]) {
+          xi[d] += len;
           particles.image[i][d] -= 1;
           if (track_x_build) neighbor.x_at_build[i][d] += len;
-        } else if (x[d] >= box.hi[d]) {
-          x[d] -= len;
+        } else if (xi[d] >= box.hi[d]) {
+          xi[d] -= len;
           particles.image[i][d] += 1;
           if (track_x_build) neighbor.x_at_build[i][d] -= len;
         }
-      } else if ((fixed[d][0] && x[d] < box.lo[d]) || (fixed[d][1] && x[d] > box.hi[d])) {
-        if (!any_lost) lost.assign(n, 0);
-        lost[i] = 1;
-        any_lost = true;
       }
     }
   }
-  if (!any_lost) return false;
-  const auto count = std::count(lost.begin(), lost.end(), 1);
+  if (first_lost == n) return false;
+  std::vector<char> lost(n, 0);
+  std::int64_t count = 0;
+  for (std::size_t i = first_lost; i < n; ++i) {
+    const Vec3& xi = particles.x[i];
+    const bool outside = (xi.x < lo_fixed.x) | (xi.x > hi_fixed.x) | (xi.y < lo_fixed.y) | (xi.y > hi_fixed.y) |
+                         (xi.z < lo_fixed.z) | (xi.z > hi_fixed.z);
+    lost[i] = outside ? 1 : 0;
+    count += outside ? 1 : 0;
+  }
   lost_particles += count;
   if (lost_policy == LostPolicy::error)
     runtime_error(fmt::format("lost atoms at step {}: {} particle(s) left the box through a fixed boundary "
                               "(thermo_modify lost error)",
                               step, count));
   if (lost_policy == LostPolicy::warn)
-    console.warning(fmt::format("lost {} particle(s) at step {} through a fixed boundary", count, step));
+    console.deferred_warning(fmt::format("lost {} particle(s) at step {} through a fixed boundary", count, step));
   remove_particles(lost);
   return true;
 }

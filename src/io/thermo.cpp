@@ -252,6 +252,10 @@ void Thermo::run_end(core::Simulation& sim) {
                      sim.particles.empty() ? 0.0 : static_cast<double>(sim.pair_contacts.entries()) / sim.particles.size(),
                      2.0 * per_particle);
   out += fmt::format("Cost = {:.4g} ns per particle-step\n", ps * 1e9);
+  const std::size_t peak = peak_memory_bytes();
+  if (peak > 0 && !sim.particles.empty())
+    out += fmt::format("Peak memory = {:.4g} MB ({:.0f} bytes per particle)\n", static_cast<double>(peak) / (1024.0 * 1024.0),
+                       static_cast<double>(peak) / static_cast<double>(sim.particles.size()));
   if (sim.lost_particles > 0) out += fmt::format("Lost particles = {}\n", sim.lost_particles);
   out += '\n';
   sim.console.to_both(out);

@@ -37,21 +37,24 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
   core::ContactTable& table = sim.pair_contacts;
   constexpr int hs = Law::history_size;
   const std::size_t n = p.size();
-  const Vec3* x = p.x.data();
-  const Vec3* v = p.v.data();
-  const Vec3* omega = p.omega.data();
-  Vec3* f = p.f.data();
-  Vec3* torque = p.torque.data();
-  const double* radius = p.radius.data();
-  const double* mass = p.mass.data();
-  const int* type = p.type.data();
-  const std::uint32_t* offsets = table.offsets.data();
-  const std::uint32_t* partners = table.partners.data();
-  double* history = hs > 0 ? table.history.data() : nullptr;
+  // Restrict-qualified: the force and history stores must not make the compiler reload
+  // positions, velocities and coefficients for every contact.
+  const Vec3* __restrict x = p.x.data();
+  const Vec3* __restrict v = p.v.data();
+  const Vec3* __restrict omega = p.omega.data();
+  Vec3* __restrict f = p.f.data();
+  Vec3* __restrict torque = p.torque.data();
+  const double* __restrict radius = p.radius.data();
+  const double* __restrict mass = p.mass.data();
+  const int* __restrict type = p.type.data();
+  const std::uint32_t* __restrict offsets = table.offsets.data();
+  const std::uint32_t* __restrict partners = table.partners.data();
+  double* __restrict history = hs > 0 ? table.history.data() : nullptr;
   const int ntypes = materials.ntypes();
-  const contact::PairCoeffs* coeffs = materials.data();
+  const contact::PairCoeffs* __restrict coeffs = materials.data();
   const double dt = sim.dt;
-  const core::Box& box = sim.box;
+  const core::Box box = sim.box;
+  const contact::ModelSettings local_settings = settings;
 
   contact::ContactGeometry g;
   contact::ContactResult r;
@@ -99,7 +102,7 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
       g.v_rel = v[i] - v[j];
       g.omega_i = omega[i];
       g.omega_j = omega[j];
-      Law::evaluate(settings, row[type[j] - 1], g, dt,
+      Law::evaluate(local_settings, row[type[j] - 1], g, dt,
                     hs > 0 ? history + static_cast<std::size_t>(k) * hs : nullptr, update_history, r);
       fi += r.force_i;
       f[j] -= r.force_i;
