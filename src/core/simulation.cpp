@@ -278,13 +278,13 @@ void Simulation::one_step() {
   for (Fix* f : pre_exchange_) rebuild = f->pre_exchange(*this) || rebuild;
   const bool sort_due = neighbor.settings.sort_every > 0 && step % neighbor.settings.sort_every == 0;
   rebuild = rebuild || rebuild_requested_ || sort_due;
+  // A mesh that moved more than half the skin forces a rebuild whatever delay and every say
+  // (as LIGGGHTS does): its contacts would otherwise be missed.
+  for (std::size_t k = 0; k < fixes.size() && !rebuild; ++k) rebuild = fixes[k]->needs_rebuild(*this);
   if (!rebuild) {
     const NeighborSettings& ns = neighbor.settings;
     const bool allowed = (step - neighbor.last_build_step) >= ns.delay && step % std::max(ns.every, 1) == 0;
-    if (allowed) {
-      rebuild = !ns.check || neighbor.moved_beyond_half_skin(particles);
-      for (std::size_t k = 0; k < fixes.size() && !rebuild; ++k) rebuild = fixes[k]->needs_rebuild(*this);
-    }
+    if (allowed) rebuild = !ns.check || neighbor.moved_beyond_half_skin(particles);
   }
   if (rebuild) {
     if (sort_due) sort_particles();
