@@ -20,6 +20,7 @@ servodem_unit_tests(contact DEPS servodem_contact)
 servodem_unit_tests(mesh DEPS servodem_mesh)
 servodem_unit_tests(pair DEPS servodem_pair)
 servodem_unit_tests(fix DEPS servodem_fix)
+servodem_unit_tests(fix_mesh DEPS servodem_fix)
 servodem_unit_tests(io DEPS servodem_io)
 servodem_unit_tests(interp DEPS servodem_interp)
 

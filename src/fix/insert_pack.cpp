@@ -13,7 +13,8 @@ namespace servodem::fix {
 
 // ---- the overlap grid ---------------------------------------------------------------------
 
-void OverlapGrid::reset(const core::Box& box, Vec3 lo, Vec3 hi, double min_cell, std::size_t expected) {
+void OverlapGrid::reset(const core::Box& box, Vec3 lo, Vec3 hi, double min_cell,
+                        std::size_t expected) {
   for (int d = 0; d < 3; ++d) {
     wrap_[d] = box.defined && box.periodic(d);
     if (wrap_[d]) {
@@ -27,7 +28,8 @@ void OverlapGrid::reset(const core::Box& box, Vec3 lo, Vec3 hi, double min_cell,
   double cell = std::max(min_cell, 1e-300);
   for (;;) {
     double total = 1;
-    for (int d = 0; d < 3; ++d) total *= std::max(1.0, std::floor(std::max(len_[d], 1e-300) / cell));
+    for (int d = 0; d < 3; ++d)
+      total *= std::max(1.0, std::floor(std::max(len_[d], 1e-300) / cell));
     if (total <= max_cells) break;
     cell *= std::cbrt(total / max_cells) * 1.0001;
   }
@@ -84,7 +86,8 @@ bool OverlapGrid::overlaps(const Vec3& x, double r) const {
     for (int b = 0; b < counts[1]; ++b)
       for (int a = 0; a < counts[0]; ++a) {
         const int cell = (lists[2][c] * n_[1] + lists[1][b]) * n_[0] + lists[0][a];
-        for (std::int32_t k = head_[static_cast<std::size_t>(cell)]; k >= 0; k = next_[static_cast<std::size_t>(k)]) {
+        for (std::int32_t k = head_[static_cast<std::size_t>(cell)]; k >= 0;
+             k = next_[static_cast<std::size_t>(k)]) {
           Vec3 d = x - x_[static_cast<std::size_t>(k)];
           if (any_wrap)
             for (int e = 0; e < 3; ++e) {
@@ -129,11 +132,20 @@ InsertPackParams parse_insert_pack(FixArgs& a) {
   InsertPackParams p;
   script::ArgReader& args = a.args;
   bool have_seed = false, have_dist = false, have_region = false;
-  const std::vector<std::string> keywords = {
-      "seed",       "distributiontemplate", "vel",       "omega",
-      "insert_every", "start",              "overlapcheck", "all_in",
-      "maxattempt", "verbose",              "region",    "volumefraction_region",
-      "particles_in_region", "mass_in_region"};
+  const std::vector<std::string> keywords = {"seed",
+                                             "distributiontemplate",
+                                             "vel",
+                                             "omega",
+                                             "insert_every",
+                                             "start",
+                                             "overlapcheck",
+                                             "all_in",
+                                             "maxattempt",
+                                             "verbose",
+                                             "region",
+                                             "volumefraction_region",
+                                             "particles_in_region",
+                                             "mass_in_region"};
   while (!args.done()) {
     const std::string kw = args.choice("an insert/pack keyword", keywords);
     if (kw == "seed") {
@@ -154,20 +166,23 @@ InsertPackParams parse_insert_pack(FixArgs& a) {
       have_dist = true;
     } else if (kw == "vel" || kw == "omega") {
       args.choice(fmt::format("a {} style", kw), {"constant"});
-      (kw == "vel" ? p.velocity : p.omega) = args.vec3(kw == "vel" ? "a velocity component" : "an angular velocity component");
+      (kw == "vel" ? p.velocity : p.omega) =
+          args.vec3(kw == "vel" ? "a velocity component" : "an angular velocity component");
     } else if (kw == "insert_every") {
       if (args.accept("once")) {
         p.every = 0;
       } else {
         const long long n = args.integer("'once' or a number of steps");
-        if (n < 1) args.fail(args.previous(), fmt::format("insert_every must be 'once' or >= 1, got {}", n));
+        if (n < 1)
+          args.fail(args.previous(), fmt::format("insert_every must be 'once' or >= 1, got {}", n));
         p.every = n;
       }
     } else if (kw == "start") {
       p.start = args.integer("a time step");
       if (p.start <= a.sim.step)
-        args.fail(args.previous(), fmt::format("start ({}) may not be earlier than the next step ({})", p.start,
-                                               a.sim.step + 1));
+        args.fail(args.previous(),
+                  fmt::format("start ({}) may not be earlier than the next step ({})", p.start,
+                              a.sim.step + 1));
     } else if (kw == "overlapcheck") {
       p.overlapcheck = args.yes_no();
     } else if (kw == "all_in") {
@@ -183,13 +198,17 @@ InsertPackParams parse_insert_pack(FixArgs& a) {
       if (!a.sim.regions.count(w.text)) {
         std::vector<std::string> names;
         for (const auto& [k, r] : a.sim.regions) names.push_back(k);
-        args.fail(w, fmt::format("could not find region '{}'{}", w.text, did_you_mean(w.text, names)));
+        args.fail(w,
+                  fmt::format("could not find region '{}'{}", w.text, did_you_mean(w.text, names)));
       }
       p.region_id = w.text;
       p.region_span = w.span;
       have_region = true;
     } else {
-      if (p.has_target) args.fail(args.previous(), "insert/pack takes exactly one of volumefraction_region, particles_in_region, mass_in_region");
+      if (p.has_target)
+        args.fail(args.previous(),
+                  "insert/pack takes exactly one of volumefraction_region, particles_in_region, "
+                  "mass_in_region");
       p.has_target = true;
       if (kw == "particles_in_region") {
         p.target = PackTarget::count;
@@ -200,7 +219,8 @@ InsertPackParams parse_insert_pack(FixArgs& a) {
       }
       if (p.target_value < 0) args.fail(args.previous(), fmt::format("{} must be >= 0", kw));
       if (p.target == PackTarget::volume_fraction && p.target_value > 1)
-        args.fail(args.previous(), fmt::format("volumefraction_region must be <= 1, got {}", p.target_value));
+        args.fail(args.previous(),
+                  fmt::format("volumefraction_region must be <= 1, got {}", p.target_value));
     }
   }
   if (!have_seed) args.fail(args.command(), "insert/pack: missing 'seed'");
@@ -208,11 +228,13 @@ InsertPackParams parse_insert_pack(FixArgs& a) {
   if (!have_region) args.fail(args.command(), "insert/pack: missing 'region'");
   if (!p.has_target)
     args.fail(args.command(),
-              "insert/pack: missing the target: one of volumefraction_region, particles_in_region, mass_in_region");
+              "insert/pack: missing the target: one of volumefraction_region, particles_in_region, "
+              "mass_in_region");
   return p;
 }
 
-InsertPack::InsertPack(std::string fix_id, std::uint32_t group_bit, InsertPackParams p, std::int64_t step_now)
+InsertPack::InsertPack(std::string fix_id, std::uint32_t group_bit, InsertPackParams p,
+                       std::int64_t step_now)
     : core::Fix(std::move(fix_id), "insert/pack", group_bit),
       params_(std::move(p)),
       rng_(params_.seed),
@@ -227,14 +249,16 @@ void InsertPack::init(core::Simulation& sim) {
   dist_->check_types(sim, fmt::format("fix {} insert/pack", id));
   auto it = sim.regions.find(params_.region_id);
   if (it == sim.regions.end())
-    setup_error(fmt::format("fix {} insert/pack: region '{}' no longer exists", id, params_.region_id),
-                params_.region_span);
+    setup_error(
+        fmt::format("fix {} insert/pack: region '{}' no longer exists", id, params_.region_id),
+        params_.region_span);
   region_ = it->second.get();
   Vec3 lo, hi;
   if (!region_->bounding_box(lo, hi))
-    setup_error(fmt::format("fix {} insert/pack: region '{}' must be bounded (not side out or infinite)", id,
-                            params_.region_id),
-                params_.region_span);
+    setup_error(
+        fmt::format("fix {} insert/pack: region '{}' must be bounded (not side out or infinite)",
+                    id, params_.region_id),
+        params_.region_span);
   // A schedule left behind by reset_timestep catches up with the current step.
   if (!finished_ && next_step_ <= sim.step) {
     if (params_.every > 0)
@@ -274,7 +298,8 @@ std::int64_t InsertPack::insert(core::Simulation& sim) {
       wanted = static_cast<std::int64_t>(params_.target_value) - count_in;
       break;
     case PackTarget::volume_fraction:
-      wanted = std::llround((params_.target_value * region.volume() - volume_in) / dist_->mean_volume());
+      wanted =
+          std::llround((params_.target_value * region.volume() - volume_in) / dist_->mean_volume());
       break;
     case PackTarget::mass:
       wanted = std::llround((params_.target_value - mass_in) / dist_->mean_mass());
@@ -284,18 +309,22 @@ std::int64_t InsertPack::insert(core::Simulation& sim) {
   const std::vector<std::int64_t> counts = dist_->split(wanted, per_template_);
 
   const double r_new = dist_->max_radius();
+  // A local grid: its memory goes when the insertion is done.
+  OverlapGrid grid;
   if (params_.overlapcheck) {
     double r_old = 0;
     for (double r : p.radius) r_old = std::max(r_old, r);
     const double margin = r_new + r_old;
     const Vec3 glo = lo - Vec3{margin, margin, margin}, ghi = hi + Vec3{margin, margin, margin};
-    grid_.reset(sim.box, glo, ghi, r_new + std::max(r_old, r_new), p.size() + static_cast<std::size_t>(wanted));
+    grid.reset(sim.box, glo, ghi, r_new + std::max(r_old, r_new),
+               p.size() + static_cast<std::size_t>(wanted));
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Vec3& x = p.x[i];
       bool near = true;
       for (int d = 0; d < 3 && near; ++d)
-        near = sim.box.periodic(d) || (x[d] >= glo[d] - p.radius[i] && x[d] <= ghi[d] + p.radius[i]);
-      if (near) grid_.add(x, p.radius[i]);
+        near =
+            sim.box.periodic(d) || (x[d] >= glo[d] - p.radius[i] && x[d] <= ghi[d] + p.radius[i]);
+      if (near) grid.add(x, p.radius[i]);
     }
   }
 
@@ -314,8 +343,8 @@ std::int64_t InsertPack::insert(core::Simulation& sim) {
       for (int attempt = 0; attempt < params_.maxattempt; ++attempt) {
         Vec3 x = wrap_into_box(sim.box, rng_.point_in(slo, shi));
         if (params_.all_in ? !region.contains_sphere(x, e.radius) : !region.inside(x)) continue;
-        if (params_.overlapcheck && grid_.overlaps(x, e.radius)) continue;
-        if (params_.overlapcheck) grid_.add(x, e.radius);
+        if (params_.overlapcheck && grid.overlaps(x, e.radius)) continue;
+        if (params_.overlapcheck) grid.add(x, e.radius);
         add_inserted_particle(sim, e, x, groupbit, params_.velocity, params_.omega);
         ++added;
         mass_added += e.mass;
@@ -327,13 +356,14 @@ std::int64_t InsertPack::insert(core::Simulation& sim) {
   mass_inserted_ += mass_added;
   if (added < wanted) {
     const std::string msg = fmt::format(
-        "Particle insertion: Less insertions than requested (fix {} insert/pack at step {}: {} of {} "
+        "Particle insertion: Less insertions than requested (fix {} insert/pack at step {}: {} of "
+        "{} "
         "particles inserted, {:.6g} of {:.6g} kg; try a larger region, a smaller target or more "
         "maxattempt)",
-        id, sim.step, added, wanted, mass_added,
-        [&] {
+        id, sim.step, added, wanted, mass_added, [&] {
           double m = 0;
-          for (std::size_t t = 0; t < entries.size(); ++t) m += static_cast<double>(counts[t]) * entries[t].mass;
+          for (std::size_t t = 0; t < entries.size(); ++t)
+            m += static_cast<double>(counts[t]) * entries[t].mass;
           return m;
         }());
     if (sim.running)
@@ -342,8 +372,9 @@ std::int64_t InsertPack::insert(core::Simulation& sim) {
       sim.console.warning(msg);
   }
   if (params_.verbose)
-    sim.console.to_both(fmt::format("fix {} insert/pack: inserted {} particles ({:.6g} kg) at step {}\n", id,
-                                    added, mass_added, sim.step));
+    sim.console.to_both(
+        fmt::format("fix {} insert/pack: inserted {} particles ({:.6g} kg) at step {}\n", id, added,
+                    mass_added, sim.step));
   return added;
 }
 

@@ -75,7 +75,8 @@ InsertPackParams parse_insert_pack(FixArgs& a);
 
 class InsertPack : public core::Fix {
  public:
-  InsertPack(std::string fix_id, std::uint32_t group_bit, InsertPackParams p, std::int64_t step_now);
+  InsertPack(std::string fix_id, std::uint32_t group_bit, InsertPackParams p,
+             std::int64_t step_now);
   unsigned stages() const override { return core::stage_pre_exchange; }
   void init(core::Simulation& sim) override;
   bool pre_exchange(core::Simulation& sim) override;
@@ -105,7 +106,6 @@ class InsertPack : public core::Fix {
   std::int64_t inserted_ = 0;
   double mass_inserted_ = 0;
   std::vector<std::int64_t> per_template_;  // running counts, for the distribution split
-  OverlapGrid grid_;
 };
 
 std::unique_ptr<core::Fix> make_insert_pack(FixArgs& a);

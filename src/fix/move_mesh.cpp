@@ -1,8 +1,8 @@
 #include "fix/move_mesh.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "fix/mesh_surface_stress_servo.h"
 #include "util/error.h"
@@ -14,11 +14,15 @@ double MeshMotion::omega() const { return 2.0 * M_PI / period; }
 void MeshMotion::add_velocity(mesh::TriMesh& mesh, double time) const {
   const double w = omega();
   switch (kind) {
-    case MeshMotionKind::linear: mesh.add_rigid_velocity(velocity, Vec3{}, Vec3{}); break;
+    case MeshMotionKind::linear:
+      mesh.add_rigid_velocity(velocity, Vec3{}, Vec3{});
+      break;
     case MeshMotionKind::wiggle:
       mesh.add_rigid_velocity((w * std::cos(w * time)) * amplitude, Vec3{}, Vec3{});
       break;
-    case MeshMotionKind::rotate: mesh.add_rigid_velocity(Vec3{}, w * axis, origin); break;
+    case MeshMotionKind::rotate:
+      mesh.add_rigid_velocity(Vec3{}, w * axis, origin);
+      break;
     case MeshMotionKind::riggle:
       mesh.add_rigid_velocity(Vec3{}, (w * amplitude_rad * std::cos(w * time)) * axis, origin);
       break;
@@ -28,11 +32,15 @@ void MeshMotion::add_velocity(mesh::TriMesh& mesh, double time) const {
 void MeshMotion::step(mesh::TriMesh& mesh, double time, double dt, bool refresh) const {
   const double w = omega();
   switch (kind) {
-    case MeshMotionKind::linear: mesh.incremental_translate(dt * velocity); break;
+    case MeshMotionKind::linear:
+      mesh.incremental_translate(dt * velocity);
+      break;
     case MeshMotionKind::wiggle:
       mesh.incremental_translate((dt * w * std::cos(w * time)) * amplitude);
       break;
-    case MeshMotionKind::rotate: mesh.incremental_rotate(axis, origin, w * dt); break;
+    case MeshMotionKind::rotate:
+      mesh.incremental_rotate(axis, origin, w * dt);
+      break;
     case MeshMotionKind::riggle:
       mesh.incremental_rotate(axis, origin, w * amplitude_rad * std::cos(w * time) * dt);
       break;
@@ -51,16 +59,20 @@ MoveMeshParams parse_move_mesh(FixArgs& a) {
   p.mesh_id = mesh_word.text;
   p.mesh_span = mesh_word.span;
   core::Fix* f = a.sim.find_fix(p.mesh_id);
-  if (!f) args.fail(mesh_word, fmt::format("fix move/mesh: could not find the mesh fix ID '{}'", p.mesh_id));
+  if (!f)
+    args.fail(mesh_word,
+              fmt::format("fix move/mesh: could not find the mesh fix ID '{}'", p.mesh_id));
   auto* ms = dynamic_cast<MeshSurface*>(f);
-  if (!ms) args.fail(mesh_word, fmt::format("fix move/mesh: fix '{}' is not a mesh/surface", p.mesh_id));
+  if (!ms)
+    args.fail(mesh_word, fmt::format("fix move/mesh: fix '{}' is not a mesh/surface", p.mesh_id));
   if (ms->params().has_surface_vel || ms->params().has_surface_ang_vel)
-    args.fail(mesh_word, fmt::format("fix move/mesh: cannot move mesh '{}', which uses 'surface_vel' or "
-                                     "'surface_ang_vel' (its surface velocity is set once, not each step)",
-                                     p.mesh_id));
-  const std::string style = args.choice(
-      "a mesh movement type", {"linear", "wiggle", "rotate", "riggle", "linear/variable", "rotate/variable",
-                               "viblin", "vibrot"});
+    args.fail(mesh_word,
+              fmt::format("fix move/mesh: cannot move mesh '{}', which uses 'surface_vel' or "
+                          "'surface_ang_vel' (its surface velocity is set once, not each step)",
+                          p.mesh_id));
+  const std::string style = args.choice("a mesh movement type",
+                                        {"linear", "wiggle", "rotate", "riggle", "linear/variable",
+                                         "rotate/variable", "viblin", "vibrot"});
   MeshMotion& m = p.motion;
   const auto period = [&] {
     if (!args.accept("period")) args.fail_expected("keyword 'period'");
@@ -95,9 +107,10 @@ MoveMeshParams parse_move_mesh(FixArgs& a) {
     if (!args.accept("amplitude")) args.fail_expected("keyword 'amplitude'");
     m.amplitude_rad = args.number("an amplitude in degrees") * M_PI / 180.0;
   } else {
-    args.fail(args.previous(), fmt::format("move/mesh style '{}' is not supported by servodem (available: linear, "
-                                           "wiggle, rotate, riggle)",
-                                           style));
+    args.fail(args.previous(),
+              fmt::format("move/mesh style '{}' is not supported by servodem (available: linear, "
+                          "wiggle, rotate, riggle)",
+                          style));
   }
   args.expect_end();
   return p;
@@ -125,13 +138,15 @@ int count_mesh_movers(const core::Simulation& sim, const std::string& mesh_id) {
 void MoveMesh::init(core::Simulation& sim) {
   mesh_ = find_mesh();
   if (!mesh_)
-    setup_error(fmt::format("fix {} move/mesh: the mesh fix '{}' no longer exists (or is no mesh/surface)", id,
-                            params_.mesh_id),
-                defined_at);
+    setup_error(
+        fmt::format("fix {} move/mesh: the mesh fix '{}' no longer exists (or is no mesh/surface)",
+                    id, params_.mesh_id),
+        defined_at);
   const MoveMesh* first = nullptr;
   const MoveMesh* last = nullptr;
   for (const auto& f : sim.fixes)
-    if (auto* m = dynamic_cast<const MoveMesh*>(f.get()); m && m->params_.mesh_id == params_.mesh_id) {
+    if (auto* m = dynamic_cast<const MoveMesh*>(f.get());
+        m && m->params_.mesh_id == params_.mesh_id) {
       if (!first) first = m;
       last = m;
     }
@@ -162,27 +177,34 @@ void MoveMesh::write_restart(core::StateWriter& out) const {
 
 void MoveMesh::read_restart(core::StateReader& in, int version) {
   if (version != 1)
-    io_error(fmt::format("{}: move/mesh section version {} is newer than this servodem reads (1)", in.what(), version));
+    io_error(fmt::format("{}: move/mesh section version {} is newer than this servodem reads (1)",
+                         in.what(), version));
   time_ = in.get_double();
   const int n = in.get_i32();
   if (n < 0) return;
   std::vector<Vec3> nodes = in.get_vec3s();
   if (nodes.size() != static_cast<std::size_t>(n) * 3)
-    io_error(fmt::format("{}: move/mesh section holds {} nodes for {} triangles", in.what(), nodes.size(), n));
+    io_error(fmt::format("{}: move/mesh section holds {} nodes for {} triangles", in.what(),
+                         nodes.size(), n));
   MeshSurface* ms = find_mesh();
   if (!ms)
-    setup_error(fmt::format("fix {} move/mesh: the mesh fix '{}' no longer exists", id, params_.mesh_id), defined_at);
+    setup_error(
+        fmt::format("fix {} move/mesh: the mesh fix '{}' no longer exists", id, params_.mesh_id),
+        defined_at);
   mesh::TriMesh& tm = ms->mesh();
   if (n != tm.size())
-    setup_error(fmt::format("fix {} move/mesh: the restart file holds a mesh of {} triangle(s) but mesh '{}' has {}",
+    setup_error(fmt::format("fix {} move/mesh: the restart file holds a mesh of {} triangle(s) but "
+                            "mesh '{}' has {}",
                             id, n, params_.mesh_id, tm.size()),
                 defined_at);
-  if (std::equal(nodes.begin(), nodes.end(), tm.nodes().begin())) return;  // another mover restored it
+  if (std::equal(nodes.begin(), nodes.end(), tm.nodes().begin()))
+    return;  // another mover restored it
   // The geometry is a function of the nodes alone (step() refreshes it), so rebuilding the
   // mesh from the stored nodes continues the run exactly.
   std::vector<int> file_index(static_cast<std::size_t>(n));
   for (int t = 0; t < n; ++t) file_index[static_cast<std::size_t>(t)] = tm.file_index(t);
-  mesh::TriMesh restored(std::move(nodes), tm.precision(), tm.curvature_cos(), std::move(file_index));
+  mesh::TriMesh restored(std::move(nodes), tm.precision(), tm.curvature_cos(),
+                         std::move(file_index));
   restored.source = tm.source;
   tm = std::move(restored);
 }

@@ -20,7 +20,8 @@ DistributionParams parse_particledistribution_discrete(FixArgs& a, bool number_b
   p.seed = args.integer("a seed (a prime > 10000)");
   if (const std::string e = seed_error(p.seed); !e.empty()) args.fail(args.previous(), e);
   const long long n = args.integer("the number of templates");
-  if (n < 1) args.fail(args.previous(), fmt::format("the number of templates must be >= 1, got {}", n));
+  if (n < 1)
+    args.fail(args.previous(), fmt::format("the number of templates must be >= 1, got {}", n));
   if (args.remaining() != static_cast<std::size_t>(2 * n)) {
     const script::Word& at = args.remaining() > 0 ? args.words().back() : args.previous();
     args.fail(at, fmt::format("# of templates does not match # of arguments: {} template(s) need "
@@ -59,7 +60,8 @@ DistributionParams parse_particledistribution_discrete(FixArgs& a, bool number_b
   if (sum <= 0) args.fail(args.previous(), "the weights sum to 0");
   if (std::abs(sum - 1.0) > 1e-10)
     a.sim.console.warning(
-        "particledistribution/discrete: sum of distribution weights != 1, normalizing distribution");
+        "particledistribution/discrete: sum of distribution weights != 1, normalizing "
+        "distribution");
   finish_distribution(p);
   return p;
 }
@@ -74,13 +76,16 @@ void finish_distribution(DistributionParams& p) {
     number_sum += e.fraction;
   }
   for (auto& e : p.entries) e.fraction /= number_sum;
-  std::stable_sort(p.entries.begin(), p.entries.end(),
-                   [](const DistributionEntry& a, const DistributionEntry& b) { return a.radius > b.radius; });
+  std::stable_sort(
+      p.entries.begin(), p.entries.end(),
+      [](const DistributionEntry& a, const DistributionEntry& b) { return a.radius > b.radius; });
 }
 
-ParticleDistributionDiscrete::ParticleDistributionDiscrete(std::string fix_id, std::uint32_t group_bit,
+ParticleDistributionDiscrete::ParticleDistributionDiscrete(std::string fix_id,
+                                                           std::uint32_t group_bit,
                                                            DistributionParams p)
-    : core::Fix(std::move(fix_id), "particledistribution/discrete", group_bit), params_(std::move(p)) {}
+    : core::Fix(std::move(fix_id), "particledistribution/discrete", group_bit),
+      params_(std::move(p)) {}
 
 double ParticleDistributionDiscrete::max_radius() const {
   double r = 0;
@@ -100,13 +105,14 @@ double ParticleDistributionDiscrete::mean_volume() const {
   return v;
 }
 
-std::vector<std::int64_t> ParticleDistributionDiscrete::split(std::int64_t n,
-                                                              std::vector<std::int64_t>& done) const {
+std::vector<std::int64_t> ParticleDistributionDiscrete::split(
+    std::int64_t n, std::vector<std::int64_t>& done) const {
   const std::size_t k = params_.entries.size();
   done.resize(k, 0);
   std::vector<std::int64_t> out(k, 0);
   if (n <= 0) return out;
-  const double total = static_cast<double>(std::accumulate(done.begin(), done.end(), std::int64_t{0}) + n);
+  const double total =
+      static_cast<double>(std::accumulate(done.begin(), done.end(), std::int64_t{0}) + n);
   // Wanted additions so the running totals follow the fractions; scaled to sum to n.
   std::vector<double> want(k);
   double sum = 0;
@@ -134,22 +140,24 @@ std::vector<std::int64_t> ParticleDistributionDiscrete::split(std::int64_t n,
   return out;
 }
 
-void ParticleDistributionDiscrete::check_types(const core::Simulation& sim, const std::string& user) const {
+void ParticleDistributionDiscrete::check_types(const core::Simulation& sim,
+                                               const std::string& user) const {
   for (const auto& e : params_.entries)
     if (e.type > sim.ntypes)
-      setup_error(fmt::format("{}: particle template '{}' has atom_type {} but the box has {} atom type(s)",
-                              user, e.template_id, e.type, sim.ntypes),
-                  defined_at);
+      setup_error(
+          fmt::format("{}: particle template '{}' has atom_type {} but the box has {} atom type(s)",
+                      user, e.template_id, e.type, sim.ntypes),
+          defined_at);
 }
 
 std::unique_ptr<core::Fix> make_particledistribution_discrete(FixArgs& a) {
-  return std::make_unique<ParticleDistributionDiscrete>(a.id, a.groupbit,
-                                                        parse_particledistribution_discrete(a, false));
+  return std::make_unique<ParticleDistributionDiscrete>(
+      a.id, a.groupbit, parse_particledistribution_discrete(a, false));
 }
 
 std::unique_ptr<core::Fix> make_particledistribution_discrete_numberbased(FixArgs& a) {
-  return std::make_unique<ParticleDistributionDiscrete>(a.id, a.groupbit,
-                                                        parse_particledistribution_discrete(a, true));
+  return std::make_unique<ParticleDistributionDiscrete>(
+      a.id, a.groupbit, parse_particledistribution_discrete(a, true));
 }
 
 }  // namespace servodem::fix

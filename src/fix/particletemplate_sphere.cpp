@@ -37,7 +37,8 @@ ParticleTemplateParams parse_particletemplate_sphere(FixArgs& a) {
     } else if (kw == "volume_limit") {
       p.volume_limit = args.number("a volume limit");
       if (p.volume_limit < 0)
-        args.fail(args.previous(), fmt::format("volume_limit must be >= 0, got {}", p.volume_limit));
+        args.fail(args.previous(),
+                  fmt::format("volume_limit must be >= 0, got {}", p.volume_limit));
     } else {
       p.relative = args.yes_no();
     }

@@ -9,12 +9,12 @@
 namespace servodem::fix {
 
 struct ParticleTemplateParams {
-  std::int64_t seed = 0;       ///< prime > 10000 (only checked: constant values draw nothing)
-  int type = 1;                ///< atom type of the inserted particles
-  double density = 0;          ///< [kg/m^3]
-  double radius = 0;           ///< [m]
-  double volume_limit = 1e-12; ///< particles below this volume are refused [m^3]
-  bool relative = false;       ///< `relative` (accepted for compatibility; no effect on constants)
+  std::int64_t seed = 0;        ///< prime > 10000 (only checked: constant values draw nothing)
+  int type = 1;                 ///< atom type of the inserted particles
+  double density = 0;           ///< [kg/m^3]
+  double radius = 0;            ///< [m]
+  double volume_limit = 1e-12;  ///< particles below this volume are refused [m^3]
+  bool relative = false;        ///< `relative` (accepted for compatibility; no effect on constants)
 };
 
 ParticleTemplateParams parse_particletemplate_sphere(FixArgs& a);
@@ -24,9 +24,9 @@ class ParticleTemplateSphere : public core::Fix {
   ParticleTemplateSphere(std::string fix_id, std::uint32_t group_bit, ParticleTemplateParams p);
   const ParticleTemplateParams& params() const { return params_; }
   int type() const { return params_.type; }
-  double radius() const { return params_.radius; }    ///< [m]
-  double density() const { return params_.density; }  ///< [kg/m^3]
-  double volume() const;                               ///< [m^3]
+  double radius() const { return params_.radius; }            ///< [m]
+  double density() const { return params_.density; }          ///< [kg/m^3]
+  double volume() const;                                      ///< [m^3]
   double mass() const { return volume() * params_.density; }  ///< [kg]
 
  private:

@@ -1,9 +1,9 @@
 #include "fix/print.h"
 
+#include <fmt/format.h>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fmt/format.h>
 #include <system_error>
 
 #include "util/error.h"
@@ -16,7 +16,8 @@ PrintParams parse_print(FixArgs& a) {
   if (p.every < 1) a.args.fail(a.args.previous(), "fix print needs an interval N >= 1");
   p.text = a.args.next("the text to print (in quotes)");
   while (!a.args.done()) {
-    const std::string kw = a.args.choice("a fix print keyword", {"file", "append", "screen", "title"});
+    const std::string kw =
+        a.args.choice("a fix print keyword", {"file", "append", "screen", "title"});
     if (kw == "file" || kw == "append") {
       const script::Word& f = a.args.next("a file name");
       p.file = f.text;
@@ -42,7 +43,8 @@ FixPrint::FixPrint(FixArgs& a, PrintParams params)
   file_ = std::fopen(params_.file.c_str(), params_.append ? "a" : "w");
   if (!file_)
     throw Error(ErrorKind::io,
-                fmt::format("fix {} print: cannot open file '{}': {}", id, params_.file, std::strerror(errno)),
+                fmt::format("fix {} print: cannot open file '{}': {}", id, params_.file,
+                            std::strerror(errno)),
                 params_.file_span);
   if (params_.has_title)
     std::fprintf(file_, "%s\n", params_.title.c_str());
@@ -65,6 +67,8 @@ void FixPrint::end_of_step(core::Simulation& sim) {
   if (params_.screen) sim.console.to_screen(text + "\n");
 }
 
-std::unique_ptr<core::Fix> make_print(FixArgs& a) { return std::make_unique<FixPrint>(a, parse_print(a)); }
+std::unique_ptr<core::Fix> make_print(FixArgs& a) {
+  return std::make_unique<FixPrint>(a, parse_print(a));
+}
 
 }  // namespace servodem::fix

@@ -12,9 +12,9 @@
 namespace servodem::fix {
 
 struct PrintParams {
-  long long every = 1;   ///< N [steps]
-  script::Word text;     ///< the quoted text, substituted at each print
-  std::string file;      ///< "" = no file
+  long long every = 1;  ///< N [steps]
+  script::Word text;    ///< the quoted text, substituted at each print
+  std::string file;     ///< "" = no file
   SourceSpan file_span;
   bool append = false;
   bool screen = true;
@@ -33,7 +33,9 @@ class FixPrint : public core::Fix {
   void end_of_step(core::Simulation& sim) override;
   const PrintParams& params() const { return params_; }
   /// Whether this fix prints to the screen at `step`.
-  bool prints_to_screen_at(std::int64_t step) const { return params_.screen && step % params_.every == 0; }
+  bool prints_to_screen_at(std::int64_t step) const {
+    return params_.screen && step % params_.every == 0;
+  }
 
  private:
   PrintParams params_;

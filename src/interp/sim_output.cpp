@@ -2,8 +2,8 @@
 // progress line. Dumps are StepObservers; each is checked (fields, meshes, writable path) at its
 // command so a mistake points at the script word, never mid-run.
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 
 #include "compute/computes.h"
 #include "fix/mesh_surface.h"
@@ -21,7 +21,8 @@ namespace servodem::interp {
 namespace {
 
 void remove_observer(core::Simulation& sim, core::StepObserver* o) {
-  sim.observers.erase(std::remove(sim.observers.begin(), sim.observers.end(), o), sim.observers.end());
+  sim.observers.erase(std::remove(sim.observers.begin(), sim.observers.end(), o),
+                      sim.observers.end());
 }
 
 bool is_integer_field(const std::string& name) {
@@ -54,10 +55,12 @@ void SimulationSession::register_output() {
     const std::int64_t every = thermo_settings_.every;
     if (every > 0 && step % every == 0) return true;
     for (const auto& f : sim_.fixes)
-      if (auto* p = dynamic_cast<const fix::FixPrint*>(f.get()); p && p->prints_to_screen_at(step)) return true;
+      if (auto* p = dynamic_cast<const fix::FixPrint*>(f.get()); p && p->prints_to_screen_at(step))
+        return true;
     return false;
   };
-  progress_ = std::make_unique<io::ProgressLine>(stderr, io::ProgressLine::stderr_is_terminal(), screen_due);
+  progress_ = std::make_unique<io::ProgressLine>(stderr, io::ProgressLine::stderr_is_terminal(),
+                                                 screen_due);
   sim_.observers.push_back(progress_.get());
 }
 
@@ -94,20 +97,27 @@ void SimulationSession::cmd_dump(Command& c) {
       } else if (w.text.rfind("c_", 0) == 0) {
         std::string cid;
         int index = 0;
-        if (!split_index(w.text.substr(2), cid, index)) c.args.fail(w, fmt::format("bad compute reference '{}'", w.text));
+        if (!split_index(w.text.substr(2), cid, index))
+          c.args.fail(w, fmt::format("bad compute reference '{}'", w.text));
         core::Compute* comp = sim_.find_compute(cid);
-        if (!comp) c.args.fail(w, fmt::format("could not find dump {} compute ID '{}'", s.style, cid));
+        if (!comp)
+          c.args.fail(w, fmt::format("could not find dump {} compute ID '{}'", s.style, cid));
         if (comp->peratom_columns() == 0)
-          c.args.fail(w, fmt::format("dump {} compute '{}' does not compute per-particle values", s.style, cid));
+          c.args.fail(w, fmt::format("dump {} compute '{}' does not compute per-particle values",
+                                     s.style, cid));
         if (index > comp->peratom_columns() || (index == 0 && comp->peratom_columns() > 1))
-          c.args.fail(w, fmt::format("dump {} compute '{}' has {} per-particle column(s); {} is out of range", s.style,
-                                     cid, comp->peratom_columns(), index == 0 ? std::string("no index") : w.text));
+          c.args.fail(
+              w,
+              fmt::format("dump {} compute '{}' has {} per-particle column(s); {} is out of range",
+                          s.style, cid, comp->peratom_columns(),
+                          index == 0 ? std::string("no index") : w.text));
         const int column = index == 0 ? 0 : index - 1;
         const std::string dump_id = s.id;
         col.fill = [cid, column, dump_id](core::Simulation& sim, std::vector<double>& out) {
           core::Compute* cc = sim.find_compute(cid);
           if (!cc || cc->peratom_columns() <= column)
-            setup_error(fmt::format("dump {}: compute '{}' no longer exists or lost column {}", dump_id, cid, column + 1));
+            setup_error(fmt::format("dump {}: compute '{}' no longer exists or lost column {}",
+                                    dump_id, cid, column + 1));
           cc->peratom(sim, column, out);
         };
       } else if (w.text.rfind("v_", 0) == 0) {
@@ -116,19 +126,22 @@ void SimulationSession::cmd_dump(Command& c) {
           c.args.fail(w, fmt::format("could not find dump {} variable name '{}'{}", s.style, name,
                                      did_you_mean(name, interp_.variables().names())));
         if (interp_.variables().style(name) != VariableStyle::atom)
-          c.args.fail(w, fmt::format("dump {} variable '{}' is not an atom-style variable", s.style, name));
+          c.args.fail(
+              w, fmt::format("dump {} variable '{}' is not an atom-style variable", s.style, name));
         const SourceSpan span = w.span;
         col.fill = [this, name, span](core::Simulation&, std::vector<double>& out) {
           interp_.variables().evaluate_atoms(name, span, out);
         };
       } else if (w.text.rfind("f_", 0) == 0) {
-        c.args.fail(w, fmt::format("dump {}: fix '{}' has no per-particle values in servodem", s.style, w.text.substr(2)));
+        c.args.fail(w, fmt::format("dump {}: fix '{}' has no per-particle values in servodem",
+                                   s.style, w.text.substr(2)));
       } else {
         c.args.fail(w, fmt::format("unknown dump {} field '{}'{}", s.style, w.text,
                                    did_you_mean(w.text, compute::particle_field_names())));
       }
       // custom/vtk writes a repeated field once (LIGGGHTS' `type type`); custom repeats it.
-      if (s.style == "custom/vtk" && std::find(seen.begin(), seen.end(), w.text) != seen.end()) continue;
+      if (s.style == "custom/vtk" && std::find(seen.begin(), seen.end(), w.text) != seen.end())
+        continue;
       seen.push_back(w.text);
       columns.push_back(std::move(col));
     }
@@ -146,7 +159,9 @@ void SimulationSession::cmd_dump(Command& c) {
         }
       const std::string ext = file.text.size() >= 4 ? file.text.substr(file.text.size() - 4) : "";
       if (ext != ".vtk" && ext != ".vtp")
-        c.args.fail(file, "dump custom/vtk writes legacy '.vtk' or XML '.vtp' files; name the file accordingly");
+        c.args.fail(
+            file,
+            "dump custom/vtk writes legacy '.vtk' or XML '.vtp' files; name the file accordingly");
       dump = std::make_unique<io::DumpCustomVtk>(s, std::move(columns));
     }
   } else {
@@ -155,11 +170,26 @@ void SimulationSession::cmd_dump(Command& c) {
     while (!c.args.done()) {
       const script::Word& w = c.args.next("a mesh fix ID or keyword");
       if (s.style == "mesh/vtk") {
-        if (w.text == "stress") { fields.stress = true; continue; }
-        if (w.text == "stresscomponents") { fields.stresscomponents = true; continue; }
-        if (w.text == "vel") { fields.vel = true; continue; }
-        if (w.text == "id") { fields.id = true; continue; }
-        if (w.text == "area") { fields.area = true; continue; }
+        if (w.text == "stress") {
+          fields.stress = true;
+          continue;
+        }
+        if (w.text == "stresscomponents") {
+          fields.stresscomponents = true;
+          continue;
+        }
+        if (w.text == "vel") {
+          fields.vel = true;
+          continue;
+        }
+        if (w.text == "id") {
+          fields.id = true;
+          continue;
+        }
+        if (w.text == "area") {
+          fields.area = true;
+          continue;
+        }
       }
       core::Fix* f = sim_.find_fix(w.text);
       if (!f || !dynamic_cast<fix::MeshSurface*>(f)) {
@@ -167,24 +197,31 @@ void SimulationSession::cmd_dump(Command& c) {
         for (const auto& x : sim_.fixes)
           if (dynamic_cast<fix::MeshSurface*>(x.get())) names.push_back(x->id);
         if (s.style == "mesh/vtk")
-          for (const char* k : {"stress", "stresscomponents", "vel", "id", "area"}) names.emplace_back(k);
+          for (const char* k : {"stress", "stresscomponents", "vel", "id", "area"})
+            names.emplace_back(k);
         c.args.fail(w, fmt::format("dump {}: '{}' is not a mesh fix{}{}", s.style, w.text,
-                                   s.style == "mesh/vtk" ? " or a mesh/vtk keyword" : "", did_you_mean(w.text, names)));
+                                   s.style == "mesh/vtk" ? " or a mesh/vtk keyword" : "",
+                                   did_you_mean(w.text, names)));
       }
       mesh_ids.push_back(w.text);
     }
     const std::string dump_id = s.id, style = s.style;
     io::MeshResolver resolver = [mesh_ids, dump_id, style](core::Simulation& sim) {
       std::vector<io::MeshSource> out;
-      auto add = [&](fix::MeshSurface* m) { out.push_back({m->id, &m->mesh(), &m->triangle_forces()}); };
+      auto add = [&](fix::MeshSurface* m) {
+        out.push_back({m->id, &m->mesh(), &m->triangle_forces()});
+      };
       if (mesh_ids.empty()) {
         for (const auto& f : sim.fixes)
           if (auto* m = dynamic_cast<fix::MeshSurface*>(f.get())) add(m);
-        if (out.empty()) sim.console.warning(fmt::format("dump {} {} finds no mesh fix to write", dump_id, style));
+        if (out.empty())
+          sim.console.warning(fmt::format("dump {} {} finds no mesh fix to write", dump_id, style));
       }
       for (const auto& mid : mesh_ids) {
         auto* m = dynamic_cast<fix::MeshSurface*>(sim.find_fix(mid));
-        if (!m) setup_error(fmt::format("dump {} {}: mesh fix '{}' no longer exists", dump_id, style, mid));
+        if (!m)
+          setup_error(
+              fmt::format("dump {} {}: mesh fix '{}' no longer exists", dump_id, style, mid));
         add(m);
       }
       return out;
@@ -212,17 +249,23 @@ void SimulationSession::cmd_dump_modify(Command& c) {
     names.push_back(d->settings().id);
     if (d->settings().id == id.text) dump = d.get();
   }
-  if (!dump) c.args.fail(id, fmt::format("could not find dump_modify ID '{}'{}", id.text, did_you_mean(id.text, names)));
+  if (!dump)
+    c.args.fail(id, fmt::format("could not find dump_modify ID '{}'{}", id.text,
+                                did_you_mean(id.text, names)));
   if (c.args.done()) c.args.fail_expected("a dump_modify keyword");
   io::DumpSettings& s = dump->settings();
   while (!c.args.done()) {
-    const std::string kw =
-        c.args.choice("a dump_modify keyword", {"sort", "first", "pad", "every", "flush", "append", "label"});
+    const std::string kw = c.args.choice(
+        "a dump_modify keyword", {"sort", "first", "pad", "every", "flush", "append", "label"});
     if (kw == "sort") {
       const script::Word& w = c.args.next("'id' or 'off'");
-      if (w.text == "id") s.sort_by_id = true;
-      else if (w.text == "off") s.sort_by_id = false;
-      else c.args.fail(w, fmt::format("dump_modify sort takes 'id' or 'off' in servodem, got '{}'", w.text));
+      if (w.text == "id")
+        s.sort_by_id = true;
+      else if (w.text == "off")
+        s.sort_by_id = false;
+      else
+        c.args.fail(
+            w, fmt::format("dump_modify sort takes 'id' or 'off' in servodem, got '{}'", w.text));
     } else if (kw == "first") {
       s.first = c.args.yes_no();
     } else if (kw == "pad") {
@@ -254,7 +297,8 @@ void SimulationSession::cmd_undump(Command& c) {
     dumps_.erase(dumps_.begin() + static_cast<std::ptrdiff_t>(k));
     return;
   }
-  c.args.fail(id, fmt::format("could not find undump ID '{}'{}", id.text, did_you_mean(id.text, names)));
+  c.args.fail(
+      id, fmt::format("could not find undump ID '{}'{}", id.text, did_you_mean(id.text, names)));
 }
 
 void SimulationSession::set_thermo_log(const std::string& path, bool append) {

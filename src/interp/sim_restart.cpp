@@ -2,9 +2,9 @@
 // FILE`, and the LIGGGHTS redefinition semantics: after read_restart the script defines the
 // pair style and the fixes again, and a fix with the same ID and style takes its section.
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <filesystem>
-#include <fmt/format.h>
 #include <optional>
 
 #include "interp/sim_session.h"
@@ -27,18 +27,22 @@ class PeriodicRestart : public core::StepObserver {
     if (every <= 0 || files.empty() || sim.step % every != 0) return;
     std::string path = files[next_file];
     if (files.size() == 2) next_file = 1 - next_file;
-    if (auto star = path.find('*'); star != std::string::npos) path.replace(star, 1, std::to_string(sim.step));
+    if (auto star = path.find('*'); star != std::string::npos)
+      path.replace(star, 1, std::to_string(sim.step));
     try {
       io::write_restart_file(path, io::collect_restart_state(sim, program_version));
     } catch (Error& e) {
-      throw Error(e.kind(), fmt::format("{} (restart every {} steps, at step {})", e.message(), every, sim.step),
-                  defined_at);
+      throw Error(
+          e.kind(),
+          fmt::format("{} (restart every {} steps, at step {})", e.message(), every, sim.step),
+          defined_at);
     }
   }
 };
 
 std::string with_step(std::string path, std::int64_t step) {
-  if (auto star = path.find('*'); star != std::string::npos) path.replace(star, 1, std::to_string(step));
+  if (auto star = path.find('*'); star != std::string::npos)
+    path.replace(star, 1, std::to_string(step));
   return path;
 }
 
@@ -46,7 +50,8 @@ std::string with_step(std::string path, std::int64_t step) {
 std::optional<std::string> newest_matching(const std::string& pattern) {
   const auto star = pattern.find('*');
   const std::filesystem::path p(pattern);
-  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+  const std::filesystem::path dir =
+      p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
   const std::string name = p.filename().string();
   const auto name_star = name.find('*');
   const std::string before = name.substr(0, name_star), after = name.substr(name_star + 1);
@@ -59,7 +64,8 @@ std::optional<std::string> newest_matching(const std::string& pattern) {
         f.compare(f.size() - after.size(), after.size(), after) != 0)
       continue;
     const std::string digits = f.substr(before.size(), f.size() - before.size() - after.size());
-    if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
+    if (digits.empty() ||
+        !std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
       continue;
     const long long step = std::stoll(digits);
     if (step > best_step) {
@@ -94,9 +100,12 @@ void SimulationSession::cmd_write_restart(Command& c) {
   if (!c.args.done()) {
     const script::Word& w = c.args.peek();
     if (w.text == "fileper" || w.text == "nfile")
-      c.args.fail(w, fmt::format("write_restart {} writes one file per processor group in parallel LIGGGHTS; servodem "
-                                 "is serial and writes one file",
-                                 w.text));
+      c.args.fail(
+          w,
+          fmt::format(
+              "write_restart {} writes one file per processor group in parallel LIGGGHTS; servodem "
+              "is serial and writes one file",
+              w.text));
     c.args.expect_end();
   }
   const std::string path = with_step(file.text, sim_.step);
@@ -123,14 +132,17 @@ void SimulationSession::cmd_restart(Command& c) {
   if (!c.args.done()) {
     const script::Word& w = c.args.peek();
     if (w.text == "fileper" || w.text == "nfile")
-      c.args.fail(w, fmt::format("restart {} writes one file per processor group in parallel LIGGGHTS; servodem is "
-                                 "serial and writes one file",
-                                 w.text));
+      c.args.fail(
+          w, fmt::format(
+                 "restart {} writes one file per processor group in parallel LIGGGHTS; servodem is "
+                 "serial and writes one file",
+                 w.text));
     files.push_back(c.args.next("a second restart file name").text);
   }
   c.args.expect_end();
   if (files.size() == 2 && files[0] == files[1])
-    c.args.fail(c.args.previous(), "the two restart file names must differ (they are written in turn)");
+    c.args.fail(c.args.previous(),
+                "the two restart file names must differ (they are written in turn)");
   p.every = every;
   p.files = files;
   p.next_file = 0;
@@ -145,10 +157,13 @@ void SimulationSession::cmd_read_restart(Command& c) {
   const script::Word& file = c.args.next("a restart file name");
   while (!c.args.done()) {
     // `remap` only matters for parallel runs where atoms are redistributed.
-    if (!c.args.accept("remap")) c.args.fail(c.args.peek(), fmt::format("unknown read_restart keyword '{}'", c.args.peek().text));
+    if (!c.args.accept("remap"))
+      c.args.fail(c.args.peek(),
+                  fmt::format("unknown read_restart keyword '{}'", c.args.peek().text));
   }
   if (sim_.box.defined)
-    c.args.fail(c.name, "read_restart must come before the simulation box is defined (it creates the box)");
+    c.args.fail(c.name,
+                "read_restart must come before the simulation box is defined (it creates the box)");
   std::string path = file.text;
   if (path.find('*') != std::string::npos) {
     auto found = newest_matching(path);
@@ -172,45 +187,52 @@ void SimulationSession::cmd_read_restart(Command& c) {
       pend.style = s.style;
       pend.label = s.label;
       pend.version = s.version;
-      pend.payload.assign(f.bytes.begin() + static_cast<std::ptrdiff_t>(s.payload_offset),
-                          f.bytes.begin() + static_cast<std::ptrdiff_t>(s.payload_offset + s.payload_size));
+      pend.payload.assign(f.data + s.payload_offset, f.data + s.payload_offset + s.payload_size);
       r.pending.push_back(std::move(pend));
     }
   } catch (Error& e) {
     throw Error(e.kind(), e.message(), file.span);
   }
   pending_restart_ = true;
-  console_.to_both(fmt::format("Reading restart file '{}' written by {} at step {}\n", path, r.meta.program_version,
-                               sim_.step));
-  console_.to_both(fmt::format("  orthogonal box = ({} {} {}) to ({} {} {})\n", sim_.box.lo.x, sim_.box.lo.y,
-                               sim_.box.lo.z, sim_.box.hi.x, sim_.box.hi.y, sim_.box.hi.z));
+  console_.to_both(fmt::format("Reading restart file '{}' written by {} at step {}\n", path,
+                               r.meta.program_version, sim_.step));
+  console_.to_both(fmt::format("  orthogonal box = ({} {} {}) to ({} {} {})\n", sim_.box.lo.x,
+                               sim_.box.lo.y, sim_.box.lo.z, sim_.box.hi.x, sim_.box.hi.y,
+                               sim_.box.hi.z));
   console_.to_both(fmt::format("  {} atoms\n", sim_.particles.size()));
 }
 
 void SimulationSession::claim_restart_state(core::Fix& f) {
   RestartState& r = *restart_;
-  const bool was_defined = std::any_of(r.meta.fixes.begin(), r.meta.fixes.end(),
-                                       [&](const auto& x) { return x.first == f.id && x.second == f.style; });
+  const bool was_defined =
+      std::any_of(r.meta.fixes.begin(), r.meta.fixes.end(),
+                  [&](const auto& x) { return x.first == f.id && x.second == f.style; });
   // A fix the file did not have changes the physics: the next run recomputes the forces.
   if (!was_defined) sim_.forces_current = false;
   for (RestartState::Pending& p : r.pending) {
     if (p.id != f.id || p.claimed) continue;
     if (p.style != f.style)
-      setup_error(fmt::format("fix {} {}: the restart file '{}' holds the state of fix {} with style {}; define it "
-                              "with style {} to continue from that state, or use another fix ID to start afresh",
-                              f.id, f.style, r.path, p.id, p.style, p.style),
-                  f.defined_at);
+      setup_error(
+          fmt::format(
+              "fix {} {}: the restart file '{}' holds the state of fix {} with style {}; define it "
+              "with style {} to continue from that state, or use another fix ID to start afresh",
+              f.id, f.style, r.path, p.id, p.style, p.style),
+          f.defined_at);
     p.claimed = true;
     if (!f.has_restart_state()) {
-      console_.warning(fmt::format("fix {} {}: the restart file '{}' holds state for it, but this fix keeps none; ignored",
-                                   f.id, f.style, r.path));
+      console_.warning(fmt::format(
+          "fix {} {}: the restart file '{}' holds state for it, but this fix keeps none; ignored",
+          f.id, f.style, r.path));
       return;
     }
-    core::StateReader in(p.payload.data(), p.payload.size(), fmt::format("restart file '{}', {}", r.path, p.label));
+    core::StateReader in(p.payload.data(), p.payload.size(),
+                         fmt::format("restart file '{}', {}", r.path, p.label));
     f.read_restart(in, static_cast<int>(p.version));
     if (in.remaining() != 0)
-      io_error(fmt::format("{}: {} byte(s) left over after fix {} read its state (corrupt section or another version)",
-                           in.what(), in.remaining(), f.id));
+      io_error(
+          fmt::format("{}: {} byte(s) left over after fix {} read its state (corrupt section or "
+                      "another version)",
+                      in.what(), in.remaining(), f.id));
     return;
   }
 }
@@ -220,17 +242,19 @@ void SimulationSession::finish_pending_restart() {
   RestartState& r = *restart_;
   for (const RestartState::Pending& p : r.pending)
     if (!p.claimed)
-      console_.warning(fmt::format("restart file '{}': no fix claimed the state of fix {} ({}); define 'fix {} … {} …' "
-                                   "before the first run to continue it",
-                                   r.path, p.id, p.style, p.id, p.style));
+      console_.warning(fmt::format(
+          "restart file '{}': no fix claimed the state of fix {} ({}); define 'fix {} … {} …' "
+          "before the first run to continue it",
+          r.path, p.id, p.style, p.id, p.style));
   const std::string now = sim_.pair ? sim_.pair->style : std::string();
   if (now != r.meta.pair_style) sim_.forces_current = false;
   if (r.pair_contacts > 0) {
     const int hs = sim_.pair ? sim_.pair->history_size() : 0;
     if (hs != r.pair_history_size)
-      console_.warning(fmt::format("restart file '{}': the history of {} particle-particle contact(s) was not used: "
-                                   "the pair style now keeps {} history value(s) per contact, the file {}",
-                                   r.path, r.pair_contacts, hs, r.pair_history_size));
+      console_.warning(fmt::format(
+          "restart file '{}': the history of {} particle-particle contact(s) was not used: "
+          "the pair style now keeps {} history value(s) per contact, the file {}",
+          r.path, r.pair_contacts, hs, r.pair_history_size));
   }
   r.pending.clear();
   r.pair_contacts = 0;

@@ -187,6 +187,9 @@ void SimulationSession::register_commands() {
       {"dump_modify", &SimulationSession::cmd_dump_modify, true},
       {"undump", &SimulationSession::cmd_undump, true},
       {"thermo_log", &SimulationSession::cmd_thermo_log, true},
+      {"write_restart", &SimulationSession::cmd_write_restart, true},
+      {"restart", &SimulationSession::cmd_restart, true},
+      {"read_restart", &SimulationSession::cmd_read_restart, true},
   };
   for (const Row& r : rows) {
     Handler h = r.handler;

@@ -3,9 +3,12 @@
 #include <map>
 #include <string>
 
+#include "fix/adapt.h"
+#include "fix/check_timestep_gran.h"
 #include "fix/fix_args.h"
 #include "fix/gravity.h"
 #include "fix/insert_pack.h"
+#include "fix/insert_stream.h"
 #include "fix/particledistribution_discrete.h"
 #include "fix/particletemplate_sphere.h"
 #include "fix/mesh_surface.h"
@@ -27,6 +30,9 @@ std::map<std::string, fix::FixFactory> make_fix_styles() {
       {"particledistribution/discrete", fix::make_particledistribution_discrete},
       {"particledistribution/discrete/numberbased", fix::make_particledistribution_discrete_numberbased},
       {"insert/pack", fix::make_insert_pack},
+      {"insert/stream", fix::make_insert_stream},
+      {"check/timestep/gran", fix::make_check_timestep_gran},
+      {"adapt", fix::make_adapt},
       {"wall/gran", fix::make_wall_gran},
       {"mesh/surface", fix::make_mesh_surface},
       {"mesh/surface/planar", fix::make_mesh_surface},

@@ -1,11 +1,11 @@
 #include "io/dump_base.h"
 
+#include <fmt/format.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fmt/format.h>
 #include <system_error>
-#include <unistd.h>
 
 #include "util/error.h"
 
@@ -28,10 +28,11 @@ void check_writable(const std::string& path, const std::string& what) {
   if (!fs::exists(dir, ec)) {
     fs::create_directories(dir, ec);
     if (ec)
-      io_error(fmt::format("cannot write {} '{}': cannot create folder '{}': {}", what, path, dir.string(),
-                           ec.message()));
+      io_error(fmt::format("cannot write {} '{}': cannot create folder '{}': {}", what, path,
+                           dir.string(), ec.message()));
   }
-  if (!fs::is_directory(dir, ec)) io_error(fmt::format("cannot write {} '{}': '{}' is not a folder", what, path, dir.string()));
+  if (!fs::is_directory(dir, ec))
+    io_error(fmt::format("cannot write {} '{}': '{}' is not a folder", what, path, dir.string()));
   if (::access(dir.c_str(), W_OK) != 0)
     io_error(fmt::format("cannot write {} '{}': {}", what, path, std::strerror(errno)));
   if (fs::exists(p, ec) && ::access(p.c_str(), W_OK) != 0)
@@ -57,7 +58,8 @@ TimeSeriesIndex::TimeSeriesIndex(const std::string& pattern) {
   const auto name_star = name.find('*');
   std::string stem = name.substr(0, name_star);
   // "x_*.vtk" → "x": drop separators left dangling by the step number.
-  while (!stem.empty() && (stem.back() == '_' || stem.back() == '-' || stem.back() == '.')) stem.pop_back();
+  while (!stem.empty() && (stem.back() == '_' || stem.back() == '-' || stem.back() == '.'))
+    stem.pop_back();
   if (stem.empty()) stem = "series";
   json_ = ext == ".vtk";
   const fs::path index = p.parent_path() / (stem + (json_ ? ".vtk.series" : ".pvd"));
@@ -67,27 +69,32 @@ TimeSeriesIndex::TimeSeriesIndex(const std::string& pattern) {
 void TimeSeriesIndex::add(const std::string& snapshot, double time) {
   if (path_.empty()) return;
   const fs::path dir = fs::path(path_).parent_path();
-  std::string rel = fs::path(snapshot).lexically_relative(dir.empty() ? fs::path(".") : dir).string();
+  std::string rel =
+      fs::path(snapshot).lexically_relative(dir.empty() ? fs::path(".") : dir).string();
   if (rel.empty()) rel = snapshot;
   entries_.push_back({rel, time});
   std::string out;
   if (json_) {
     out = "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
     for (std::size_t k = 0; k < entries_.size(); ++k)
-      out += fmt::format("    {{ \"name\" : \"{}\", \"time\" : {:.17g} }}{}\n", entries_[k].file, entries_[k].time,
-                         k + 1 < entries_.size() ? "," : "");
+      out += fmt::format("    {{ \"name\" : \"{}\", \"time\" : {} }}{}\n", entries_[k].file,
+                         entries_[k].time, k + 1 < entries_.size() ? "," : "");
     out += "  ]\n}\n";
   } else {
-    out = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-          "  <Collection>\n";
+    out =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+        "byte_order=\"LittleEndian\">\n"
+        "  <Collection>\n";
     for (const Entry& e : entries_)
-      out += fmt::format("    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", e.time, e.file);
+      out += fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
+                         e.time, e.file);
     out += "  </Collection>\n</VTKFile>\n";
   }
   // Write beside and rename, so a viewer never reads a half-written index.
   const std::string tmp = path_ + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) io_error(fmt::format("cannot write time-series index '{}': {}", path_, std::strerror(errno)));
+  if (!f)
+    io_error(fmt::format("cannot write time-series index '{}': {}", path_, std::strerror(errno)));
   std::fwrite(out.data(), 1, out.size(), f);
   std::fclose(f);
   std::error_code ec;
@@ -97,7 +104,9 @@ void TimeSeriesIndex::add(const std::string& snapshot, double time) {
 
 // ---- schedule ------------------------------------------------------------------------------
 
-void Dump::open(core::Simulation&) { check_writable(snapshot_path(settings_.pattern, 0, settings_.pad), "dump file"); }
+void Dump::open(core::Simulation&) {
+  check_writable(snapshot_path(settings_.pattern, 0, settings_.pad), "dump file");
+}
 
 void Dump::write(core::Simulation& sim) {
   write_snapshot(sim, snapshot_path(settings_.pattern, sim.step, settings_.pad));
@@ -110,7 +119,8 @@ void Dump::run_setup(core::Simulation& sim) {
   const std::int64_t n = settings_.every;
   // LAMMPS: a snapshot at setup when the step is a multiple of N (once per step), or, with
   // `first yes`, when the dump has not written anything yet.
-  const bool due = (sim.step % n == 0 && last_step_ != sim.step) || (last_step_ < 0 && settings_.first);
+  const bool due =
+      (sim.step % n == 0 && last_step_ != sim.step) || (last_step_ < 0 && settings_.first);
   if (due) write(sim);
   next_step_ = (sim.step / n) * n + n;
 }

@@ -29,7 +29,9 @@ struct DumpSettings {
 };
 
 /// Whether the pattern makes one file per snapshot.
-inline bool is_multifile(const std::string& pattern) { return pattern.find('*') != std::string::npos; }
+inline bool is_multifile(const std::string& pattern) {
+  return pattern.find('*') != std::string::npos;
+}
 
 /// The file name of the snapshot at `step` (`*` replaced, zero-padded to `pad` digits).
 std::string snapshot_path(const std::string& pattern, std::int64_t step, int pad = 0);

@@ -1,9 +1,9 @@
 #include "io/dump_custom.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <fmt/format.h>
 #include <iterator>
 
 #include "util/error.h"
@@ -17,7 +17,8 @@ void ParticleDump::gather(core::Simulation& sim) {
   for (std::size_t i = 0; i < n; ++i)
     if (p.mask[i] & settings_.groupbit) selected_.push_back(static_cast<std::uint32_t>(i));
   if (settings_.sort_by_id)
-    std::sort(selected_.begin(), selected_.end(), [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
+    std::sort(selected_.begin(), selected_.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
   values_.resize(columns_.size());
   for (std::size_t c = 0; c < columns_.size(); ++c) {
     columns_[c].fill(sim, values_[c]);
@@ -50,7 +51,8 @@ void DumpCustom::run_end(core::Simulation&) {
 std::string DumpCustom::header(const core::Simulation& sim, std::size_t count) const {
   std::string h = fmt::format("ITEM: TIMESTEP\n{}\n", sim.step);
   if (!settings_.label.empty()) h += fmt::format("ITEM: LABEL\n{}\n", settings_.label);
-  h += fmt::format("ITEM: NUMBER OF ATOMS\n{}\nITEM: BOX BOUNDS {}\n", count, sim.box.boundary_text());
+  h += fmt::format("ITEM: NUMBER OF ATOMS\n{}\nITEM: BOX BOUNDS {}\n", count,
+                   sim.box.boundary_text());
   for (int d = 0; d < 3; ++d) {
     append_g(h, sim.box.lo[d]);
     h += ' ';
@@ -87,10 +89,12 @@ void DumpCustom::write_snapshot(core::Simulation& sim, const std::string& path) 
   }
   const bool ok = std::fwrite(text_.data(), 1, text_.size(), f) == text_.size();
   if (f != file_) {
-    if (std::fclose(f) != 0 || !ok) io_error(fmt::format("cannot write dump file '{}': {}", path, std::strerror(errno)));
+    if (std::fclose(f) != 0 || !ok)
+      io_error(fmt::format("cannot write dump file '{}': {}", path, std::strerror(errno)));
   } else {
     if (settings_.flush) std::fflush(f);
-    if (!ok || std::ferror(f)) io_error(fmt::format("cannot write dump file '{}': {}", path, std::strerror(errno)));
+    if (!ok || std::ferror(f))
+      io_error(fmt::format("cannot write dump file '{}': {}", path, std::strerror(errno)));
   }
 }
 

@@ -18,7 +18,8 @@ void DumpMeshVtk::write_snapshot(core::Simulation& sim, const std::string& path)
   if (fields_.stress) pressure.reserve(n), shear.reserve(n);
   for (const MeshSource& m : meshes_) {
     const mesh::TriMesh& t = *m.mesh;
-    const bool has_f = m.triangle_forces && m.triangle_forces->size() == static_cast<std::size_t>(t.size());
+    const bool has_f =
+        m.triangle_forces && m.triangle_forces->size() == static_cast<std::size_t>(t.size());
     for (int k = 0; k < t.size(); ++k) {
       const Vec3 f = has_f ? (*m.triangle_forces)[static_cast<std::size_t>(k)] : Vec3{};
       const double a = t.area(k);
@@ -29,7 +30,9 @@ void DumpMeshVtk::write_snapshot(core::Simulation& sim, const std::string& path)
         shear.push_back(norm(f - fn * t.normal(k)) * inv);
       }
       if (fields_.stresscomponents) stress.push_back(f * inv);
-      if (fields_.vel) vel.push_back((t.node_velocity(k, 0) + t.node_velocity(k, 1) + t.node_velocity(k, 2)) / 3.0);
+      if (fields_.vel)
+        vel.push_back((t.node_velocity(k, 0) + t.node_velocity(k, 1) + t.node_velocity(k, 2)) /
+                      3.0);
       if (fields_.id) meshid.push_back(static_cast<double>(t.file_index(k)));
       if (fields_.area) area.push_back(a);
     }

@@ -21,7 +21,10 @@ struct MeshVtkFields {
 class DumpMeshVtk : public Dump {
  public:
   DumpMeshVtk(DumpSettings settings, MeshVtkFields fields, MeshResolver resolver)
-      : Dump(std::move(settings)), fields_(fields), resolver_(std::move(resolver)), index_(settings_.pattern) {}
+      : Dump(std::move(settings)),
+        fields_(fields),
+        resolver_(std::move(resolver)),
+        index_(settings_.pattern) {}
   void init(core::Simulation& sim) override { meshes_ = resolver_(sim); }
 
  protected:

@@ -73,7 +73,8 @@ void ThermoLog::run_setup(core::Simulation& sim) {
   // The session checked the keywords when it configured the screen thermo.
   columns_.clear();
   for (const auto& k : settings_.keywords)
-    columns_.push_back(make_thermo_column(sim, k, [](const std::string& msg) { setup_error(msg); }));
+    columns_.push_back(
+        make_thermo_column(sim, k, [](const std::string& msg) { setup_error(msg); }));
   std::string header;
   for (std::size_t k = 0; k < columns_.size(); ++k) {
     const ThermoColumn& c = columns_[k];

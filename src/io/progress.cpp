@@ -1,8 +1,8 @@
 #include "io/progress.h"
 
-#include <cstdlib>
 #include <fmt/format.h>
 #include <unistd.h>
+#include <cstdlib>
 
 namespace servodem::io {
 
@@ -18,13 +18,17 @@ bool ProgressLine::stderr_is_terminal() {
   return ::isatty(STDERR_FILENO) == 1;
 }
 
-std::string ProgressLine::text(std::int64_t done, std::int64_t total, double seconds, std::size_t particles) {
-  const double pct = total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0;
-  const double rate = seconds > 0 ? static_cast<double>(done) * static_cast<double>(particles) / seconds : 0.0;
-  const double left = done > 0 ? seconds / static_cast<double>(done) * static_cast<double>(total - done) : 0.0;
+std::string ProgressLine::text(std::int64_t done, std::int64_t total, double seconds,
+                               std::size_t particles) {
+  const double pct =
+      total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0;
+  const double rate =
+      seconds > 0 ? static_cast<double>(done) * static_cast<double>(particles) / seconds : 0.0;
+  const double left =
+      done > 0 ? seconds / static_cast<double>(done) * static_cast<double>(total - done) : 0.0;
   const long s = static_cast<long>(left + 0.5);
-  return fmt::format("step {}/{} ({:.1f}%)  {:.3g} particle-steps/s  {}:{:02}:{:02} left", done, total, pct, rate,
-                     s / 3600, (s / 60) % 60, s % 60);
+  return fmt::format("step {}/{} ({:.1f}%)  {:.3g} particle-steps/s  {}:{:02}:{:02} left", done,
+                     total, pct, rate, s / 3600, (s / 60) % 60, s % 60);
 }
 
 void ProgressLine::erase() {
@@ -51,8 +55,9 @@ void ProgressLine::after_step(core::Simulation& sim) {
   if (since_start < delay_) return;
   if (shown_ && std::chrono::duration<double>(now - last_draw_).count() < interval_) return;
   last_draw_ = now;
-  const std::string line = text(sim.step - sim.run_first_step, sim.run_last_step - sim.run_first_step, since_start,
-                                sim.particles.size());
+  const std::string line =
+      text(sim.step - sim.run_first_step, sim.run_last_step - sim.run_first_step, since_start,
+           sim.particles.size());
   std::fprintf(out_, "\r%s\033[K", line.c_str());
   std::fflush(out_);
   shown_ = true;

@@ -20,7 +20,8 @@ class ProgressLine : public core::StepObserver {
   /// `out` is the stream (stderr); `enabled` false turns the line off (not a terminal).
   /// `screen_due(step)` tells whether the screen prints at that step (the line is erased the
   /// step before); it returns nullopt when that is not known (the line then stays off).
-  ProgressLine(std::FILE* out, bool enabled, std::function<std::optional<bool>(std::int64_t)> screen_due);
+  ProgressLine(std::FILE* out, bool enabled,
+               std::function<std::optional<bool>(std::int64_t)> screen_due);
 
   /// True when standard error is a terminal (and SERVODEM_PROGRESS is not "0").
   static bool stderr_is_terminal();
@@ -30,7 +31,8 @@ class ProgressLine : public core::StepObserver {
   void run_end(core::Simulation& sim) override;
 
   /// The text of the line for `done` of `total` steps after `seconds` [s] with `particles`.
-  static std::string text(std::int64_t done, std::int64_t total, double seconds, std::size_t particles);
+  static std::string text(std::int64_t done, std::int64_t total, double seconds,
+                          std::size_t particles);
 
  private:
   void erase();
@@ -39,8 +41,8 @@ class ProgressLine : public core::StepObserver {
   bool enabled_;
   std::function<std::optional<bool>(std::int64_t)> screen_due_;
   bool shown_ = false;
-  double delay_ = 1.0;     // seconds before the first draw, so short runs stay quiet
-  double interval_ = 0.25; // seconds between redraws
+  double delay_ = 1.0;      // seconds before the first draw, so short runs stay quiet
+  double interval_ = 0.25;  // seconds between redraws
   std::chrono::steady_clock::time_point start_, last_draw_;
   std::int64_t particle_steps_ = 0;
 };

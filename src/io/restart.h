@@ -14,6 +14,8 @@
 // same folder, fsynced and renamed over FILE, so FILE is always a complete restart.
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,12 +41,20 @@ std::string section_kind_name(std::uint32_t kind);
 /// CRC-32C (Castagnoli) of `n` bytes, continuing from `crc` (0 to start).
 std::uint32_t crc32c(const void* data, std::size_t n, std::uint32_t crc = 0);
 
-/// One section on its way into a file.
+/// Receives payload bytes while a file is written.
+using ByteSink = std::function<void(const void* data, std::size_t bytes)>;
+
+/// One section on its way into a file. Its payload is `payload`'s bytes, then `arrays`
+/// (written from where they are, without a copy), then what `stream` produces.
 struct OutSection {
   SectionKind kind;
   std::uint32_t version = 1;
   std::string id, style;
   core::StateWriter payload;
+  std::vector<std::pair<const void*, std::size_t>> arrays;
+  std::function<void(const ByteSink&)> stream;
+  std::size_t stream_bytes = 0;  ///< exactly what `stream` writes
+  std::size_t size() const;
 };
 
 /// One section of a file that was read and checked; the payload points into RestartFile::bytes.
@@ -58,11 +68,13 @@ struct InSection {
   std::string label;
 };
 
-/// A whole restart file in memory, verified.
+/// A whole restart file in memory (mapped or read), verified.
 struct RestartFile {
   std::string path;
   std::uint32_t format_version = 0;
-  std::vector<std::uint8_t> bytes;
+  const std::uint8_t* data = nullptr;
+  std::size_t size = 0;
+  std::shared_ptr<const void> storage;  ///< keeps `data` alive (a buffer or a file mapping)
   std::vector<InSection> sections;
 
   /// A reader over one section's payload whose errors name the file and the section.
@@ -82,10 +94,14 @@ RestartFile read_restart_file(const std::string& path);
 
 /// Verifies an in-memory image (what read_restart_file does after reading the bytes).
 RestartFile parse_restart_bytes(std::vector<std::uint8_t> bytes, const std::string& path);
+/// The same over bytes kept alive by `storage`.
+RestartFile parse_restart_image(const std::uint8_t* data, std::size_t size,
+                                std::shared_ptr<const void> storage, const std::string& path);
 
 /// The sections for the current state of `sim`: meta, particles, pair history and one per
-/// fix with restart state.
-std::vector<OutSection> collect_restart_state(const core::Simulation& sim, const std::string& program_version);
+/// fix with restart state. They point into `sim`: write them before it changes.
+std::vector<OutSection> collect_restart_state(const core::Simulation& sim,
+                                              const std::string& program_version);
 
 /// What the meta section records besides the simulation fields it restores.
 struct RestartMeta {

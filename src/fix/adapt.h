@@ -1,0 +1,52 @@
+#pragma once
+// `fix ID group adapt N atom diameter v_name [reset no]`: every N steps, the atom-style
+// variable gives each particle of the group its new diameter [m]; the mass follows from the
+// density, and the neighbour lists are rebuilt in the same step. This is how LIGGGHTS users
+// grow particles in place into a dense packing.
+
+#include <string>
+#include <vector>
+
+#include "fix/fix_args.h"
+
+namespace servodem::fix {
+
+/// Per-particle values of atom-style variables, for fixes. The interpreter's bridge behind
+/// core::VariableAccess implements it too; fix adapt finds it with a cross-cast.
+class AtomVariableAccess {
+ public:
+  virtual ~AtomVariableAccess() = default;
+  virtual bool is_atom_style(const std::string& name) const = 0;
+  /// Values indexed by local particle index (out resized to the particle count).
+  virtual void evaluate_atom(const std::string& name, std::vector<double>& out) = 0;
+};
+
+struct AdaptParams {
+  std::int64_t every = 1;
+  std::string variable;  ///< name without `v_`
+  SourceSpan variable_span;
+};
+
+AdaptParams parse_adapt(FixArgs& a);
+
+class Adapt : public core::Fix {
+ public:
+  Adapt(std::string fix_id, std::uint32_t group_bit, AdaptParams p);
+  unsigned stages() const override { return core::stage_pre_exchange; }
+  /// Checks the variable; applies the diameters now when the forces are stale anyway (a new
+  /// fix), so a continued run or a restart stays exact.
+  void init(core::Simulation& sim) override;
+  /// Applies the diameters on multiples of N; true when any radius changed (rebuild now).
+  bool pre_exchange(core::Simulation& sim) override;
+  /// Evaluates the variable and sets radius and mass; returns whether any radius changed.
+  bool apply(core::Simulation& sim);
+
+ private:
+  AdaptParams params_;
+  AtomVariableAccess* access_ = nullptr;
+  std::vector<double> values_;
+};
+
+std::unique_ptr<core::Fix> make_adapt(FixArgs& a);
+
+}  // namespace servodem::fix

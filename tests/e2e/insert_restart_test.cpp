@@ -1,0 +1,106 @@
+// Insertion state (random generator, counters, rate carry, next step) goes into restart files:
+// a stream run of 600 steps and a run of 300 + write_restart + a new process that reads it and
+// runs 300 more print the same digits from step 300 on.
+#include <doctest/doctest.h>
+
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "e2e_support.h"
+
+namespace {
+
+const char* face_stl = R"(solid face
+  facet normal 0 0 1
+    outer loop
+      vertex 0 0 0.08
+      vertex 0.05 0 0.08
+      vertex 0.05 0.05 0.08
+    endloop
+  endfacet
+  facet normal 0 0 1
+    outer loop
+      vertex 0 0 0.08
+      vertex 0.05 0.05 0.08
+      vertex 0 0.05 0.08
+    endloop
+  endfacet
+endsolid face
+)";
+
+// Defined in both processes (LIGGGHTS redefines fixes after read_restart).
+const char* physics = R"(neighbor 0.001 bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype 5.e6
+fix m2 all property/global poissonsRatio peratomtype 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 1e-5
+fix grav all gravity 9.81 vector 0 0 -1
+fix zw all wall/gran model hertz tangential history primitive type 1 zplane 0.0
+fix face all mesh/surface/planar file face.stl type 1
+fix pts1 all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.001
+fix pts2 all particletemplate/sphere 15485867 atom_type 1 density constant 2500 radius constant 0.0013
+fix pdd all particledistribution/discrete 32452843 2 pts1 0.5 pts2 0.5
+fix ins all insert/stream seed 32452867 distributiontemplate pdd nparticles 500 particlerate 7777 &
+    insert_every 70 overlapcheck yes vel constant 0 0 -1 insertion_face face extrude_length 0.01
+fix integr all nve/sphere
+thermo_style custom step atoms ke f_ins[1] f_ins[2]
+thermo_modify format float %.17g
+thermo 50
+)";
+
+const char* head = R"(atom_style granular
+atom_modify map array
+boundary f f f
+units si
+region domain block 0 0.05 0 0.05 0 0.1 units box
+create_box 1 domain
+)";
+
+std::map<long long, std::string> rows_by_step(const std::string& log) {
+  std::map<long long, std::string> out;
+  for (const std::string& line : e2e::thermo_row_lines(log)) {
+    std::istringstream w(line);
+    long long step = -1;
+    if (w >> step) out.emplace(step, line);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("insert/stream continues exactly through write_restart and read_restart") {
+  e2e::TempDir dir;
+  dir.write("face.stl", face_stl);
+  dir.write("in.full", std::string(head) + physics + "run 600\n");
+  dir.write("in.first", std::string(head) + physics + "run 300\nwrite_restart state.rst\n");
+  dir.write("in.second",
+            std::string("atom_style granular\nread_restart state.rst\n") + physics + "run 300\n");
+  const auto full = e2e::run(dir, {"-in", "in.full"});
+  REQUIRE_MESSAGE(full.exit_code == 0, full.err);
+  const auto first = e2e::run(dir, {"-in", "in.first", "-log", "log.first"});
+  REQUIRE_MESSAGE(first.exit_code == 0, first.err);
+  const auto second = e2e::run(dir, {"-in", "in.second", "-log", "log.second"});
+  REQUIRE_MESSAGE(second.exit_code == 0, second.err);
+  const auto ref = rows_by_step(full.log);
+  const auto got = rows_by_step(dir.read("log.second"));
+  int compared = 0;
+  for (const auto& [step, line] : got) {
+    auto it = ref.find(step);
+    REQUIRE(it != ref.end());
+    CHECK_MESSAGE(it->second == line, "step ", step, "\nreference: ", it->second,
+                  "\ncontinued: ", line);
+    ++compared;
+  }
+  CHECK(compared == 7);
+  // Insertions happened after the restart (steps 351, 421, 491, 561).
+  std::istringstream a(ref.at(300)), b(ref.at(600));
+  long long s0 = 0, n300 = 0, n600 = 0;
+  a >> s0 >> n300;
+  b >> s0 >> n600;
+  CHECK(n600 > n300);
+}
