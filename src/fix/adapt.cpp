@@ -44,7 +44,6 @@ void Adapt::init(core::Simulation& sim) {
     setup_error(fmt::format("fix {} adapt: variable '{}' does not exist or is not atom-style", id,
                             params_.variable),
                 params_.variable_span);
-  if (!sim.forces_current) apply(sim);
 }
 
 bool Adapt::pre_exchange(core::Simulation& sim) {

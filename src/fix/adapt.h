@@ -33,8 +33,8 @@ class Adapt : public core::Fix {
  public:
   Adapt(std::string fix_id, std::uint32_t group_bit, AdaptParams p);
   unsigned stages() const override { return core::stage_pre_exchange; }
-  /// Checks the variable; applies the diameters now when the forces are stale anyway (a new
-  /// fix), so a continued run or a restart stays exact.
+  /// Checks the variable. Diameters change only on steps that are multiples of N (not at run
+  /// setup, where `ramp()` is not defined), so continued runs and restarts stay exact.
   void init(core::Simulation& sim) override;
   /// Applies the diameters on multiples of N; true when any radius changed (rebuild now).
   bool pre_exchange(core::Simulation& sim) override;

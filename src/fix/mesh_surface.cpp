@@ -190,6 +190,7 @@ void MeshSurface::clear_accumulators() {
   stiffness_sum_ = 0;
   damping_sum_ = 0;
   contacts_ = 0;
+  in_reach_ = 0;
   for (auto& f : triangle_force_) f = Vec3{};
 }
 

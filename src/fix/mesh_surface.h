@@ -99,6 +99,9 @@ class MeshSurface : public core::Fix {
   double stiffness_sum() const { return stiffness_sum_; }  ///< Σ kn of this step's contacts [N/m]
   double damping_sum() const { return damping_sum_; }      ///< Σ γn [kg/s]
   int contact_count() const { return contacts_; }
+  /// Particle–triangle pairs within one skin of a moving mesh in this step's force pass.
+  void note_in_reach() { ++in_reach_; }
+  int in_reach_count() const { return in_reach_; }
 
   /// Set by the wall fix at each rebuild: particle–triangle candidates in the neighbour list.
   std::int64_t candidate_count = 0;
@@ -119,6 +122,7 @@ class MeshSurface : public core::Fix {
   std::vector<Vec3> triangle_force_;
   double stiffness_sum_ = 0, damping_sum_ = 0;
   int contacts_ = 0;
+  int in_reach_ = 0;
   std::vector<Vec3> nodes_at_build_;
 };
 

@@ -153,8 +153,11 @@ void MeshSurfaceStressServo::init(core::Simulation& sim) {
   for (const auto& c : servo_.axis) check_variable(c);
   axis_ = evaluate_axis(sim);
   // Largest distance of a node from the axis line through the centre [m].
+  // From the original nodes and centre: the same at every run start, wherever the wall is.
   r_max_ = 0;
-  for (const Vec3& node : mesh_.nodes()) r_max_ = std::max(r_max_, norm(cross(axis_, node - state_.centre)));
+  for (int t = 0; t < mesh_.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      r_max_ = std::max(r_max_, norm(cross(axis_, mesh_.node_orig(t, k) - state_.centre_origin)));
   const double skin = sim.neighbor.settings.skin;
   const double bound = skin / (2.0 * sim.dt);
   if (servo_.quantity == ServoQuantity::torque && r_max_ == 0.0)
@@ -241,7 +244,9 @@ void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
   switch (servo_.mode) {
     case ServoMode::pid: u = controller_.update_pid(pv, set_point, out_max_, sim.dt); break;
     case ServoMode::automatic:
-      u = controller_.update_auto(pv, set_point, v_min_, out_max_, candidate_count > 0, sim.dt);
+      // "Particles in reach" from this step's geometry (within one skin of the mesh), not from
+      // the neighbour list: the list's build step must not change the wall's motion.
+      u = controller_.update_auto(pv, set_point, v_min_, out_max_, in_reach_count() > 0, sim.dt);
       break;
     case ServoMode::adaptive: {
       // Deadbeat-style gain from the measured contact stiffness K and damping γ: choose u so

@@ -183,7 +183,10 @@ void WallGran::build_mesh_candidates(core::Simulation& sim, core::ContactTable& 
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
     MeshSurface& ms = *meshes_[m];
     const mesh::TriMesh& tm = ms.mesh();
-    const double skin = ms.moving() ? sim.neighbor.settings.skin : 0.5 * sim.neighbor.settings.skin;
+    // A static mesh needs half the skin (only particles move); a moving one the full skin, plus
+    // one more so that "a particle within one skin of the mesh" (the servo's auto mode) is
+    // decided from this step's geometry, whatever step the list was built at.
+    const double skin = ms.moving() ? 2.0 * sim.neighbor.settings.skin : 0.5 * sim.neighbor.settings.skin;
     const double reach_max = rmax * cdf + skin;
     const std::uint32_t mesh_group = ms.groupbit;
     std::int64_t count = 0;
@@ -307,6 +310,7 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
     bool keep;
   };
   std::vector<Candidate> row;
+  const double skin = sim.neighbor.settings.skin;
   for (std::size_t r = 0; r < table_.rows(); ++r) {
     const std::uint32_t i = table_.owners[r];
     const std::uint32_t begin = table_.offsets[r], end = table_.offsets[r + 1];
@@ -321,8 +325,11 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
       while (m + 1 < static_cast<int>(meshes_.size()) && global >= mesh_offsets_[static_cast<std::size_t>(m) + 1]) ++m;
       cand.mesh_index = m;
       cand.tri = global - mesh_offsets_[static_cast<std::size_t>(m)];
-      cand.touching = mesh::closest_point(meshes_[static_cast<std::size_t>(m)]->mesh(), cand.tri, xi, ri, cand.c) &&
-                      cand.c.distance < 0.0;
+      MeshSurface& ms = *meshes_[static_cast<std::size_t>(m)];
+      const double reach = ms.moving() ? skin : 0.0;
+      const bool near = mesh::closest_point(ms.mesh(), cand.tri, xi, ri, cand.c, reach);
+      if (near && reach > 0.0) ms.note_in_reach();
+      cand.touching = near && cand.c.distance < 0.0;
       cand.keep = cand.touching;
       any_touch = any_touch || cand.touching;
     }

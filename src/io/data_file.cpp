@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <fmt/format.h>
 #include <algorithm>
 #include <fstream>
@@ -153,6 +154,17 @@ void read_data(core::Simulation& sim, const std::string& path) {
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
+  // A path that exists but is no regular file (a device such as /dev/full, a pipe) is written
+  // in place: renaming over it would replace the device node.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    std::FILE* out = std::fopen(path.c_str(), "w");
+    if (!out) io_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
+    const bool ok = std::fwrite(text.data(), 1, text.size(), out) == text.size();
+    const int err = errno;
+    if (std::fclose(out) != 0 || !ok) io_error(fmt::format("cannot write '{}': {}", path, std::strerror(ok ? errno : err)));
+    return;
+  }
   const std::string tmp = path + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) io_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));

@@ -48,8 +48,10 @@ TEST_CASE("fix adapt sets diameters from the variable, mass follows the density"
   p.every = 10;
   p.variable = "d";
   fix::Adapt adapt("grow", 1u, p);
-  s.sim.forces_current = false;
-  adapt.init(s.sim);  // a new fix applies at once
+  adapt.init(s.sim);
+  CHECK(s.sim.particles.radius[0] == 0.002);  // nothing changes at setup
+  s.sim.step = 10;
+  CHECK(adapt.pre_exchange(s.sim));
   for (std::size_t i = 0; i < 3; ++i) {
     CHECK(s.sim.particles.radius[i] == 0.0025);
     CHECK(s.sim.particles.mass[i] ==
@@ -62,9 +64,8 @@ TEST_CASE("fix adapt sets diameters from the variable, mass follows the density"
   CHECK(adapt.pre_exchange(s.sim));
   CHECK(s.sim.particles.radius[0] == 0.003);
   CHECK(!adapt.pre_exchange(s.sim));  // unchanged diameters: no rebuild
-  // A continued run (forces current) does not re-apply at init.
+  // A continued run does not re-apply at init.
   s.vars.value = 0.007;
-  s.sim.forces_current = true;
   adapt.init(s.sim);
   CHECK(s.sim.particles.radius[0] == 0.003);
   s.vars.value = -1;
