@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include "compute/computes.h"
+#include "fix/adapt.h"
+#include "fix/check_timestep_gran.h"
 #include "fix/mesh_surface.h"
 #include "fix/wall_gran.h"
 #include "io/data_file.h"
@@ -94,9 +96,15 @@ class SimulationSession::Context : public script::ExpressionContext {
   std::vector<std::vector<double>> columns_;
 };
 
-class SimulationSession::VariableBridge : public core::VariableAccess {
+class SimulationSession::VariableBridge : public core::VariableAccess, public fix::AtomVariableAccess {
  public:
   explicit VariableBridge(Variables& v) : vars_(v) {}
+  bool is_atom_style(const std::string& name) const override {
+    return vars_.exists(name) && vars_.style(name) == VariableStyle::atom;
+  }
+  void evaluate_atom(const std::string& name, std::vector<double>& out) override {
+    vars_.evaluate_atoms(name, SourceSpan{}, out);
+  }
   bool is_equal_style(const std::string& name) const override {
     return vars_.exists(name) && vars_.style(name) != VariableStyle::atom;
   }
@@ -832,6 +840,7 @@ void SimulationSession::run_steps(const core::RunOptions& options, const SourceS
   });
   if (pending_restart_) finish_pending_restart();
   pending_restart_ = false;
+  if (options.pre || !sim_.first_run_done) fix::report_timestep_at_run_start(sim_);
   sim_.run(options);
 }
 
