@@ -33,6 +33,8 @@ struct ModelSettings {
   bool kt_to_kn_user = false;      ///< `ktToKnUser on` (hooke): kt = 2/7 kn instead of kn
   bool torsion_torque = false;     ///< `torsionTorque on` (cdt): keep the part along n
   bool tangential_reduce = false;  ///< `tangential_reduce on` (sjkr): friction sees Fn + F_coh
+  bool soft_particles = false;     ///< `soft_particles yes`: allow Young's moduli below 5e6 Pa
+  bool hard_particles = false;     ///< `hard_particles yes`: allow Young's moduli above 1e9 Pa
 
   /// Doubles of history per contact: ξ (3, `tangential history`) then M (3, `epsd2`).
   /// 0 means the scene keeps no history and the kernel accepts a null history pointer.

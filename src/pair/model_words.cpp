@@ -39,8 +39,8 @@ ModelSettings parse_model_words(script::ArgReader& args) {
 }
 
 const std::vector<std::string>& model_setting_names() {
-  static const std::vector<std::string> names{"tangential_damping", "limitForce", "ktToKnUser",
-                                              "torsionTorque", "tangential_reduce"};
+  static const std::vector<std::string> names{"tangential_damping", "limitForce", "ktToKnUser", "torsionTorque",
+                                              "tangential_reduce",  "soft_particles", "hard_particles"};
   return names;
 }
 
@@ -54,9 +54,12 @@ int parse_model_settings(script::ArgReader& args, ModelSettings& s) {
     else if (word == "ktToKnUser") target = &s.kt_to_kn_user;
     else if (word == "torsionTorque") target = &s.torsion_torque;
     else if (word == "tangential_reduce") target = &s.tangential_reduce;
+    else if (word == "soft_particles") target = &s.soft_particles;
+    else if (word == "hard_particles") target = &s.hard_particles;
     else break;
     args.next("a setting");
-    *target = args.choice("'on' or 'off'", {"on", "off"}) == "on";
+    const std::string value = args.choice("'on' or 'off' ('yes' or 'no')", {"on", "off", "yes", "no"});
+    *target = value == "on" || value == "yes";
     ++count;
   }
   return count;
@@ -127,8 +130,8 @@ contact::MaterialTable build_materials(const core::Simulation& sim, const ModelS
     props.has_characteristic_velocity = true;
     props.characteristic_velocity = v->values.empty() ? 0.0 : v->values[0];
   }
-  props.soft_particles = sim.find_property("soft_particles") != nullptr;
-  props.hard_particles = sim.find_property("hard_particles") != nullptr;
+  props.soft_particles = settings.soft_particles;
+  props.hard_particles = settings.hard_particles;
   props.si_units = sim.units == "si";
   return contact::MaterialTable::build(props, settings, ntypes, caller);
 }
