@@ -425,7 +425,6 @@ void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
   last_pv_ = in.get_double();
   reversal_run_ = in.get_i32();
   chatter_warned_ = in.get_bool();
-  restored_ = true;
 }
 
 std::unique_ptr<core::Fix> make_mesh_surface_stress_servo(FixArgs& a) {

@@ -90,7 +90,6 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   double last_pv_ = 0;
   int reversal_run_ = 0;
   bool chatter_warned_ = false;
-  bool restored_ = false;  // state came from a restart file: keep it at the next setup
 };
 
 std::unique_ptr<core::Fix> make_mesh_surface_stress_servo(FixArgs& a);

@@ -79,7 +79,6 @@ class WallGran : public core::Fix {
   std::vector<MeshSurface*> meshes_;
   std::vector<int> mesh_offsets_;
   std::int64_t touching_ = 0;
-  std::vector<std::uint8_t> face_taken_;  // scratch: per candidate of one particle
   const core::Simulation* sim_ = nullptr;  // particle ids and mesh fixes for restarts
 };
 

@@ -541,8 +541,8 @@ void SimulationSession::cmd_timestep(Command& c) {
 void SimulationSession::cmd_neighbor(Command& c) {
   const double skin = c.args.number("a skin distance");
   if (skin < 0) c.args.fail(c.args.previous(), "the skin must be >= 0");
-  const std::string style = c.args.choice("a neighbor style", {"bin", "nsq", "multi"});
-  (void)style;  // binning is always used; nsq and multi give the same lists
+  // Binning is always used: nsq and multi would give the same lists, only slower.
+  c.args.choice("a neighbor style", {"bin", "nsq", "multi"});
   c.args.expect_end();
   sim_.neighbor.settings.skin = skin;
   sim_.neighbor.settings.settings_given = true;

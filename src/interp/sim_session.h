@@ -96,7 +96,6 @@ class SimulationSession {
   std::unique_ptr<Context> context_;
   std::unique_ptr<VariableBridge> bridge_;
   std::map<std::string, fix::FixFactory> fix_styles_;
-  bool box_defined_before_ = false;
   bool pending_restart_ = false;  // read_restart happened; fixes are being redefined
   std::shared_ptr<RestartState> restart_;  // pending sections, `restart N` schedule
   // Output (sim_output.cpp): dumps in definition order, the thermo-only file, the progress line.
