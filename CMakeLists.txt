@@ -24,6 +24,11 @@ find_package(doctest REQUIRED)
 
 add_library(servodem_warnings INTERFACE)
 target_compile_options(servodem_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wrestrict inside std::string for short assignments (GCC bug 105329), a false
+# positive that -Werror would turn into a failed build.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(servodem_warnings INTERFACE -Wno-restrict)
+endif()
 if(SERVODEM_WERROR)
   target_compile_options(servodem_warnings INTERFACE -Werror)
 endif()

@@ -7,14 +7,14 @@
 // Exit codes (man/servodem.1): 0 success, 1 bad command line, 2 script error, 3 setup error,
 // 4 runtime error, 5 I/O error, 6 interrupted, 70 internal error.
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
-#include <fmt/format.h>
 #include <iostream>
 #include <iterator>
 #include <map>
-#include <spdlog/spdlog.h>
 #include <string>
 #include <vector>
 
@@ -45,14 +45,16 @@ struct CommandLine {
 // here because they may be negative numbers.
 std::vector<std::string> normalise_arguments(int argc, char** argv, CommandLine& cl) {
   static const std::map<std::string, std::string> aliases{
-      {"-in", "--in"},     {"-i", "--in"},         {"-log", "--log"},   {"-l", "--log"},
-      {"-echo", "--echo"}, {"-e", "--echo"},       {"-screen", "--screen"}, {"-sc", "--screen"}, {"-thermo", "--thermo"},
-      {"-help", "--help"}, {"-h", "--help"},       {"-version", "--version"}};
+      {"-in", "--in"},         {"-i", "--in"},      {"-log", "--log"},
+      {"-l", "--log"},         {"-echo", "--echo"}, {"-e", "--echo"},
+      {"-screen", "--screen"}, {"-sc", "--screen"}, {"-thermo", "--thermo"},
+      {"-help", "--help"},     {"-h", "--help"},    {"-version", "--version"}};
   std::vector<std::string> out;
   for (int k = 1; k < argc; ++k) {
     std::string a = argv[k];
     if (a == "-var" || a == "-v" || a == "--var") {
-      if (k + 1 >= argc) throw CLI::ValidationError("-var", "needs a variable name and at least one value");
+      if (k + 1 >= argc)
+        throw CLI::ValidationError("-var", "needs a variable name and at least one value");
       std::string name = argv[++k];
       std::vector<std::string> values;
       while (k + 1 < argc) {
@@ -79,7 +81,8 @@ int restart_tool(int argc, char** argv) {
   if (tool != "restart-info" && tool != "restart2data") return -1;
   const bool info = tool == "restart-info";
   if (argc != (info ? 3 : 4)) {
-    std::fprintf(stderr, "usage: servodem restart-info FILE\n       servodem restart2data FILE OUT\n");
+    std::fprintf(stderr,
+                 "usage: servodem restart-info FILE\n       servodem restart2data FILE OUT\n");
     return exit_code::usage;
   }
   try {
@@ -94,10 +97,13 @@ int restart_tool(int argc, char** argv) {
     const io::RestartMeta meta = io::restore_meta(sim, file);
     io::restore_particles(sim, file, meta);
     io::write_data(sim, argv[3], std::string(interp::program_version));
-    std::printf("wrote %s: %zu atoms, %d atom type(s), step %lld, box (%s) from %s\n", argv[3], sim.particles.size(),
-                sim.ntypes, static_cast<long long>(sim.step), sim.box.boundary_text().c_str(), argv[2]);
-    std::printf("not in a data file: the boundary styles (give them with 'boundary' before read_data), groups, the "
-                "contact history and fix state such as the servo controller\n");
+    std::printf("wrote %s: %zu atoms, %d atom type(s), step %lld, box (%s) from %s\n", argv[3],
+                sim.particles.size(), sim.ntypes, static_cast<long long>(sim.step),
+                sim.box.boundary_text().c_str(), argv[2]);
+    std::printf(
+        "not in a data file: the boundary styles (give them with 'boundary' before read_data), "
+        "groups, the "
+        "contact history and fix state such as the servo controller\n");
     return exit_code::success;
   } catch (const Error& e) {
     std::fputs(e.format().c_str(), stderr);
@@ -118,10 +124,14 @@ int main(int argc, char** argv) {
   app.add_option("--log", cl.log, "log file, or 'none' (default log.servodem)");
   app.add_option("--echo", cl.echo, "echo input lines: none, screen, log or both")
       ->check(CLI::IsMember({"none", "screen", "log", "both"}));
-  app.add_option("--thermo", cl.thermo, "also write the thermo table alone to FILE (CSV if it ends in .csv)");
-  app.add_option("--screen", cl.screen, "'none' to silence the screen output")->check(CLI::IsMember({"none"}));
-  app.footer("Also: -var NAME VALUE... (repeatable) defines an index variable. LIGGGHTS' single-dash spellings "
-             "(-in, -var, -log, -echo, -screen) work as well. See man servodem.");
+  app.add_option("--thermo", cl.thermo,
+                 "also write the thermo table alone to FILE (CSV if it ends in .csv)");
+  app.add_option("--screen", cl.screen, "'none' to silence the screen output")
+      ->check(CLI::IsMember({"none"}));
+  app.footer(
+      "Also: -var NAME VALUE... (repeatable) defines an index variable. LIGGGHTS' single-dash "
+      "spellings "
+      "(-in, -var, -log, -echo, -screen) work as well. See man servodem.");
   try {
     std::vector<std::string> args = normalise_arguments(argc, argv, cl);
     std::reverse(args.begin(), args.end());
@@ -132,7 +142,8 @@ int main(int argc, char** argv) {
   }
   if (!positional.empty()) {
     if (!cl.input.empty()) {
-      std::fprintf(stderr, "servodem: give the script either with -in or as an argument, not both\n");
+      std::fprintf(stderr,
+                   "servodem: give the script either with -in or as an argument, not both\n");
       return exit_code::usage;
     }
     cl.input = positional;
@@ -148,15 +159,21 @@ int main(int argc, char** argv) {
     console.to_both(fmt::format("{} (LIGGGHTS 3.8 input language)\n", interp::program_version));
     interp::Interpreter interpreter(console, std::make_unique<script::DiskFileReader>());
     interp::SimulationSession session(interpreter, console);
-    for (const auto& [name, values] : cl.variables) interpreter.define_command_line_variable(name, values);
+    for (const auto& [name, values] : cl.variables)
+      interpreter.define_command_line_variable(name, values);
     if (!cl.thermo.empty()) session.set_thermo_log(cl.thermo);
-    if (cl.echo == "none") interpreter.set_echo(false, false);
-    else if (cl.echo == "screen") interpreter.set_echo(true, false);
-    else if (cl.echo == "both") interpreter.set_echo(true, true);
-    else if (cl.echo == "log") interpreter.set_echo(false, true);
+    if (cl.echo == "none")
+      interpreter.set_echo(false, false);
+    else if (cl.echo == "screen")
+      interpreter.set_echo(true, false);
+    else if (cl.echo == "both")
+      interpreter.set_echo(true, true);
+    else if (cl.echo == "log")
+      interpreter.set_echo(false, true);
     if (cl.input.empty()) {
       std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
-      interpreter.run_source(SourceFile::from_text("<stdin>", text), interp::SourceKind::standard_input);
+      interpreter.run_source(SourceFile::from_text("<stdin>", text),
+                             interp::SourceKind::standard_input);
     } else {
       interpreter.run_file(cl.input);
     }
@@ -173,9 +190,11 @@ int main(int argc, char** argv) {
     console.to_log(text);
     status = exit_code::internal;
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const int total = static_cast<int>(seconds);
-  console.to_both(fmt::format("Total wall time: {}:{:02}:{:02}\n", total / 3600, (total / 60) % 60, total % 60));
+  console.to_both(fmt::format("Total wall time: {}:{:02}:{:02}\n", total / 3600, (total / 60) % 60,
+                              total % 60));
   console.flush();
   return status;
 }

@@ -14,18 +14,26 @@ struct Field {
 };
 const core::Particles& P(const core::Simulation& s) { return s.particles; }
 const Field fields[] = {
-    {"id", [](const core::Simulation& s, std::size_t i) { return static_cast<double>(P(s).id[i]); }},
-    {"type", [](const core::Simulation& s, std::size_t i) { return static_cast<double>(P(s).type[i]); }},
+    {"id",
+     [](const core::Simulation& s, std::size_t i) { return static_cast<double>(P(s).id[i]); }},
+    {"type",
+     [](const core::Simulation& s, std::size_t i) { return static_cast<double>(P(s).type[i]); }},
     {"mass", [](const core::Simulation& s, std::size_t i) { return P(s).mass[i]; }},
     {"x", [](const core::Simulation& s, std::size_t i) { return P(s).x[i].x; }},
     {"y", [](const core::Simulation& s, std::size_t i) { return P(s).x[i].y; }},
     {"z", [](const core::Simulation& s, std::size_t i) { return P(s).x[i].z; }},
-    {"xu", [](const core::Simulation& s, std::size_t i) { return P(s).x[i].x + P(s).image[i][0] * s.box.length(0); }},
-    {"yu", [](const core::Simulation& s, std::size_t i) { return P(s).x[i].y + P(s).image[i][1] * s.box.length(1); }},
-    {"zu", [](const core::Simulation& s, std::size_t i) { return P(s).x[i].z + P(s).image[i][2] * s.box.length(2); }},
-    {"ix", [](const core::Simulation& s, std::size_t i) { return static_cast<double>(P(s).image[i][0]); }},
-    {"iy", [](const core::Simulation& s, std::size_t i) { return static_cast<double>(P(s).image[i][1]); }},
-    {"iz", [](const core::Simulation& s, std::size_t i) { return static_cast<double>(P(s).image[i][2]); }},
+    {"xu", [](const core::Simulation& s,
+              std::size_t i) { return P(s).x[i].x + P(s).image[i][0] * s.box.length(0); }},
+    {"yu", [](const core::Simulation& s,
+              std::size_t i) { return P(s).x[i].y + P(s).image[i][1] * s.box.length(1); }},
+    {"zu", [](const core::Simulation& s,
+              std::size_t i) { return P(s).x[i].z + P(s).image[i][2] * s.box.length(2); }},
+    {"ix", [](const core::Simulation& s,
+              std::size_t i) { return static_cast<double>(P(s).image[i][0]); }},
+    {"iy", [](const core::Simulation& s,
+              std::size_t i) { return static_cast<double>(P(s).image[i][1]); }},
+    {"iz", [](const core::Simulation& s,
+              std::size_t i) { return static_cast<double>(P(s).image[i][2]); }},
     {"vx", [](const core::Simulation& s, std::size_t i) { return P(s).v[i].x; }},
     {"vy", [](const core::Simulation& s, std::size_t i) { return P(s).v[i].y; }},
     {"vz", [](const core::Simulation& s, std::size_t i) { return P(s).v[i].z; }},
@@ -53,13 +61,15 @@ const std::vector<std::string>& particle_field_names() {
   return names;
 }
 
-std::function<double(const core::Simulation&, std::size_t)> particle_field_accessor(const std::string& field) {
+std::function<double(const core::Simulation&, std::size_t)> particle_field_accessor(
+    const std::string& field) {
   for (const auto& f : fields)
     if (field == f.name) return f.get;
   return nullptr;
 }
 
-bool particle_field(const core::Simulation& sim, const std::string& field, std::size_t i, double& out) {
+bool particle_field(const core::Simulation& sim, const std::string& field, std::size_t i,
+                    double& out) {
   for (const auto& f : fields)
     if (field == f.name) {
       out = f.get(sim, i);
@@ -87,7 +97,8 @@ double ComputeErotateSphere::scalar(core::Simulation& sim) {
 void ComputePropertyAtom::peratom(core::Simulation& sim, int column, std::vector<double>& out) {
   auto get = particle_field_accessor(fields_[static_cast<std::size_t>(column)]);
   out.resize(sim.particles.size());
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = (sim.particles.mask[i] & groupbit) ? get(sim, i) : 0.0;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = (sim.particles.mask[i] & groupbit) ? get(sim, i) : 0.0;
 }
 
 double ComputeReduce::reduce(core::Simulation& sim, std::size_t input) {
@@ -102,9 +113,15 @@ double ComputeReduce::reduce(core::Simulation& sim, std::size_t input) {
     const double v = scratch_[i];
     switch (mode_) {
       case Mode::sum:
-      case Mode::ave: acc += v; break;
-      case Mode::min: acc = std::min(acc, v); break;
-      case Mode::max: acc = std::max(acc, v); break;
+      case Mode::ave:
+        acc += v;
+        break;
+      case Mode::min:
+        acc = std::min(acc, v);
+        break;
+      case Mode::max:
+        acc = std::max(acc, v);
+        break;
     }
     ++count;
   }

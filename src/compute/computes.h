@@ -14,9 +14,11 @@ namespace servodem::compute {
 /// Per-particle field names usable in property/atom, reduce, dumps and atom formulas.
 const std::vector<std::string>& particle_field_names();
 /// The value of a per-particle field for local index i; false if `field` is not one.
-bool particle_field(const core::Simulation& sim, const std::string& field, std::size_t i, double& out);
+bool particle_field(const core::Simulation& sim, const std::string& field, std::size_t i,
+                    double& out);
 /// A fast accessor for a field (nullptr if unknown).
-std::function<double(const core::Simulation&, std::size_t)> particle_field_accessor(const std::string& field);
+std::function<double(const core::Simulation&, std::size_t)> particle_field_accessor(
+    const std::string& field);
 
 class ComputeKe : public core::Compute {
  public:
@@ -51,12 +53,17 @@ using PeratomSource = std::function<void(core::Simulation&, std::vector<double>&
 class ComputeReduce : public core::Compute {
  public:
   enum class Mode { sum, min, max, ave };
-  ComputeReduce(std::string id, std::uint32_t groupbit, Mode mode, std::vector<PeratomSource> inputs)
+  ComputeReduce(std::string id, std::uint32_t groupbit, Mode mode,
+                std::vector<PeratomSource> inputs)
       : core::Compute(std::move(id), "reduce", groupbit), mode_(mode), inputs_(std::move(inputs)) {}
   bool has_scalar() const override { return inputs_.size() == 1; }
   double scalar(core::Simulation& sim) override { return reduce(sim, 0); }
-  int vector_size() const override { return inputs_.size() > 1 ? static_cast<int>(inputs_.size()) : 0; }
-  double vector(core::Simulation& sim, int i) override { return reduce(sim, static_cast<std::size_t>(i)); }
+  int vector_size() const override {
+    return inputs_.size() > 1 ? static_cast<int>(inputs_.size()) : 0;
+  }
+  double vector(core::Simulation& sim, int i) override {
+    return reduce(sim, static_cast<std::size_t>(i));
+  }
   bool extensive() const override { return mode_ == Mode::sum; }
 
  private:

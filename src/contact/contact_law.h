@@ -7,7 +7,12 @@
 // history negate, ω and c swap): every sum of i and j terms is written in a commutative form.
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numbers>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "contact/materials.h"
 #include "contact/model.h"
@@ -49,6 +54,46 @@ struct ContactResult {
   double gamma_n = 0;  ///< normal damping coefficient of this contact [kg/s]
 };
 
+/// q0 = a0/b0 and q1 = a1/b1 in one packed division where the target has one. IEEE division
+/// is correctly rounded either way, so the results are the same bits as two scalar divisions;
+/// the divider is the kernels' bottleneck and a packed operation costs about one scalar one.
+SERVODEM_FORCE_INLINE void divide_pair(double a0, double b0, double a1, double b1, double& q0,
+                                       double& q1) {
+#if defined(__SSE2__)
+  const __m128d q = _mm_div_pd(_mm_set_pd(a1, a0), _mm_set_pd(b1, b0));
+  q0 = _mm_cvtsd_f64(q);
+  q1 = _mm_cvtsd_f64(_mm_unpackhi_pd(q, q));
+#else
+  q0 = a0 / b0;
+  q1 = a1 / b1;
+#endif
+}
+
+/// r0 = sqrt(s0) and r1 = sqrt(s1) in one packed square root where the target has one (the
+/// same bits as std::sqrt: IEEE square root is correctly rounded).
+SERVODEM_FORCE_INLINE void sqrt_pair(double s0, double s1, double& r0, double& r1) {
+#if defined(__SSE2__)
+  const __m128d r = _mm_sqrt_pd(_mm_set_pd(s1, s0));
+  r0 = _mm_cvtsd_f64(r);
+  r1 = _mm_cvtsd_f64(_mm_unpackhi_pd(r, r));
+#else
+  r0 = std::sqrt(s0);
+  r1 = std::sqrt(s1);
+#endif
+}
+
+/// Whether any of a contact's history doubles is non-zero (±0 count as clear, NaN as live),
+/// without a branch per value.
+SERVODEM_FORCE_INLINE bool history_live(const double* history, int size) {
+  std::uint64_t bits = 0;
+  for (int k = 0; k < size; ++k) {
+    std::uint64_t b;
+    std::memcpy(&b, history + k, sizeof b);
+    bits |= b << 1;  // drop the sign bit: -0.0 is clear, as `h != 0.0` says
+  }
+  return bits != 0;
+}
+
 /// Zeroes a contact's history, as LIGGGHTS does when a pair is near but not touching.
 SERVODEM_FORCE_INLINE void clear_history(double* history, int size) {
   for (int k = 0; k < size; ++k) history[k] = 0.0;
@@ -77,6 +122,29 @@ struct ContactLaw {
     const Vec3& n = g.n;
     const double vn = dot(g.v_rel, n);
 
+    // The relative tangential velocity at the contact and the updated shear history come
+    // first, so that |ξ| and the damping root can share one packed square root.
+    [[maybe_unused]] Vec3 vtr;
+    [[maybe_unused]] Vec3 xi;
+    [[maybe_unused]] double xi_mag = 0.0;
+    if constexpr (T != TangentialModel::off) {
+      const Vec3 vt = g.v_rel - vn * n;
+      Vec3 spin;
+      if constexpr (IsWall) {
+        spin = g.ci * g.omega_i;
+      } else {
+        spin = g.ci * g.omega_i + g.cj * g.omega_j;
+      }
+      vtr = vt + cross(n, spin);
+    }
+    if constexpr (T == TangentialModel::history) {
+      xi = Vec3{history[0], history[1], history[2]};
+      if (update_history) {
+        xi += vtr * dt;
+        xi -= dot(xi, n) * n;  // onto the tangent plane, length not restored (as LIGGGHTS)
+      }
+    }
+
     // Normal law: stiffness and damping.
     double kn, kt, gamma_n, gamma_t;
     if constexpr (N == NormalModel::hertz) {
@@ -84,13 +152,20 @@ struct ContactLaw {
       const double sn = 2.0 * p.y_eff * a;
       kn = (4.0 / 3.0) * p.y_eff * a;
       kt = 8.0 * p.g_eff * a;
-      gamma_n = p.hertz_damp * std::sqrt(sn * g.m_eff);
+      double root;
+      if constexpr (T == TangentialModel::history) {
+        sqrt_pair(sn * g.m_eff, norm2(xi), root, xi_mag);
+      } else {
+        root = std::sqrt(sn * g.m_eff);
+      }
+      gamma_n = p.hertz_damp * root;
       gamma_t = settings.tangential_damping ? gamma_n * p.hertz_gt_over_gn : 0.0;
     } else {
       kn = p.hooke_kn_coeff * std::pow(g.r_eff * g.r_eff * g.m_eff * p.hooke_v2, 0.2);
       kt = settings.kt_to_kn_user ? (2.0 / 7.0) * kn : kn;
       gamma_n = p.hooke_damp * std::sqrt(g.m_eff * kn);
       gamma_t = settings.tangential_damping ? gamma_n : 0.0;
+      if constexpr (T == TangentialModel::history) xi_mag = norm(xi);
     }
     const double fn_elastic = kn * g.delta_n;
     double fn = fn_elastic - gamma_n * vn;
@@ -122,23 +197,9 @@ struct ContactLaw {
 
     // Tangential law.
     if constexpr (T != TangentialModel::off) {
-      const Vec3 vt = g.v_rel - vn * n;
-      Vec3 spin;
-      if constexpr (IsWall) {
-        spin = g.ci * g.omega_i;
-      } else {
-        spin = g.ci * g.omega_i + g.cj * g.omega_j;
-      }
-      const Vec3 vtr = vt + cross(n, spin);
       const double ft_friction = p.mu * std::fabs(fn_friction);
       Vec3 ft;
       if constexpr (T == TangentialModel::history) {
-        Vec3 xi{history[0], history[1], history[2]};
-        if (update_history) {
-          xi += vtr * dt;
-          xi -= dot(xi, n) * n;  // onto the tangent plane, length not restored (as LIGGGHTS)
-        }
-        const double xi_mag = norm(xi);
         ft = -kt * xi;
         const double ft_shear = kt * xi_mag;
         if (ft_shear > ft_friction) {

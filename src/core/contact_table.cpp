@@ -31,7 +31,8 @@ struct Moved {
 
 }  // namespace
 
-void transfer_history(const ContactTable& old_table, ContactTable& new_table, const IndexRemap& remap) {
+void transfer_history(const ContactTable& old_table, ContactTable& new_table,
+                      const IndexRemap& remap) {
   const int hs = new_table.history_size;
   if (hs == 0 || old_table.history_size != hs) return;
   const std::size_t hsz = static_cast<std::size_t>(hs);

@@ -18,16 +18,18 @@
 namespace servodem::core {
 
 struct ContactTable {
-  std::vector<std::uint32_t> owners;   ///< owner of each row, ascending (dense tables: empty)
-  std::vector<std::uint32_t> offsets;  ///< row r spans entries [offsets[r], offsets[r+1])
-  std::vector<std::uint32_t> partners; ///< partner of each entry, ascending within a row
-  std::vector<double> history;         ///< history_size doubles per entry
+  std::vector<std::uint32_t> owners;    ///< owner of each row, ascending (dense tables: empty)
+  std::vector<std::uint32_t> offsets;   ///< row r spans entries [offsets[r], offsets[r+1])
+  std::vector<std::uint32_t> partners;  ///< partner of each entry, ascending within a row
+  std::vector<double> history;          ///< history_size doubles per entry
   int history_size = 0;
   bool dense = false;  ///< row r belongs to particle r (the pair list); else see owners
 
   std::size_t rows() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t entries() const { return partners.size(); }
-  std::uint32_t owner_of_row(std::size_t r) const { return dense ? static_cast<std::uint32_t>(r) : owners[r]; }
+  std::uint32_t owner_of_row(std::size_t r) const {
+    return dense ? static_cast<std::uint32_t>(r) : owners[r];
+  }
   void clear() {
     owners.clear();
     offsets.assign(1, 0);
@@ -60,6 +62,7 @@ struct IndexRemap {
 
 /// Moves the live history of `old_table` into `new_table` (whose entries must already be
 /// built and whose history is sized and zeroed).
-void transfer_history(const ContactTable& old_table, ContactTable& new_table, const IndexRemap& remap);
+void transfer_history(const ContactTable& old_table, ContactTable& new_table,
+                      const IndexRemap& remap);
 
 }  // namespace servodem::core

@@ -14,7 +14,8 @@ void CellGrid::bin(const Particles& p, const Box& box, double min_cell) {
   double cell = std::max(min_cell, 1e-300);
   for (;;) {
     double total = 1;
-    for (int d = 0; d < 3; ++d) total *= std::max(1.0, std::floor(std::max(box.length(d), 1e-300) / cell));
+    for (int d = 0; d < 3; ++d)
+      total *= std::max(1.0, std::floor(std::max(box.length(d), 1e-300) / cell));
     if (total <= max_cells) break;
     cell *= std::cbrt(total / max_cells) * 1.0001;
   }
@@ -61,8 +62,8 @@ std::size_t CellGrid::memory_bytes() const {
   return (start_.capacity() + sorted_.capacity() + cell_.capacity()) * 4;
 }
 
-void NeighborSearch::build(const Particles& p, const Box& box, double max_radius, ContactTable& pairs,
-                           bool want_pairs) {
+void NeighborSearch::build(const Particles& p, const Box& box, double max_radius,
+                           ContactTable& pairs, bool want_pairs) {
   grid.bin(p, box, cutoff(max_radius));
   const std::size_t n = p.size();
   pairs.dense = true;

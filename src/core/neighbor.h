@@ -93,7 +93,8 @@ class NeighborSearch {
   }
   /// Rebuilds the grid and the half pair list `pairs` (entries j > i within
   /// (ri+rj)·cdf + skin), partners ascending. History is sized and zeroed; transfer it after.
-  void build(const Particles& p, const Box& box, double max_radius, ContactTable& pairs, bool want_pairs);
+  void build(const Particles& p, const Box& box, double max_radius, ContactTable& pairs,
+             bool want_pairs);
   /// Whether any particle moved more than half the skin since the last build.
   bool moved_beyond_half_skin(const Particles& p) const;
   /// Remembers positions and ids of this build.

@@ -19,7 +19,8 @@ std::size_t Particles::add(ParticleId pid, int ptype, const Vec3& position, doub
   image.push_back({0, 0, 0});
   note_id(pid);
   const std::size_t index = id.size() - 1;
-  if (static_cast<std::size_t>(pid) >= map_.size()) map_.resize(static_cast<std::size_t>(pid) + 1, -1);
+  if (static_cast<std::size_t>(pid) >= map_.size())
+    map_.resize(static_cast<std::size_t>(pid) + 1, -1);
   map_[static_cast<std::size_t>(pid)] = static_cast<std::int64_t>(index);
   return index;
 }

@@ -15,17 +15,17 @@ using ParticleId = std::int64_t;
 
 class Particles {
  public:
-  std::vector<Vec3> x;       ///< position [m]
-  std::vector<Vec3> v;       ///< velocity [m/s]
-  std::vector<Vec3> omega;   ///< angular velocity [rad/s]
-  std::vector<Vec3> f;       ///< force [N]
-  std::vector<Vec3> torque;  ///< torque [N m]
-  std::vector<double> radius;   ///< [m]
-  std::vector<double> density;  ///< [kg/m^3]
-  std::vector<double> mass;     ///< [kg]
-  std::vector<int> type;        ///< atom type 1..ntypes
-  std::vector<std::uint32_t> mask;  ///< group bits; bit 0 is group "all"
-  std::vector<ParticleId> id;       ///< stable id, 1-based
+  std::vector<Vec3> x;                    ///< position [m]
+  std::vector<Vec3> v;                    ///< velocity [m/s]
+  std::vector<Vec3> omega;                ///< angular velocity [rad/s]
+  std::vector<Vec3> f;                    ///< force [N]
+  std::vector<Vec3> torque;               ///< torque [N m]
+  std::vector<double> radius;             ///< [m]
+  std::vector<double> density;            ///< [kg/m^3]
+  std::vector<double> mass;               ///< [kg]
+  std::vector<int> type;                  ///< atom type 1..ntypes
+  std::vector<std::uint32_t> mask;        ///< group bits; bit 0 is group "all"
+  std::vector<ParticleId> id;             ///< stable id, 1-based
   std::vector<std::array<int, 3>> image;  ///< periodic image counts
 
   std::size_t size() const { return id.size(); }
@@ -45,11 +45,15 @@ class Particles {
 
   /// Local index of a stable id, or -1. Rebuilt by rebuild_map() after reorders.
   std::int64_t index_of(ParticleId pid) const {
-    return (pid >= 0 && static_cast<std::size_t>(pid) < map_.size()) ? map_[static_cast<std::size_t>(pid)] : -1;
+    return (pid >= 0 && static_cast<std::size_t>(pid) < map_.size())
+               ? map_[static_cast<std::size_t>(pid)]
+               : -1;
   }
   void rebuild_map();
   ParticleId max_id() const { return max_id_; }
-  void note_id(ParticleId pid) { if (pid > max_id_) max_id_ = pid; }
+  void note_id(ParticleId pid) {
+    if (pid > max_id_) max_id_ = pid;
+  }
 
   /// Bytes held by the particle arrays (for the memory report).
   std::size_t memory_bytes() const;

@@ -6,7 +6,8 @@
 namespace servodem::core {
 
 bool BlockRegion::interior(const Vec3& p) const {
-  return p.x >= lo_.x && p.x <= hi_.x && p.y >= lo_.y && p.y <= hi_.y && p.z >= lo_.z && p.z <= hi_.z;
+  return p.x >= lo_.x && p.x <= hi_.x && p.y >= lo_.y && p.y <= hi_.y && p.z >= lo_.z &&
+         p.z <= hi_.z;
 }
 bool BlockRegion::contains_sphere(const Vec3& c, double r) const {
   if (side_out) return !interior(c);  // approximate for the rare outside case
@@ -82,6 +83,8 @@ bool SphereRegion::bounding_box(Vec3& lo, Vec3& hi) const {
   hi = centre_ + Vec3{radius_, radius_, radius_};
   return true;
 }
-double SphereRegion::volume() const { return 4.0 / 3.0 * std::numbers::pi * radius_ * radius_ * radius_; }
+double SphereRegion::volume() const {
+  return 4.0 / 3.0 * std::numbers::pi * radius_ * radius_ * radius_;
+}
 
 }  // namespace servodem::core

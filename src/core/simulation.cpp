@@ -1,8 +1,8 @@
 #include "core/simulation.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "util/error.h"
 
@@ -16,7 +16,8 @@ std::uint32_t GroupTable::bit(const std::string& name) const {
 
 std::uint32_t GroupTable::define(const std::string& name) {
   if (const std::uint32_t b = bit(name)) return b;
-  if (names_.size() >= 32) setup_error(fmt::format("too many groups (32 at most) when defining '{}'", name));
+  if (names_.size() >= 32)
+    setup_error(fmt::format("too many groups (32 at most) when defining '{}'", name));
   names_.push_back(name);
   return 1u << (names_.size() - 1);
 }
@@ -106,11 +107,13 @@ void Simulation::update_shrink_wrap() {
     const double pad = 1e-4 * std::max(hi[d] - lo[d], box.initial_hi[d] - box.initial_lo[d]);
     if (box.shrink_wrapped(d, 0)) {
       box.lo[d] = lo[d] - pad;
-      if (box.boundary[d][0] == BoundaryStyle::shrink_min) box.lo[d] = std::min(box.lo[d], box.initial_lo[d]);
+      if (box.boundary[d][0] == BoundaryStyle::shrink_min)
+        box.lo[d] = std::min(box.lo[d], box.initial_lo[d]);
     }
     if (box.shrink_wrapped(d, 1)) {
       box.hi[d] = hi[d] + pad;
-      if (box.boundary[d][1] == BoundaryStyle::shrink_min) box.hi[d] = std::max(box.hi[d], box.initial_hi[d]);
+      if (box.boundary[d][1] == BoundaryStyle::shrink_min)
+        box.hi[d] = std::max(box.hi[d], box.initial_hi[d]);
     }
   }
 }
@@ -140,7 +143,8 @@ void Simulation::rebuild_neighbors() {
 void Simulation::compute_forces(bool update_history) {
   const std::size_t n = particles.size();
   std::fill(particles.f.begin(), particles.f.begin() + static_cast<std::ptrdiff_t>(n), Vec3{});
-  std::fill(particles.torque.begin(), particles.torque.begin() + static_cast<std::ptrdiff_t>(n), Vec3{});
+  std::fill(particles.torque.begin(), particles.torque.begin() + static_cast<std::ptrdiff_t>(n),
+            Vec3{});
   for (Fix* f : pre_force_) f->pre_force(*this);
   auto t0 = std::chrono::steady_clock::now();
   if (pair) pair->compute(*this, update_history);
@@ -181,7 +185,8 @@ bool Simulation::boundary_pass() {
                          (x[i].y > hi_fixed.y) | (x[i].z < lo_fixed.z) | (x[i].z > hi_fixed.z);
     if (!std::isfinite(sum)) {
       runtime_error(fmt::format(
-          "particle {} has a non-finite position or velocity at step {}; the time step {} s is probably "
+          "particle {} has a non-finite position or velocity at step {}; the time step {} s is "
+          "probably "
           "too large for the contact stiffness (see fix check/timestep/gran), or particles were "
           "created overlapping",
           particles.id[i], step, dt));
@@ -212,18 +217,20 @@ bool Simulation::boundary_pass() {
   std::int64_t count = 0;
   for (std::size_t i = first_lost; i < n; ++i) {
     const Vec3& xi = particles.x[i];
-    const bool outside = (xi.x < lo_fixed.x) | (xi.x > hi_fixed.x) | (xi.y < lo_fixed.y) | (xi.y > hi_fixed.y) |
-                         (xi.z < lo_fixed.z) | (xi.z > hi_fixed.z);
+    const bool outside = (xi.x < lo_fixed.x) | (xi.x > hi_fixed.x) | (xi.y < lo_fixed.y) |
+                         (xi.y > hi_fixed.y) | (xi.z < lo_fixed.z) | (xi.z > hi_fixed.z);
     lost[i] = outside ? 1 : 0;
     count += outside ? 1 : 0;
   }
   lost_particles += count;
   if (lost_policy == LostPolicy::error)
-    runtime_error(fmt::format("lost atoms at step {}: {} particle(s) left the box through a fixed boundary "
-                              "(thermo_modify lost error)",
-                              step, count));
+    runtime_error(
+        fmt::format("lost atoms at step {}: {} particle(s) left the box through a fixed boundary "
+                    "(thermo_modify lost error)",
+                    step, count));
   if (lost_policy == LostPolicy::warn)
-    console.deferred_warning(fmt::format("lost {} particle(s) at step {} through a fixed boundary", count, step));
+    console.deferred_warning(
+        fmt::format("lost {} particle(s) at step {} through a fixed boundary", count, step));
   remove_particles(lost);
   return true;
 }
@@ -245,7 +252,8 @@ void Simulation::sort_particles() {
 }
 
 void Simulation::setup_run(const RunOptions& options) {
-  if (!box.defined) setup_error("run: no simulation box; define one with create_box or read_data first");
+  if (!box.defined)
+    setup_error("run: no simulation box; define one with create_box or read_data first");
   if (pair) pair->init(*this);
   for (const auto& f : fixes) f->init(*this);
   prepare_stage_lists();
@@ -276,14 +284,17 @@ void Simulation::one_step() {
 
   bool rebuild = boundary_pass();
   for (Fix* f : pre_exchange_) rebuild = f->pre_exchange(*this) || rebuild;
-  const bool sort_due = neighbor.settings.sort_every > 0 && step % neighbor.settings.sort_every == 0;
+  const bool sort_due =
+      neighbor.settings.sort_every > 0 && step % neighbor.settings.sort_every == 0;
   rebuild = rebuild || rebuild_requested_ || sort_due;
   // A mesh that moved more than half the skin forces a rebuild whatever delay and every say
   // (as LIGGGHTS does): its contacts would otherwise be missed.
-  for (std::size_t k = 0; k < fixes.size() && !rebuild; ++k) rebuild = fixes[k]->needs_rebuild(*this);
+  for (std::size_t k = 0; k < fixes.size() && !rebuild; ++k)
+    rebuild = fixes[k]->needs_rebuild(*this);
   if (!rebuild) {
     const NeighborSettings& ns = neighbor.settings;
-    const bool allowed = (step - neighbor.last_build_step) >= ns.delay && step % std::max(ns.every, 1) == 0;
+    const bool allowed =
+        (step - neighbor.last_build_step) >= ns.delay && step % std::max(ns.every, 1) == 0;
     if (allowed) rebuild = !ns.check || neighbor.moved_beyond_half_skin(particles);
   }
   if (rebuild) {
@@ -322,9 +333,10 @@ void Simulation::run(const RunOptions& options) {
     throw;
   }
   running = false;
-  timing.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started).count();
-  timing.other = std::max(0.0, timing.total - timing.pair - timing.neighbor - timing.walls - timing.integrate -
-                                   timing.output);
+  timing.total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started).count();
+  timing.other = std::max(0.0, timing.total - timing.pair - timing.neighbor - timing.walls -
+                                   timing.integrate - timing.output);
   for (StepObserver* o : observers) o->run_end(*this);
 }
 

@@ -8,7 +8,9 @@ namespace servodem::core {
 
 void StateReader::get_raw(void* out, std::size_t n) {
   if (n > size_ - pos_)
-    io_error(fmt::format("{}: the section ends early (needed {} more byte(s) at offset {} of {})", what_, n, pos_, size_));
+    io_error(fmt::format("{}: the section ends early (needed {} more byte(s) at offset {} of {})",
+                         what_, n, pos_, size_));
+  if (n == 0) return;  // an empty vector's data() may be null, which memcpy must not see
   std::memcpy(out, data_ + pos_, n);
   pos_ += n;
 }
@@ -16,7 +18,8 @@ void StateReader::get_raw(void* out, std::size_t n) {
 std::uint64_t StateReader::get_count(std::size_t item_bytes) {
   const std::uint64_t n = get_u64();
   if (item_bytes > 0 && n > (size_ - pos_) / item_bytes)
-    io_error(fmt::format("{}: a count of {} does not fit in the {} byte(s) left", what_, n, size_ - pos_));
+    io_error(fmt::format("{}: a count of {} does not fit in the {} byte(s) left", what_, n,
+                         size_ - pos_));
   return n;
 }
 

@@ -37,6 +37,7 @@ class StateWriter {
     for (const Vec3& x : v) put_vec3(x);
   }
   void put_raw(const void* data, std::size_t n) {
+    if (n == 0) return;
     const auto* p = static_cast<const std::uint8_t*>(data);
     bytes_.insert(bytes_.end(), p, p + n);
   }

@@ -36,6 +36,7 @@ class ModifiableFix {
 };
 
 /// The group bit of a group name, or a script error at `word`.
-std::uint32_t group_bit_or_error(const core::Simulation& sim, const script::Word& word, script::ArgReader& args);
+std::uint32_t group_bit_or_error(const core::Simulation& sim, const script::Word& word,
+                                 script::ArgReader& args);
 
 }  // namespace servodem::fix

@@ -1,7 +1,7 @@
 #include "fix/gravity.h"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "util/error.h"
 
@@ -20,7 +20,8 @@ GravityParams parse_gravity(FixArgs& a) {
   } else {
     const double phi = a.args.number("the angle phi in degrees") * M_PI / 180.0;
     const double theta = a.args.number("the angle theta in degrees") * M_PI / 180.0;
-    p.direction = {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+    p.direction = {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                   std::cos(theta)};
   }
   const double len = norm(p.direction);
   if (len == 0.0) a.args.fail(a.args.previous(), "gravity direction vector = 0");
@@ -35,7 +36,8 @@ Gravity::Gravity(std::string fix_id, std::uint32_t group_bit, GravityParams para
 }
 
 void Gravity::init(core::Simulation& sim) {
-  if (params_.magnitude.is_variable() && (!sim.variables || !sim.variables->is_equal_style(params_.magnitude.variable)))
+  if (params_.magnitude.is_variable() &&
+      (!sim.variables || !sim.variables->is_equal_style(params_.magnitude.variable)))
     setup_error(fmt::format("fix {} gravity: variable '{}' is not an equal-style variable", id,
                             params_.magnitude.variable),
                 params_.magnitude.span);

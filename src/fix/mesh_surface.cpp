@@ -1,7 +1,7 @@
 #include "fix/mesh_surface.h"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "fix/move_mesh.h"
 #include "mesh/mesh_io.h"
@@ -11,9 +11,19 @@
 namespace servodem::fix {
 
 const std::vector<std::string>& mesh_keyword_names() {
-  static const std::vector<std::string> names{
-      "file",  "type",   "verbose",     "precision",   "heal",          "scale",
-      "move",  "rotate", "temperature", "surface_vel", "surface_ang_vel", "curvature", "curvature_tolerant"};
+  static const std::vector<std::string> names{"file",
+                                              "type",
+                                              "verbose",
+                                              "precision",
+                                              "heal",
+                                              "scale",
+                                              "move",
+                                              "rotate",
+                                              "temperature",
+                                              "surface_vel",
+                                              "surface_ang_vel",
+                                              "curvature",
+                                              "curvature_tolerant"};
   return names;
 }
 
@@ -44,7 +54,8 @@ bool parse_mesh_keyword(script::ArgReader& args, MeshParams& p) {
     if (!(p.precision > 0)) args.fail(args.previous(), "precision must be > 0");
   } else if (word == "heal") {
     args.next("heal");
-    p.heal = args.choice("a heal mode", {"auto_remove_duplicates", "no"}) == "auto_remove_duplicates";
+    p.heal =
+        args.choice("a heal mode", {"auto_remove_duplicates", "no"}) == "auto_remove_duplicates";
   } else if (word == "scale") {
     args.next("scale");
     MeshTransform t{MeshTransform::Kind::scale, 1.0, {}, 0.0};
@@ -87,7 +98,8 @@ bool parse_mesh_keyword(script::ArgReader& args, MeshParams& p) {
   } else if (word == "curvature") {
     args.next("curvature");
     p.curvature_deg = args.number("an angle in degrees");
-    if (!(p.curvature_deg > 0 && p.curvature_deg <= 60)) args.fail(args.previous(), "0° < curvature < 60° required");
+    if (!(p.curvature_deg > 0 && p.curvature_deg <= 60))
+      args.fail(args.previous(), "0° < curvature < 60° required");
   } else if (word == "curvature_tolerant") {
     args.next("curvature_tolerant");
     p.curvature_tolerant = args.yes_no();
@@ -110,7 +122,8 @@ bool parse_stress_keyword(script::ArgReader& args, StressParams& p) {
   } else if (word == "wear") {
     args.next("wear");
     if (args.choice("a wear model", {"off", "finnie"}) == "finnie")
-      args.fail(args.previous(), "wear finnie is not supported by servodem (no wear model); use 'wear off'");
+      args.fail(args.previous(),
+                "wear finnie is not supported by servodem (no wear model); use 'wear off'");
   } else {
     return false;
   }
@@ -118,11 +131,16 @@ bool parse_stress_keyword(script::ArgReader& args, StressParams& p) {
 }
 
 void check_mesh_params(const FixArgs& a, const MeshParams& p, const script::Word& style_word) {
-  if (p.file.empty()) a.args.fail(style_word, fmt::format("fix {} {}: expecting keyword 'file'", a.id, style_word.text));
-  if (p.type == 0) a.args.fail(style_word, fmt::format("fix {} {}: expecting keyword 'type'", a.id, style_word.text));
+  if (p.file.empty())
+    a.args.fail(style_word,
+                fmt::format("fix {} {}: expecting keyword 'file'", a.id, style_word.text));
+  if (p.type == 0)
+    a.args.fail(style_word,
+                fmt::format("fix {} {}: expecting keyword 'type'", a.id, style_word.text));
   if (p.type < 1 || p.type > a.sim.ntypes)
-    script_error(p.type_span, fmt::format("wall type {} is outside 1..{} (the types defined in create_box)",
-                                          p.type, a.sim.ntypes));
+    script_error(p.type_span,
+                 fmt::format("wall type {} is outside 1..{} (the types defined in create_box)",
+                             p.type, a.sim.ntypes));
 }
 
 mesh::TriMesh load_mesh(core::Simulation& sim, const MeshParams& p, const std::string& fix_id) {
@@ -134,9 +152,15 @@ mesh::TriMesh load_mesh(core::Simulation& sim, const MeshParams& p, const std::s
   }
   for (const MeshTransform& t : p.transforms) {
     switch (t.kind) {
-      case MeshTransform::Kind::scale: mesh::scale_soup(soup, t.factor); break;
-      case MeshTransform::Kind::move: mesh::move_soup(soup, t.vector); break;
-      case MeshTransform::Kind::rotate: mesh::rotate_soup(soup, t.vector, t.angle_deg); break;
+      case MeshTransform::Kind::scale:
+        mesh::scale_soup(soup, t.factor);
+        break;
+      case MeshTransform::Kind::move:
+        mesh::move_soup(soup, t.vector);
+        break;
+      case MeshTransform::Kind::rotate:
+        mesh::rotate_soup(soup, t.vector, t.angle_deg);
+        break;
     }
   }
   mesh::MeshBuildOptions options;
@@ -154,23 +178,28 @@ mesh::TriMesh load_mesh(core::Simulation& sim, const MeshParams& p, const std::s
   return std::move(built.mesh);
 }
 
-MeshSurface::MeshSurface(FixArgs& a, MeshParams mesh_params, StressParams stress_params, std::string fix_style)
-    : core::Fix(a.id, std::move(fix_style), a.groupbit), params_(std::move(mesh_params)), stress_(stress_params) {
+MeshSurface::MeshSurface(FixArgs& a, MeshParams mesh_params, StressParams stress_params,
+                         std::string fix_style)
+    : core::Fix(a.id, std::move(fix_style), a.groupbit),
+      params_(std::move(mesh_params)),
+      stress_(stress_params) {
   defined_at = a.defined_at;
   mesh_ = load_mesh(a.sim, params_, id);
   if (params_.planar) {
     for (int t = 1; t < mesh_.size(); ++t)
       if (std::abs(dot(mesh_.normal(t), mesh_.normal(0))) < mesh_.curvature_cos())
-        setup_error(fmt::format("fix {} mesh/surface/planar: the mesh in '{}' is not planar (triangle {})", id,
-                                params_.file, mesh_.file_index(t)),
-                    params_.file_span);
+        setup_error(
+            fmt::format("fix {} mesh/surface/planar: the mesh in '{}' is not planar (triangle {})",
+                        id, params_.file, mesh_.file_index(t)),
+            params_.file_span);
   }
   reference_point_ = stress_.has_reference_point ? stress_.reference_point : Vec3{};
   if (stress_.stress) triangle_force_.assign(static_cast<std::size_t>(mesh_.size()), Vec3{});
   mesh_.zero_velocities();
   if (params_.has_surface_vel) mesh_.add_rigid_velocity(params_.surface_vel, Vec3{}, Vec3{});
   if (params_.has_surface_ang_vel)
-    mesh_.add_rigid_velocity(Vec3{}, params_.surface_omega * params_.surface_axis, params_.surface_origin);
+    mesh_.add_rigid_velocity(Vec3{}, params_.surface_omega * params_.surface_axis,
+                             params_.surface_origin);
 }
 
 void MeshSurface::init(core::Simulation& sim) {
@@ -181,7 +210,8 @@ void MeshSurface::init(core::Simulation& sim) {
     mesh_.zero_velocities();
   }
   if (used_by_wall.empty())
-    sim.console.warning(fmt::format("fix {}: the mesh is not used by any fix wall/gran, so nothing touches it", id));
+    sim.console.warning(fmt::format(
+        "fix {}: the mesh is not used by any fix wall/gran, so nothing touches it", id));
 }
 
 void MeshSurface::clear_accumulators() {
@@ -225,12 +255,14 @@ void MeshSurface::write_restart(core::StateWriter& out) const {
 
 void MeshSurface::read_restart(core::StateReader& in, int version) {
   if (version != 1)
-    io_error(fmt::format("{}: {} section version {} is newer than this servodem reads (1)", in.what(), style, version));
+    io_error(fmt::format("{}: {} section version {} is newer than this servodem reads (1)",
+                         in.what(), style, version));
   const int n = in.get_i32();
   if (n != mesh_.size())
-    setup_error(fmt::format("fix {} {}: the restart file holds a mesh of {} triangle(s) but '{}' has {}", id, style, n,
-                            params_.file, mesh_.size()),
-                defined_at);
+    setup_error(
+        fmt::format("fix {} {}: the restart file holds a mesh of {} triangle(s) but '{}' has {}",
+                    id, style, n, params_.file, mesh_.size()),
+        defined_at);
   total_force_ = in.get_vec3();
   total_torque_ = in.get_vec3();
   stiffness_sum_ = in.get_double();
@@ -252,8 +284,10 @@ std::unique_ptr<core::Fix> make_mesh_surface(FixArgs& a) {
     if (with_stress && parse_stress_keyword(a.args, sp)) continue;
     const script::Word& w = a.args.peek();
     std::vector<std::string> known = mesh_keyword_names();
-    if (with_stress) known.insert(known.end(), stress_keyword_names().begin(), stress_keyword_names().end());
-    a.args.fail(w, fmt::format("unknown keyword '{}' for fix {}{}", w.text, style, did_you_mean(w.text, known)));
+    if (with_stress)
+      known.insert(known.end(), stress_keyword_names().begin(), stress_keyword_names().end());
+    a.args.fail(w, fmt::format("unknown keyword '{}' for fix {}{}", w.text, style,
+                               did_you_mean(w.text, known)));
   }
   check_mesh_params(a, mp, a.style);
   return std::make_unique<MeshSurface>(a, std::move(mp), sp, style);

@@ -13,9 +13,9 @@ namespace servodem::fix {
 
 struct MeshTransform {
   enum class Kind { scale, move, rotate } kind;
-  double factor = 1.0;  ///< scale [-]
-  Vec3 vector;          ///< move [m] or rotation axis [-]
-  double angle_deg = 0; ///< rotate [deg]
+  double factor = 1.0;   ///< scale [-]
+  Vec3 vector;           ///< move [m] or rotation axis [-]
+  double angle_deg = 0;  ///< rotate [deg]
 };
 
 /// The mesh part of the fix line (LIGGGHTS' pre-mesh, transform and surface keywords).
@@ -33,7 +33,7 @@ struct MeshParams {
   bool has_surface_ang_vel = false;
   Vec3 surface_origin, surface_axis;  ///< turntable origin [m] and unit axis [-]
   double surface_omega = 0;           ///< turntable angular speed [rad/s]
-  double curvature_deg = -1;  ///< coplanarity angle [deg]; < 0: LIGGGHTS' default
+  double curvature_deg = -1;          ///< coplanarity angle [deg]; < 0: LIGGGHTS' default
   bool curvature_tolerant = false;
   bool planar = false;  ///< mesh/surface/planar: the mesh must be flat
 };
@@ -81,7 +81,8 @@ class MeshSurface : public core::Fix {
 
   /// Adds one particle–triangle contact: `force_on_particle` [N] at `contact_point` [m];
   /// the wall feels the opposite. kn [N/m] and gamma_n [kg/s] feed the servo's estimates.
-  void add_contact(int tri, const Vec3& force_on_particle, const Vec3& contact_point, double kn, double gamma_n) {
+  void add_contact(int tri, const Vec3& force_on_particle, const Vec3& contact_point, double kn,
+                   double gamma_n) {
     const Vec3 on_wall = -force_on_particle;
     total_force_ += on_wall;
     total_torque_ += cross(contact_point - reference_point_, on_wall);
@@ -91,8 +92,10 @@ class MeshSurface : public core::Fix {
     ++contacts_;
   }
   void clear_accumulators();
-  const Vec3& total_force() const { return total_force_; }    ///< force on the mesh [N]
-  const Vec3& total_torque() const { return total_torque_; }  ///< torque about the reference point [N m]
+  const Vec3& total_force() const { return total_force_; }  ///< force on the mesh [N]
+  const Vec3& total_torque() const {
+    return total_torque_;
+  }  ///< torque about the reference point [N m]
   const Vec3& reference_point() const { return reference_point_; }
   void set_reference_point(const Vec3& p) { reference_point_ = p; }
   const std::vector<Vec3>& triangle_forces() const { return triangle_force_; }

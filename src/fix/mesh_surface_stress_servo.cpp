@@ -1,7 +1,7 @@
 #include "fix/mesh_surface_stress_servo.h"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "util/error.h"
 #include "util/strings.h"
@@ -25,8 +25,9 @@ bool parse_servo_keyword(script::ArgReader& args, ServoParams& p) {
     p.has_com = true;
   } else if (word == "ctrlPV") {
     args.next("ctrlPV");
-    p.quantity = args.choice("the controlled quantity", {"force", "torque"}) == "torque" ? ServoQuantity::torque
-                                                                                          : ServoQuantity::force;
+    p.quantity = args.choice("the controlled quantity", {"force", "torque"}) == "torque"
+                     ? ServoQuantity::torque
+                     : ServoQuantity::force;
     p.has_ctrl = true;
   } else if (word == "axis") {
     args.next("axis");
@@ -56,7 +57,8 @@ bool parse_servo_keyword(script::ArgReader& args, ServoParams& p) {
     args.next("mode");
     p.mode_span = w.span;
     // `adaptive` is servodem's own; LIGGGHTS knows only `auto`.
-    p.mode = args.choice("a servo mode", {"auto", "adaptive"}) == "auto" ? ServoMode::automatic : ServoMode::adaptive;
+    p.mode = args.choice("a servo mode", {"auto", "adaptive"}) == "auto" ? ServoMode::automatic
+                                                                         : ServoMode::adaptive;
   } else if (word == "ratio") {
     args.next("ratio");
     p.ratio = args.number("a ratio");
@@ -64,7 +66,8 @@ bool parse_servo_keyword(script::ArgReader& args, ServoParams& p) {
     if (!(p.ratio > 0)) args.fail(args.previous(), "'ratio' must be > 0");
     p.has_ratio = true;
   } else if (word == "dim") {
-    args.fail(w, "the servo keyword 'dim' was replaced by 'axis' in LIGGGHTS 3.0; write 'axis x y z'");
+    args.fail(w,
+              "the servo keyword 'dim' was replaced by 'axis' in LIGGGHTS 3.0; write 'axis x y z'");
   } else {
     return false;
   }
@@ -73,7 +76,8 @@ bool parse_servo_keyword(script::ArgReader& args, ServoParams& p) {
 
 void check_servo_params(const FixArgs& a, const ServoParams& p) {
   const auto missing = [&](const char* what, const char* example) {
-    a.args.fail(a.style, fmt::format("fix {} mesh/surface/stress/servo: missing '{}' ({})", a.id, what, example));
+    a.args.fail(a.style, fmt::format("fix {} mesh/surface/stress/servo: missing '{}' ({})", a.id,
+                                     what, example));
   };
   if (!p.has_com) missing("com", "the wall centre, e.g. 'com 0 0 0.04'");
   if (!p.has_ctrl) missing("ctrlPV", "'ctrlPV force' or 'ctrlPV torque'");
@@ -88,25 +92,31 @@ void check_servo_params(const FixArgs& a, const ServoParams& p) {
   }
   if (all_numbers && len2 == 0.0) script_error(p.axis_span, "the servo 'axis' has zero length");
   if (p.mode == ServoMode::automatic && !p.has_ratio)
-    script_error(p.mode_span, "'mode auto' needs 'ratio R' (the in-contact step as a fraction of the smallest radius)");
+    script_error(
+        p.mode_span,
+        "'mode auto' needs 'ratio R' (the in-contact step as a fraction of the smallest radius)");
   if (p.mode == ServoMode::pid && p.gains.kp == 0 && p.gains.ki == 0 && p.gains.kd == 0)
-    script_error(p.gain_span.valid() ? p.gain_span : a.style.span, "kp, ki and kd are all zero: the wall would never move");
+    script_error(p.gain_span.valid() ? p.gain_span : a.style.span,
+                 "kp, ki and kd are all zero: the wall would never move");
 }
 
-MeshSurfaceStressServo::MeshSurfaceStressServo(FixArgs& a, MeshParams mesh_params, StressParams stress_params,
-                                               ServoParams servo)
-    : MeshSurface(a, std::move(mesh_params), stress_params, "mesh/surface/stress/servo"), servo_(std::move(servo)) {
+MeshSurfaceStressServo::MeshSurfaceStressServo(FixArgs& a, MeshParams mesh_params,
+                                               StressParams stress_params, ServoParams servo)
+    : MeshSurface(a, std::move(mesh_params), stress_params, "mesh/surface/stress/servo"),
+      servo_(std::move(servo)) {
   controller_.gains = servo_.gains;
   state_.centre = servo_.com;
   state_.centre_origin = servo_.com;
   reference_point_ = servo_.com;  // torque is always taken about the wall centre
   movers = 1;
-  if (!servo_.axis[0].is_variable() && !servo_.axis[1].is_variable() && !servo_.axis[2].is_variable()) {
+  if (!servo_.axis[0].is_variable() && !servo_.axis[1].is_variable() &&
+      !servo_.axis[2].is_variable()) {
     axis_ = Vec3{servo_.axis[0].value, servo_.axis[1].value, servo_.axis[2].value};
     axis_ /= norm(axis_);
   }
   if (params_.verbose && !params_.transforms.empty())
-    a.sim.console.warning(fmt::format("fix {}: 'com' refers to the mesh after scale/move/rotate", id));
+    a.sim.console.warning(
+        fmt::format("fix {}: 'com' refers to the mesh after scale/move/rotate", id));
 }
 
 Vec3 MeshSurfaceStressServo::evaluate_axis(core::Simulation& sim) const {
@@ -117,9 +127,10 @@ Vec3 MeshSurfaceStressServo::evaluate_axis(core::Simulation& sim) const {
   }
   const double len = norm(a);
   if (!(len > 0) || !std::isfinite(len))
-    runtime_error(fmt::format("fix {}: the servo axis evaluated to ({}, {}, {}) at step {}; it must be finite and "
-                              "non-zero",
-                              id, a.x, a.y, a.z, sim.step));
+    runtime_error(fmt::format(
+        "fix {}: the servo axis evaluated to ({}, {}, {}) at step {}; it must be finite and "
+        "non-zero",
+        id, a.x, a.y, a.z, sim.step));
   return a / len;
 }
 
@@ -127,27 +138,33 @@ double MeshSurfaceStressServo::evaluate_target(core::Simulation& sim) const {
   if (!servo_.target.is_variable()) return servo_.target.value;
   const double t = sim.variables->evaluate_equal(servo_.target.variable);
   if (t == 0.0 || !std::isfinite(t))
-    runtime_error(fmt::format("fix {}: target_val variable '{}' evaluated to {} at step {}; it must be finite and "
-                              "!= 0",
-                              id, servo_.target.variable, t, sim.step));
+    runtime_error(fmt::format(
+        "fix {}: target_val variable '{}' evaluated to {} at step {}; it must be finite and "
+        "!= 0",
+        id, servo_.target.variable, t, sim.step));
   return t;
 }
 
 void MeshSurfaceStressServo::init(core::Simulation& sim) {
   const std::string name = fmt::format("fix {} mesh/surface/stress/servo", id);
   if (used_by_wall.empty())
-    setup_error(fmt::format("{}: the servo wall needs a contact model; use the mesh in a 'fix … wall/gran … mesh "
-                            "n_meshes 1 meshes {}'",
-                            name, id),
-                defined_at);
+    setup_error(
+        fmt::format(
+            "{}: the servo wall needs a contact model; use the mesh in a 'fix … wall/gran … mesh "
+            "n_meshes 1 meshes {}'",
+            name, id),
+        defined_at);
   if (movers > 1)
-    setup_error(fmt::format("{}: another fix (move/mesh) also moves this mesh; the servo does not allow superposition "
+    setup_error(fmt::format("{}: another fix (move/mesh) also moves this mesh; the servo does not "
+                            "allow superposition "
                             "with moving mesh fixes",
                             name),
                 defined_at);
   auto check_variable = [&](const script::NumberOrVariable& v) {
     if (v.is_variable() && (!sim.variables || !sim.variables->is_equal_style(v.variable)))
-      setup_error(fmt::format("{}: variable '{}' does not exist or is not equal-style", name, v.variable), v.span);
+      setup_error(
+          fmt::format("{}: variable '{}' does not exist or is not equal-style", name, v.variable),
+          v.span);
   };
   check_variable(servo_.target);
   for (const auto& c : servo_.axis) check_variable(c);
@@ -161,9 +178,11 @@ void MeshSurfaceStressServo::init(core::Simulation& sim) {
   const double skin = sim.neighbor.settings.skin;
   const double bound = skin / (2.0 * sim.dt);
   if (servo_.quantity == ServoQuantity::torque && r_max_ == 0.0)
-    setup_error(fmt::format("{}: all mesh nodes are located on the rotation axis", name), defined_at);
+    setup_error(fmt::format("{}: all mesh nodes are located on the rotation axis", name),
+                defined_at);
   if (!(servo_.vel_max < bound))
-    setup_error(fmt::format("{}: vel_max = {} must be below skin/(2*dt) = {} (skin {}, dt {}), so the mesh moves less "
+    setup_error(fmt::format("{}: vel_max = {} must be below skin/(2*dt) = {} (skin {}, dt {}), so "
+                            "the mesh moves less "
                             "than half the skin per step",
                             name, servo_.vel_max, bound, skin, sim.dt),
                 servo_.vel_max_span);
@@ -179,7 +198,8 @@ void MeshSurfaceStressServo::init(core::Simulation& sim) {
   if (servo_.mode == ServoMode::automatic) {
     const double v_min = any ? servo_.ratio * r_min / sim.dt : servo_.vel_max;
     if (any && !(v_min < bound))
-      setup_error(fmt::format("{}: the in-contact speed ratio*r_min/dt = {} must be below skin/(2*dt) = {} (ratio {}, "
+      setup_error(fmt::format("{}: the in-contact speed ratio*r_min/dt = {} must be below "
+                              "skin/(2*dt) = {} (ratio {}, "
                               "r_min {}, dt {})",
                               name, v_min, bound, servo_.ratio, r_min, sim.dt),
                   servo_.ratio_span);
@@ -198,11 +218,13 @@ void MeshSurfaceStressServo::check_loop_gain(core::Simulation& sim) {
   const double stiffness = stiffness_sum();  // contacts under the wall act in parallel [N/m]
   const double gain = controller_.gains.kp * servo_.vel_max * stiffness * sim.dt / target;
   if (gain > 1.0)
-    sim.console.warning(fmt::format(
-        "fix {}: the servo loop gain kp*vel_max*K*dt/|target| = {:.3g} (kp {}, vel_max {} m/s, bed stiffness K ~ {:.3g} "
-        "N/m from {} wall contacts, dt {} s) is above 1: expect oscillation; a monotone approach needs kp < {:.3g}",
-        id, gain, controller_.gains.kp, servo_.vel_max, stiffness, contact_count(), sim.dt,
-        controller_.gains.kp / gain));
+    sim.console.warning(
+        fmt::format("fix {}: the servo loop gain kp*vel_max*K*dt/|target| = {:.3g} (kp {}, vel_max "
+                    "{} m/s, bed stiffness K ~ {:.3g} "
+                    "N/m from {} wall contacts, dt {} s) is above 1: expect oscillation; a "
+                    "monotone approach needs kp < {:.3g}",
+                    id, gain, controller_.gains.kp, servo_.vel_max, stiffness, contact_count(),
+                    sim.dt, controller_.gains.kp / gain));
 }
 
 void MeshSurfaceStressServo::set_node_velocities() {
@@ -233,16 +255,20 @@ void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
     set_node_velocities();
     return;
   }
-  const Vec3 axis_now = (servo_.axis[0].is_variable() || servo_.axis[1].is_variable() || servo_.axis[2].is_variable())
-                            ? evaluate_axis(sim)
-                            : axis_;
+  const Vec3 axis_now =
+      (servo_.axis[0].is_variable() || servo_.axis[1].is_variable() || servo_.axis[2].is_variable())
+          ? evaluate_axis(sim)
+          : axis_;
   const double set_point = -evaluate_target(sim);
-  const double pv = dot(servo_.quantity == ServoQuantity::force ? total_force_ : total_torque_, axis_now);
+  const double pv =
+      dot(servo_.quantity == ServoQuantity::force ? total_force_ : total_torque_, axis_now);
   if (!std::isfinite(pv))
     runtime_error(fmt::format("fix {}: the wall force became non-finite at step {}", id, sim.step));
   double u = 0;
   switch (servo_.mode) {
-    case ServoMode::pid: u = controller_.update_pid(pv, set_point, out_max_, sim.dt); break;
+    case ServoMode::pid:
+      u = controller_.update_pid(pv, set_point, out_max_, sim.dt);
+      break;
     case ServoMode::automatic:
       // "Particles in reach" from this step's geometry (within one skin of the mesh), not from
       // the neighbour list: the list's build step must not change the wall's motion.
@@ -250,7 +276,8 @@ void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
       break;
     case ServoMode::adaptive: {
       // Deadbeat-style gain from the measured contact stiffness K and damping γ: choose u so
-      // that the next step's force closes a fraction of the error, pv' ≈ pv − K·u·dt − γ·(u − u_old).
+      // that the next step's force closes a fraction of the error, pv' ≈ pv − K·u·dt − γ·(u −
+      // u_old).
       constexpr double fraction = 0.3;
       const double e = set_point - pv;
       const double k_dt = stiffness_sum() * sim.dt;
@@ -282,11 +309,13 @@ void MeshSurfaceStressServo::watch_chatter(core::Simulation& sim) {
   if (reversal_run_ >= 20 && !chatter_warned_) {
     chatter_warned_ = true;
     sim.console.deferred_warning(fmt::format(
-        "fix {}: the servo wall reverses at ±vel_max on every step since step {} (chatter): the force alternates and "
-        "never settles. Gains kp {} ki {} kd {} with vel_max {} are too high for this bed; lower kp·vel_max (a "
+        "fix {}: the servo wall reverses at ±vel_max on every step since step {} (chatter): the "
+        "force alternates and "
+        "never settles. Gains kp {} ki {} kd {} with vel_max {} are too high for this bed; lower "
+        "kp·vel_max (a "
         "stable range is kp·vel_max·K·dt/|target| < 1, here K ~ {:.3g} N/m) or use 'mode adaptive'",
-        id, sim.step - reversal_run_, controller_.gains.kp, controller_.gains.ki, controller_.gains.kd, servo_.vel_max,
-        stiffness_sum()));
+        id, sim.step - reversal_run_, controller_.gains.kp, controller_.gains.ki,
+        controller_.gains.kd, servo_.vel_max, stiffness_sum()));
   }
 }
 
@@ -295,10 +324,14 @@ double MeshSurfaceStressServo::vector(core::Simulation& sim, int i) {
   if (i < 9) return state_.centre[i - 6];
   if (i < 12) return state_.centre[i - 9];
   switch (i) {
-    case 12: return state_.velocity;
-    case 13: return state_.angle;
-    case 14: return controller_.state.error;
-    default: return state_.integrating ? 1.0 : 0.0;
+    case 12:
+      return state_.velocity;
+    case 13:
+      return state_.angle;
+    case 14:
+      return controller_.state.error;
+    default:
+      return state_.integrating ? 1.0 : 0.0;
   }
 }
 
@@ -320,7 +353,8 @@ bool MeshSurfaceStressServo::modify_option(script::ArgReader& args) {
   } else if (option == "target_val") {
     args.next("target_val");
     auto t = args.number_or_variable("a target value (a number or v_name)");
-    if (!t.is_variable() && t.value == 0.0) args.fail(args.previous(), "'target_val' (desired force/torque) has to be != 0.0");
+    if (!t.is_variable() && t.value == 0.0)
+      args.fail(args.previous(), "'target_val' (desired force/torque) has to be != 0.0");
     servo_.target = t;
     controller_.reset_integral();
   } else if (option == "ctrlParam") {
@@ -386,14 +420,17 @@ void MeshSurfaceStressServo::write_restart(core::StateWriter& out) const {
 
 void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
   if (version != 1)
-    io_error(fmt::format("{}: servo section version {} is newer than this servodem reads (1)", in.what(), version));
+    io_error(fmt::format("{}: servo section version {} is newer than this servodem reads (1)",
+                         in.what(), version));
   const int n = in.get_i32();
   if (n != mesh_.size())
-    setup_error(fmt::format("fix {}: the restart file holds a mesh of {} triangle(s) but '{}' has {}", id, n, params_.file,
-                            mesh_.size()),
-                defined_at);
+    setup_error(
+        fmt::format("fix {}: the restart file holds a mesh of {} triangle(s) but '{}' has {}", id,
+                    n, params_.file, mesh_.size()),
+        defined_at);
   std::vector<Vec3> orig = in.get_vec3s();
-  if (orig.size() != static_cast<std::size_t>(n) * 3) io_error(fmt::format("{}: mesh node count mismatch", in.what()));
+  if (orig.size() != static_cast<std::size_t>(n) * 3)
+    io_error(fmt::format("{}: mesh node count mismatch", in.what()));
   mesh_ = mesh::TriMesh(std::move(orig), mesh_.precision(), mesh_.curvature_cos());
   state_.centre = in.get_vec3();
   state_.centre_origin = in.get_vec3();
@@ -433,7 +470,9 @@ std::unique_ptr<core::Fix> make_mesh_surface_stress_servo(FixArgs& a) {
   sp.stress = true;
   ServoParams servo;
   while (!a.args.done()) {
-    if (parse_mesh_keyword(a.args, mp) || parse_stress_keyword(a.args, sp) || parse_servo_keyword(a.args, servo)) continue;
+    if (parse_mesh_keyword(a.args, mp) || parse_stress_keyword(a.args, sp) ||
+        parse_servo_keyword(a.args, servo))
+      continue;
     const script::Word& w = a.args.peek();
     std::vector<std::string> known = mesh_keyword_names();
     known.insert(known.end(), stress_keyword_names().begin(), stress_keyword_names().end());
@@ -442,7 +481,9 @@ std::unique_ptr<core::Fix> make_mesh_surface_stress_servo(FixArgs& a) {
                                did_you_mean(w.text, known)));
   }
   check_mesh_params(a, mp, a.style);
-  if (!sp.stress) a.args.fail(a.style, fmt::format("fix {} mesh/surface/stress/servo: stress = 'on' required", a.id));
+  if (!sp.stress)
+    a.args.fail(a.style,
+                fmt::format("fix {} mesh/surface/stress/servo: stress = 'on' required", a.id));
   check_servo_params(a, servo);
   return std::make_unique<MeshSurfaceStressServo>(a, std::move(mp), sp, std::move(servo));
 }

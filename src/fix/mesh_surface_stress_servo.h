@@ -40,17 +40,18 @@ void check_servo_params(const FixArgs& a, const ServoParams& p);
 
 /// The dynamic state a restart must carry (servo.md "Restart").
 struct ServoState {
-  Vec3 centre;         ///< current wall centre [m]
-  Vec3 centre_origin;  ///< wall centre at run start [m]
-  double velocity = 0; ///< u along the axis [m/s] (torque mode: ω [rad/s])
-  double angle = 0;    ///< total rotation since run start [rad]
+  Vec3 centre;          ///< current wall centre [m]
+  Vec3 centre_origin;   ///< wall centre at run start [m]
+  double velocity = 0;  ///< u along the axis [m/s] (torque mode: ω [rad/s])
+  double angle = 0;     ///< total rotation since run start [rad]
   bool integrating = true;
   contact::ServoControllerState controller;
 };
 
 class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
  public:
-  MeshSurfaceStressServo(FixArgs& a, MeshParams mesh_params, StressParams stress_params, ServoParams servo);
+  MeshSurfaceStressServo(FixArgs& a, MeshParams mesh_params, StressParams stress_params,
+                         ServoParams servo);
 
   unsigned stages() const override {
     return core::stage_initial_integrate | core::stage_pre_force | core::stage_final_integrate;

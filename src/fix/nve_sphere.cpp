@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "contact/contact_law.h"
 #include "util/error.h"
 
 namespace servodem::fix {
@@ -14,15 +15,26 @@ template <bool AllGroup, bool Drift>
 void kick(core::Particles& p, std::uint32_t groupbit, double dt) {
   const double dtf = 0.5 * dt;
   const std::size_t n = p.size();
+  // Restrict-qualified so the stores do not make the compiler reload the other arrays.
+  Vec3* __restrict x = p.x.data();
+  Vec3* __restrict v = p.v.data();
+  Vec3* __restrict omega = p.omega.data();
+  const Vec3* __restrict f = p.f.data();
+  const Vec3* __restrict torque = p.torque.data();
+  const double* __restrict radius = p.radius.data();
+  const double* __restrict mass = p.mass.data();
+  const std::uint32_t* __restrict mask = p.mask.data();
   for (std::size_t i = 0; i < n; ++i) {
     if constexpr (!AllGroup) {
-      if (!(p.mask[i] & groupbit)) continue;
+      if (!(mask[i] & groupbit)) continue;
     }
-    const double dtfm = dtf / p.mass[i];
-    p.v[i] += dtfm * p.f[i];
-    if constexpr (Drift) p.x[i] += dt * p.v[i];
-    const double dtirotate = dtf / (inertia_factor * p.radius[i] * p.radius[i] * p.mass[i]);
-    p.omega[i] += dtirotate * p.torque[i];
+    const double m = mass[i];
+    const double r = radius[i];
+    double dtfm, dtirotate;
+    contact::divide_pair(dtf, m, dtf, inertia_factor * r * r * m, dtfm, dtirotate);
+    v[i] += dtfm * f[i];
+    if constexpr (Drift) x[i] += dt * v[i];
+    omega[i] += dtirotate * torque[i];
   }
 }
 }  // namespace
@@ -30,9 +42,10 @@ void kick(core::Particles& p, std::uint32_t groupbit, double dt) {
 void NveSphere::init(core::Simulation& sim) {
   for (std::size_t i = 0; i < sim.particles.size(); ++i)
     if ((sim.particles.mask[i] & groupbit) && !(sim.particles.radius[i] > 0.0))
-      setup_error(fmt::format("fix {} nve/sphere requires extended particles: particle {} has radius {}", id,
-                              sim.particles.id[i], sim.particles.radius[i]),
-                  defined_at);
+      setup_error(
+          fmt::format("fix {} nve/sphere requires extended particles: particle {} has radius {}",
+                      id, sim.particles.id[i], sim.particles.radius[i]),
+          defined_at);
 }
 
 void NveSphere::initial_integrate(core::Simulation& sim) {

@@ -19,9 +19,13 @@ class PropertyGlobal : public core::Fix {
   ~PropertyGlobal() override;
   const core::GlobalProperty& property() const { return property_; }
   bool has_scalar() const override { return property_.style == "scalar"; }
-  double scalar(core::Simulation&) override { return property_.values.empty() ? 0.0 : property_.values[0]; }
+  double scalar(core::Simulation&) override {
+    return property_.values.empty() ? 0.0 : property_.values[0];
+  }
   int vector_size() const override { return static_cast<int>(property_.values.size()); }
-  double vector(core::Simulation&, int i) override { return property_.values[static_cast<std::size_t>(i)]; }
+  double vector(core::Simulation&, int i) override {
+    return property_.values[static_cast<std::size_t>(i)];
+  }
 
  private:
   core::Simulation& sim_;

@@ -1,8 +1,8 @@
 #include "fix/wall_gran.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "contact/contact_law.h"
 #include "mesh/sphere_triangle.h"
@@ -25,17 +25,22 @@ WallGranParams parse_wall_gran(FixArgs& a) {
       if (!args.accept("type")) args.fail_expected("'type'");
       p.type = static_cast<int>(args.integer("a wall material type"));
       if (p.type < 1 || p.type > a.sim.ntypes)
-        args.fail(args.previous(), fmt::format("1 <= type <= max type as defined in create_box ({}) required, got {}",
-                                               a.sim.ntypes, p.type));
-      const std::string kind = args.choice("a primitive wall style",
-                                           {"xplane", "yplane", "zplane", "xcylinder", "ycylinder", "zcylinder"});
+        args.fail(
+            args.previous(),
+            fmt::format("1 <= type <= max type as defined in create_box ({}) required, got {}",
+                        a.sim.ntypes, p.type));
+      const std::string kind =
+          args.choice("a primitive wall style",
+                      {"xplane", "yplane", "zplane", "xcylinder", "ycylinder", "zcylinder"});
       if (kind[1] == 'p') {
-        p.primitive = kind[0] == 'x' ? PrimitiveKind::xplane
-                                     : (kind[0] == 'y' ? PrimitiveKind::yplane : PrimitiveKind::zplane);
+        p.primitive = kind[0] == 'x'
+                          ? PrimitiveKind::xplane
+                          : (kind[0] == 'y' ? PrimitiveKind::yplane : PrimitiveKind::zplane);
         p.position = args.number("the plane position");
       } else {
-        p.primitive = kind[0] == 'x' ? PrimitiveKind::xcylinder
-                                     : (kind[0] == 'y' ? PrimitiveKind::ycylinder : PrimitiveKind::zcylinder);
+        p.primitive = kind[0] == 'x'
+                          ? PrimitiveKind::xcylinder
+                          : (kind[0] == 'y' ? PrimitiveKind::ycylinder : PrimitiveKind::zcylinder);
         p.radius = args.number("the cylinder radius");
         if (!(p.radius > 0)) args.fail(args.previous(), "the cylinder radius must be > 0");
         p.centre[0] = args.number("the cylinder axis position");
@@ -66,13 +71,18 @@ WallGranParams parse_wall_gran(FixArgs& a) {
       args.next("store_force");
       args.yes_no();  // accepted: servodem keeps no per-particle wall force arrays
     } else {
-      std::vector<std::string> known{"primitive", "mesh", "shear", "store_force", "store_force_contact"};
+      std::vector<std::string> known{"primitive", "mesh", "shear", "store_force",
+                                     "store_force_contact"};
       for (const auto& s : pair::model_setting_names()) known.push_back(s);
-      args.fail(w, fmt::format("unknown fix wall/gran keyword '{}'{}", w.text, did_you_mean(w.text, known)));
+      args.fail(w, fmt::format("unknown fix wall/gran keyword '{}'{}", w.text,
+                               did_you_mean(w.text, known)));
     }
   }
-  if (!have_wall) args.fail(a.style, fmt::format("fix {} wall/gran: need to define style 'mesh' or 'primitive'", a.id));
-  if (p.is_mesh && p.shear_dim >= 0) args.fail(a.style, "fix wall/gran: 'shear' applies to primitive walls only");
+  if (!have_wall)
+    args.fail(a.style,
+              fmt::format("fix {} wall/gran: need to define style 'mesh' or 'primitive'", a.id));
+  if (p.is_mesh && p.shear_dim >= 0)
+    args.fail(a.style, "fix wall/gran: 'shear' applies to primitive walls only");
   return p;
 }
 
@@ -88,7 +98,8 @@ WallGran::WallGran(FixArgs& a, WallGranParams params)
     for (const auto& f : a.sim.fixes) {
       auto* other = dynamic_cast<WallGran*>(f.get());
       if (other && other->id != id && other->params_.is_mesh)
-        setup_error(fmt::format("fix {} wall/gran: more than one wall of type 'mesh' is not supported (fix {} already "
+        setup_error(fmt::format("fix {} wall/gran: more than one wall of type 'mesh' is not "
+                                "supported (fix {} already "
                                 "is one); put all meshes in one fix",
                                 id, other->id),
                     defined_at);
@@ -96,9 +107,12 @@ WallGran::WallGran(FixArgs& a, WallGranParams params)
     for (std::size_t k = 0; k < params_.mesh_ids.size(); ++k) {
       core::Fix* f = a.sim.find_fix(params_.mesh_ids[k]);
       if (!f)
-        script_error(params_.mesh_spans[k], fmt::format("could not find the mesh fix ID '{}'", params_.mesh_ids[k]));
+        script_error(params_.mesh_spans[k],
+                     fmt::format("could not find the mesh fix ID '{}'", params_.mesh_ids[k]));
       auto* m = dynamic_cast<MeshSurface*>(f);
-      if (!m) script_error(params_.mesh_spans[k], fmt::format("fix '{}' is not of type mesh/surface", params_.mesh_ids[k]));
+      if (!m)
+        script_error(params_.mesh_spans[k],
+                     fmt::format("fix '{}' is not of type mesh/surface", params_.mesh_ids[k]));
       m->used_by_wall = id;
     }
   }
@@ -117,9 +131,13 @@ void WallGran::init(core::Simulation& sim) {
   for (std::size_t k = 0; k < params_.mesh_ids.size(); ++k) {
     auto* m = dynamic_cast<MeshSurface*>(sim.find_fix(params_.mesh_ids[k]));
     if (!m)
-      setup_error(fmt::format("fix {} wall/gran: mesh fix '{}' no longer exists", id, params_.mesh_ids[k]), defined_at);
+      setup_error(
+          fmt::format("fix {} wall/gran: mesh fix '{}' no longer exists", id, params_.mesh_ids[k]),
+          defined_at);
     if (m->type() > sim.ntypes)
-      setup_error(fmt::format("fix {}: mesh type {} is above the number of atom types", m->id, m->type()), m->defined_at);
+      setup_error(
+          fmt::format("fix {}: mesh type {} is above the number of atom types", m->id, m->type()),
+          m->defined_at);
     meshes_.push_back(m);
     mesh_offsets_.push_back(offset);
     offset += m->mesh().size();
@@ -191,7 +209,8 @@ void WallGran::build_mesh_candidates(core::Simulation& sim, core::ContactTable& 
     // A static mesh needs half the skin (only particles move); a moving one the full skin, plus
     // one more so that "a particle within one skin of the mesh" (the servo's auto mode) is
     // decided from this step's geometry, whatever step the list was built at.
-    const double skin = ms.moving() ? 2.0 * sim.neighbor.settings.skin : 0.5 * sim.neighbor.settings.skin;
+    const double skin =
+        ms.moving() ? 2.0 * sim.neighbor.settings.skin : 0.5 * sim.neighbor.settings.skin;
     const double reach_max = rmax * cdf + skin;
     const std::uint32_t mesh_group = ms.groupbit;
     std::int64_t count = 0;
@@ -228,7 +247,8 @@ void WallGran::build_mesh_candidates(core::Simulation& sim, core::ContactTable& 
   out.partners.clear();
   for (std::size_t k = 0; k < found.size(); ++k) {
     if (out.owners.empty() || out.owners.back() != found[k].first) {
-      if (!out.owners.empty()) out.offsets.push_back(static_cast<std::uint32_t>(out.partners.size()));
+      if (!out.owners.empty())
+        out.offsets.push_back(static_cast<std::uint32_t>(out.partners.size()));
       out.owners.push_back(found[k].first);
     }
     out.partners.push_back(found[k].second);
@@ -261,6 +281,9 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
   const int wall_type = params_.type;
   Vec3 wall_velocity;
   if (params_.shear_dim >= 0) wall_velocity[params_.shear_dim] = params_.shear_velocity;
+  // Local copies: the force stores below must not make the compiler reload them per row.
+  const contact::ModelSettings settings = params_.settings;
+  const double dt = sim.dt;
   contact::ContactGeometry g;
   contact::ContactResult res;
   std::int64_t touching = 0;
@@ -273,7 +296,8 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
     const double ri = p.radius[i];
     if (dist >= ri) {
       if constexpr (hs > 0) {
-        if (update_history) contact::clear_history(hist, hs);
+        // Mostly already clear: read, not write.
+        if (update_history && contact::history_live(hist, hs)) contact::clear_history(hist, hs);
       }
       continue;
     }
@@ -291,7 +315,7 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
     g.omega_i = p.omega[i];
     g.omega_j = Vec3{};
     const contact::PairCoeffs& c = coeffs[(p.type[i] - 1) * ntypes + (wall_type - 1)];
-    Law::evaluate(params_.settings, c, g, sim.dt, hist, update_history, res);
+    Law::evaluate(settings, c, g, dt, hist, update_history, res);
     p.f[i] += res.force_i;
     p.torque[i] += res.torque_i;
   }
@@ -327,7 +351,9 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
       Candidate& cand = row[k - begin];
       const int global = static_cast<int>(table_.partners[k]);
       int m = 0;
-      while (m + 1 < static_cast<int>(meshes_.size()) && global >= mesh_offsets_[static_cast<std::size_t>(m) + 1]) ++m;
+      while (m + 1 < static_cast<int>(meshes_.size()) &&
+             global >= mesh_offsets_[static_cast<std::size_t>(m) + 1])
+        ++m;
       cand.mesh_index = m;
       cand.tri = global - mesh_offsets_[static_cast<std::size_t>(m)];
       MeshSurface& ms = *meshes_[static_cast<std::size_t>(m)];
@@ -350,8 +376,10 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
           for (std::uint32_t b = 0; b < row.size(); ++b) {
             if (b == a) continue;
             Candidate& cb = row[b];
-            if (!cb.keep || cb.c.feature != mesh::feature_face || cb.mesh_index != ca.mesh_index) continue;
-            if (!meshes_[static_cast<std::size_t>(ca.mesh_index)]->mesh().are_coplanar_neighbours(ca.tri, cb.tri))
+            if (!cb.keep || cb.c.feature != mesh::feature_face || cb.mesh_index != ca.mesh_index)
+              continue;
+            if (!meshes_[static_cast<std::size_t>(ca.mesh_index)]->mesh().are_coplanar_neighbours(
+                    ca.tri, cb.tri))
               continue;
             cb.keep = false;
           }
@@ -369,7 +397,9 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
             const mesh::TriMesh& tm = meshes_[static_cast<std::size_t>(cand.mesh_index)]->mesh();
             for (std::uint32_t b = begin; b < end; ++b) {
               const Candidate& cb = row[b - begin];
-              if (!cb.keep || cb.c.feature != mesh::feature_face || cb.mesh_index != cand.mesh_index) continue;
+              if (!cb.keep || cb.c.feature != mesh::feature_face ||
+                  cb.mesh_index != cand.mesh_index)
+                continue;
               if (table_.live(b) || !tm.are_coplanar_neighbours(cand.tri, cb.tri)) continue;
               std::copy_n(hist, hs, table_.history.data() + static_cast<std::size_t>(b) * hs);
               break;
@@ -431,7 +461,8 @@ void WallGran::write_restart(core::StateWriter& out) const {
   }
   // Owners are local indices at the last neighbour build.
   const core::Particles& p = sim_->particles;
-  const std::vector<core::ParticleId>& at_build = sim_->neighbor.ids_at_build.empty() ? p.id : sim_->neighbor.ids_at_build;
+  const std::vector<core::ParticleId>& at_build =
+      sim_->neighbor.ids_at_build.empty() ? p.id : sim_->neighbor.ids_at_build;
   std::vector<core::ParticleId> ids;
   std::vector<std::uint32_t> partners;
   std::vector<double> history;
@@ -456,40 +487,46 @@ void WallGran::write_restart(core::StateWriter& out) const {
 
 void WallGran::read_restart(core::StateReader& in, int version) {
   if (version != 1)
-    io_error(fmt::format("{}: wall/gran section version {} is newer than this servodem reads (1)", in.what(), version));
+    io_error(fmt::format("{}: wall/gran section version {} is newer than this servodem reads (1)",
+                         in.what(), version));
   const std::string name = fmt::format("fix {} wall/gran", id);
   const bool was_mesh = in.get_bool();
   if (was_mesh != params_.is_mesh)
-    setup_error(fmt::format("{}: the restart file holds the state of a {} wall under this ID, but it is now defined as a "
-                            "{} wall; redefine it as before or use another fix ID",
-                            name, was_mesh ? "mesh" : "primitive", params_.is_mesh ? "mesh" : "primitive"),
-                defined_at);
+    setup_error(
+        fmt::format("{}: the restart file holds the state of a {} wall under this ID, but it is "
+                    "now defined as a "
+                    "{} wall; redefine it as before or use another fix ID",
+                    name, was_mesh ? "mesh" : "primitive", params_.is_mesh ? "mesh" : "primitive"),
+        defined_at);
   const int hs = in.get_i32();
   if (hs != params_.settings.history_size())
-    setup_error(fmt::format("{}: the restart file holds {} history value(s) per contact, the redefined contact model "
+    setup_error(fmt::format("{}: the restart file holds {} history value(s) per contact, the "
+                            "redefined contact model "
                             "keeps {}; redefine the wall with the same model words",
                             name, hs, params_.settings.history_size()),
                 defined_at);
   const std::uint64_t nmesh = in.get_count(12);
   if (nmesh != params_.mesh_ids.size())
-    setup_error(fmt::format("{}: the restart file holds a wall with {} mesh(es), now it has {}", name, nmesh,
-                            params_.mesh_ids.size()),
+    setup_error(fmt::format("{}: the restart file holds a wall with {} mesh(es), now it has {}",
+                            name, nmesh, params_.mesh_ids.size()),
                 defined_at);
   for (std::size_t k = 0; k < nmesh; ++k) {
     const std::string mid = in.get_string();
     const int ntri = in.get_i32();
     if (mid != params_.mesh_ids[k])
-      setup_error(fmt::format("{}: mesh {} was '{}' in the restart file, now it is '{}'", name, k + 1, mid,
-                              params_.mesh_ids[k]),
+      setup_error(fmt::format("{}: mesh {} was '{}' in the restart file, now it is '{}'", name,
+                              k + 1, mid, params_.mesh_ids[k]),
                   defined_at);
     const auto* m = dynamic_cast<const MeshSurface*>(sim_->find_fix(mid));
     if (m && m->mesh().size() != ntri)
-      setup_error(fmt::format("{}: mesh '{}' had {} triangle(s) when the restart file was written, now fix {} has {} "
+      setup_error(fmt::format("{}: mesh '{}' had {} triangle(s) when the restart file was written, "
+                              "now fix {} has {} "
                               "(another mesh file?); the stored contact history cannot be matched",
                               name, mid, ntri, mid, m->mesh().size()),
                   m->defined_at);
   }
-  const std::size_t entry_bytes = sizeof(core::ParticleId) + sizeof(std::uint32_t) + sizeof(double) * static_cast<std::size_t>(hs);
+  const std::size_t entry_bytes = sizeof(core::ParticleId) + sizeof(std::uint32_t) +
+                                  sizeof(double) * static_cast<std::size_t>(hs);
   const std::uint64_t count = in.get_count(entry_bytes);
   if (in.remaining() != count * entry_bytes)
     io_error(fmt::format("{}: {} bytes for {} wall contacts", in.what(), in.remaining(), count));
@@ -501,15 +538,19 @@ void WallGran::read_restart(core::StateReader& in, int version) {
   in.get_raw(history.data(), history.size() * sizeof(double));
   int triangles = 0;
   for (const auto& mid : params_.mesh_ids)
-    if (const auto* m = dynamic_cast<const MeshSurface*>(sim_->find_fix(mid))) triangles += m->mesh().size();
+    if (const auto* m = dynamic_cast<const MeshSurface*>(sim_->find_fix(mid)))
+      triangles += m->mesh().size();
   // The table in the current local order; the first neighbour build transfers it.
   std::vector<std::pair<std::uint64_t, std::size_t>> order;  // (owner << 32 | partner, entry)
   order.reserve(count);
   for (std::size_t k = 0; k < count; ++k) {
     const std::int64_t i = sim_->particles.index_of(ids[k]);
-    if (i < 0) io_error(fmt::format("{}: a wall contact of particle id {}, which the file does not hold", in.what(), ids[k]));
+    if (i < 0)
+      io_error(fmt::format("{}: a wall contact of particle id {}, which the file does not hold",
+                           in.what(), ids[k]));
     if (params_.is_mesh ? partners[k] >= static_cast<std::uint32_t>(triangles) : partners[k] != 0)
-      io_error(fmt::format("{}: a wall contact with triangle {} out of range", in.what(), partners[k]));
+      io_error(
+          fmt::format("{}: a wall contact with triangle {} out of range", in.what(), partners[k]));
     order.emplace_back((static_cast<std::uint64_t>(i) << 32) | partners[k], k);
   }
   std::sort(order.begin(), order.end());
@@ -519,16 +560,19 @@ void WallGran::read_restart(core::StateReader& in, int version) {
   for (std::size_t e = 0; e < order.size(); ++e) {
     const auto owner = static_cast<std::uint32_t>(order[e].first >> 32);
     if (e > 0 && order[e].first == order[e - 1].first)
-      io_error(fmt::format("{}: the wall contact of particle id {} appears twice", in.what(), ids[order[e].second]));
+      io_error(fmt::format("{}: the wall contact of particle id {} appears twice", in.what(),
+                           ids[order[e].second]));
     if (table_.owners.empty() || table_.owners.back() != owner) {
-      if (!table_.owners.empty()) table_.offsets.push_back(static_cast<std::uint32_t>(table_.partners.size()));
+      if (!table_.owners.empty())
+        table_.offsets.push_back(static_cast<std::uint32_t>(table_.partners.size()));
       table_.owners.push_back(owner);
     }
     table_.partners.push_back(static_cast<std::uint32_t>(order[e].first & 0xffffffffu));
     const double* h = history.data() + order[e].second * static_cast<std::size_t>(hs);
     table_.history.insert(table_.history.end(), h, h + hs);
   }
-  if (!table_.owners.empty()) table_.offsets.push_back(static_cast<std::uint32_t>(table_.partners.size()));
+  if (!table_.owners.empty())
+    table_.offsets.push_back(static_cast<std::uint32_t>(table_.partners.size()));
 }
 
 std::unique_ptr<core::Fix> make_wall_gran(FixArgs& a) {

@@ -1,8 +1,9 @@
 #include "interp/sim_session.h"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
+#include <limits>
 #include "compute/computes.h"
 #include "fix/adapt.h"
 #include "fix/check_timestep_gran.h"
@@ -10,7 +11,6 @@
 #include "fix/wall_gran.h"
 #include "io/data_file.h"
 #include "pair/pair_gran.h"
-#include <limits>
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -29,22 +29,26 @@ class SimulationSession::Context : public script::ExpressionContext {
     core::Compute* c = sim_.find_compute(std::string(id));
     if (!c) script_error(where, fmt::format("unknown compute ID '{}'", id));
     if (index == 0) {
-      if (!c->has_scalar()) script_error(where, fmt::format("compute '{}' does not compute a scalar", id));
+      if (!c->has_scalar())
+        script_error(where, fmt::format("compute '{}' does not compute a scalar", id));
       return c->scalar(sim_);
     }
     if (index > c->vector_size())
-      script_error(where, fmt::format("compute '{}' vector is accessed out of range ([{}] of {})", id, index, c->vector_size()));
+      script_error(where, fmt::format("compute '{}' vector is accessed out of range ([{}] of {})",
+                                      id, index, c->vector_size()));
     return c->vector(sim_, index - 1);
   }
   double fix_value(std::string_view id, int index, const SourceSpan& where) override {
     core::Fix* f = sim_.find_fix(std::string(id));
     if (!f) script_error(where, fmt::format("unknown fix ID '{}'", id));
     if (index == 0) {
-      if (!f->has_scalar()) script_error(where, fmt::format("fix '{}' does not compute a scalar", id));
+      if (!f->has_scalar())
+        script_error(where, fmt::format("fix '{}' does not compute a scalar", id));
       return f->scalar(sim_);
     }
     if (index > f->vector_size())
-      script_error(where, fmt::format("fix '{}' vector is accessed out of range ([{}] of {})", id, index, f->vector_size()));
+      script_error(where, fmt::format("fix '{}' vector is accessed out of range ([{}] of {})", id,
+                                      index, f->vector_size()));
     return f->vector(sim_, index - 1);
   }
   double atom_value_by_id(std::string_view field, long long id, const SourceSpan& where) override {
@@ -68,7 +72,8 @@ class SimulationSession::Context : public script::ExpressionContext {
     if (c->peratom_columns() == 0) return -1;
     const int col = column == 0 ? 0 : column - 1;
     if (col >= c->peratom_columns())
-      script_error(where, fmt::format("compute '{}' has {} per-particle column(s), not {}", id, c->peratom_columns(), column));
+      script_error(where, fmt::format("compute '{}' has {} per-particle column(s), not {}", id,
+                                      c->peratom_columns(), column));
     columns_.emplace_back();
     c->peratom(sim_, col, columns_.back());
     return 100000 + static_cast<int>(columns_.size() - 1);
@@ -96,7 +101,8 @@ class SimulationSession::Context : public script::ExpressionContext {
   std::vector<std::vector<double>> columns_;
 };
 
-class SimulationSession::VariableBridge : public core::VariableAccess, public fix::AtomVariableAccess {
+class SimulationSession::VariableBridge : public core::VariableAccess,
+                                          public fix::AtomVariableAccess {
  public:
   explicit VariableBridge(Variables& v) : vars_(v) {}
   bool is_atom_style(const std::string& name) const override {
@@ -108,7 +114,9 @@ class SimulationSession::VariableBridge : public core::VariableAccess, public fi
   bool is_equal_style(const std::string& name) const override {
     return vars_.exists(name) && vars_.style(name) != VariableStyle::atom;
   }
-  double evaluate_equal(const std::string& name) override { return vars_.evaluate(name, SourceSpan{}); }
+  double evaluate_equal(const std::string& name) override {
+    return vars_.evaluate(name, SourceSpan{});
+  }
 
  private:
   Variables& vars_;
@@ -127,7 +135,9 @@ SimulationSession::SimulationSession(Interpreter& interp, Console& console)
   interp_.set_expression_context(context_.get());
   fix_styles_ = make_fix_styles();
   register_commands();
-  interp_.before_command = [this](const Command& c, const CommandFlags& flags) { before_command(c, flags); };
+  interp_.before_command = [this](const Command& c, const CommandFlags& flags) {
+    before_command(c, flags);
+  };
 }
 
 SimulationSession::~SimulationSession() { interp_.set_expression_context(nullptr); }
@@ -139,18 +149,23 @@ void SimulationSession::before_command(const Command& c, const CommandFlags& fla
   // After read_restart the script redefines pair style, fixes and groups: the stored forces
   // stay valid (a fix that was not in the file resets them in claim_restart_state).
   const std::string& name = c.name.text;
-  const bool redefinition = name == "fix" || name == "pair_style" || name == "pair_coeff" || name == "group";
+  const bool redefinition =
+      name == "fix" || name == "pair_style" || name == "pair_coeff" || name == "group";
   if (!flags.keeps_forces && !(pending_restart_ && redefinition)) sim_.forces_current = false;
 }
 
 void SimulationSession::require_box(const Command& c) const {
   if (!sim_.box.defined)
-    c.args.fail(c.name, fmt::format("{}: no simulation box yet; define one with create_box or read_data first", c.name.text));
+    c.args.fail(
+        c.name,
+        fmt::format("{}: no simulation box yet; define one with create_box or read_data first",
+                    c.name.text));
 }
 
 void SimulationSession::require_no_box(const Command& c) const {
   if (sim_.box.defined)
-    c.args.fail(c.name, fmt::format("{} must come before the simulation box is defined", c.name.text));
+    c.args.fail(c.name,
+                fmt::format("{} must come before the simulation box is defined", c.name.text));
 }
 
 void SimulationSession::register_commands() {
@@ -203,7 +218,8 @@ void SimulationSession::register_commands() {
     Handler h = r.handler;
     CommandFlags flags;
     flags.keeps_forces = r.keeps_forces;
-    interp_.add_command(r.name, [this, h](Command& c) { (this->*h)(c); }, flags);
+    interp_.add_command(
+        r.name, [this, h](Command& c) { (this->*h)(c); }, flags);
   }
   register_output();
 }
@@ -212,14 +228,18 @@ void SimulationSession::register_commands() {
 
 void SimulationSession::cmd_units(Command& c) {
   require_no_box(c);
-  const std::string style = c.args.choice("a unit style", {"si", "cgs", "lj", "metal", "real", "micro", "nano", "electron"});
+  const std::string style = c.args.choice(
+      "a unit style", {"si", "cgs", "lj", "metal", "real", "micro", "nano", "electron"});
   if (style != "si" && style != "cgs")
-    c.args.fail(c.args.previous(), fmt::format("units {} is not consistent with granular models; use si or cgs", style));
+    c.args.fail(
+        c.args.previous(),
+        fmt::format("units {} is not consistent with granular models; use si or cgs", style));
   c.args.expect_end();
   sim_.units = style;
   // LIGGGHTS' defaults for the unit style.
   sim_.dt = style == "si" ? 1e-8 : 1e-8;
-  if (!sim_.neighbor.settings.settings_given) sim_.neighbor.settings.skin = style == "si" ? 0.001 : 0.1;
+  if (!sim_.neighbor.settings.settings_given)
+    sim_.neighbor.settings.skin = style == "si" ? 0.001 : 0.1;
 }
 
 void SimulationSession::cmd_atom_style(Command& c) {
@@ -250,14 +270,16 @@ void SimulationSession::cmd_atom_modify(Command& c) {
 void SimulationSession::cmd_boundary(Command& c) {
   require_no_box(c);
   for (int d = 0; d < 3; ++d) {
-    const script::Word& w = c.args.next(fmt::format("a boundary style for {} (p, f, s or m)", char('x' + d)));
+    const script::Word& w =
+        c.args.next(fmt::format("a boundary style for {} (p, f, s or m)", char('x' + d)));
     if (w.text.size() < 1 || w.text.size() > 2)
       c.args.fail(w, fmt::format("expected one or two of p, f, s, m, got '{}'", w.text));
     for (int side = 0; side < 2; ++side) {
       const char ch = w.text[w.text.size() == 1 ? 0 : static_cast<std::size_t>(side)];
       if (ch != 'p' && ch != 'f' && ch != 's' && ch != 'm')
         c.args.fail(w, fmt::format("unknown boundary style '{}'; expected p, f, s or m", ch));
-      sim_.box.boundary[static_cast<std::size_t>(d)][static_cast<std::size_t>(side)] = static_cast<core::BoundaryStyle>(ch);
+      sim_.box.boundary[static_cast<std::size_t>(d)][static_cast<std::size_t>(side)] =
+          static_cast<core::BoundaryStyle>(ch);
     }
     if ((w.text[0] == 'p') != (w.text.back() == 'p'))
       c.args.fail(w, "both sides of a periodic dimension must be periodic");
@@ -287,12 +309,15 @@ void SimulationSession::cmd_region(Command& c) {
   auto bound = [&](int dim, int side) {
     const script::Word& w = c.args.next("a region bound");
     if (w.text == "INF" || w.text == "EDGE") {
-      if (!sim_.box.defined) c.args.fail(w, fmt::format("'{}' can only be used once the box exists", w.text));
+      if (!sim_.box.defined)
+        c.args.fail(w, fmt::format("'{}' can only be used once the box exists", w.text));
       if (w.text == "INF") return side == 0 ? -1e300 : 1e300;
       return side == 0 ? sim_.box.lo[dim] : sim_.box.hi[dim];
     }
     auto v = parse_double(w.text);
-    if (!v) c.args.fail(w, fmt::format("expected a region bound after '{}', got '{}'", c.args.words()[c.args.position() - 2].text, w.text));
+    if (!v)
+      c.args.fail(w, fmt::format("expected a region bound after '{}', got '{}'",
+                                 c.args.words()[c.args.position() - 2].text, w.text));
     return *v;
   };
   std::unique_ptr<core::Region> region;
@@ -301,7 +326,9 @@ void SimulationSession::cmd_region(Command& c) {
     for (int d = 0; d < 3; ++d) {
       lo[d] = bound(d, 0);
       hi[d] = bound(d, 1);
-      if (lo[d] > hi[d]) c.args.fail(c.args.previous(), fmt::format("illegal region block: {}lo > {}hi", char('x' + d), char('x' + d)));
+      if (lo[d] > hi[d])
+        c.args.fail(c.args.previous(),
+                    fmt::format("illegal region block: {}lo > {}hi", char('x' + d), char('x' + d)));
     }
     region = std::make_unique<core::BlockRegion>(lo, hi);
   } else if (style == "cylinder") {
@@ -322,9 +349,12 @@ void SimulationSession::cmd_region(Command& c) {
   }
   while (!c.args.done()) {
     const std::string kw = c.args.choice("a region keyword", {"side", "units"});
-    if (kw == "side") region->side_out = c.args.choice("'in' or 'out'", {"in", "out"}) == "out";
+    if (kw == "side")
+      region->side_out = c.args.choice("'in' or 'out'", {"in", "out"}) == "out";
     else if (c.args.choice("'box' or 'lattice'", {"box", "lattice"}) == "lattice")
-      c.args.fail(c.args.previous(), "units lattice needs a lattice, which granular scripts do not define; use units box");
+      c.args.fail(
+          c.args.previous(),
+          "units lattice needs a lattice, which granular scripts do not define; use units box");
   }
   region->id = id.text;
   region->style = style;
@@ -333,7 +363,8 @@ void SimulationSession::cmd_region(Command& c) {
 }
 
 void SimulationSession::cmd_create_box(Command& c) {
-  if (sim_.box.defined) c.args.fail(c.name, "cannot create_box after the simulation box is defined");
+  if (sim_.box.defined)
+    c.args.fail(c.name, "cannot create_box after the simulation box is defined");
   const long long n = c.args.integer("the number of atom types");
   if (n < 1) c.args.fail(c.args.previous(), "the number of atom types must be at least 1");
   const script::Word& rid = c.args.next("a region ID");
@@ -341,10 +372,12 @@ void SimulationSession::cmd_create_box(Command& c) {
   if (it == sim_.regions.end()) {
     std::vector<std::string> names;
     for (const auto& [k, v] : sim_.regions) names.push_back(k);
-    c.args.fail(rid, fmt::format("create_box: region '{}' does not exist{}", rid.text, did_you_mean(rid.text, names)));
+    c.args.fail(rid, fmt::format("create_box: region '{}' does not exist{}", rid.text,
+                                 did_you_mean(rid.text, names)));
   }
   Vec3 lo, hi;
-  if (!it->second->bounding_box(lo, hi)) c.args.fail(rid, "create_box: the region does not have a bounding box");
+  if (!it->second->bounding_box(lo, hi))
+    c.args.fail(rid, "create_box: the region does not have a bounding box");
   c.args.expect_end();
   sim_.box.lo = lo;
   sim_.box.hi = hi;
@@ -352,7 +385,8 @@ void SimulationSession::cmd_create_box(Command& c) {
   sim_.box.initial_hi = hi;
   sim_.box.defined = true;
   sim_.ntypes = static_cast<int>(n);
-  console_.to_both(fmt::format("Created orthogonal box = ({} {} {}) to ({} {} {})\n", lo.x, lo.y, lo.z, hi.x, hi.y, hi.z));
+  console_.to_both(fmt::format("Created orthogonal box = ({} {} {}) to ({} {} {})\n", lo.x, lo.y,
+                               lo.z, hi.x, hi.y, hi.z));
 }
 
 void SimulationSession::cmd_create_atoms(Command& c) {
@@ -404,7 +438,8 @@ void SimulationSession::cmd_write_data(Command& c) {
     if (kw == "pair") c.args.next("ii or ij");
   }
   std::string path = file.text;
-  if (auto star = path.find('*'); star != std::string::npos) path.replace(star, 1, std::to_string(sim_.step));
+  if (auto star = path.find('*'); star != std::string::npos)
+    path.replace(star, 1, std::to_string(sim_.step));
   try {
     io::write_data(sim_, path, program_version);
   } catch (Error& e) {
@@ -414,8 +449,8 @@ void SimulationSession::cmd_write_data(Command& c) {
 
 // Selects particles for set/group/velocity: atom ID | type T | group G | region R.
 namespace {
-std::vector<std::size_t> select_particles(core::Simulation& sim, script::ArgReader& args, const std::string& style,
-                                          const script::Word& target) {
+std::vector<std::size_t> select_particles(core::Simulation& sim, script::ArgReader& args,
+                                          const std::string& style, const script::Word& target) {
   std::vector<std::size_t> out;
   const core::Particles& p = sim.particles;
   if (style == "atom" || style == "type") {
@@ -426,7 +461,9 @@ std::vector<std::size_t> select_particles(core::Simulation& sim, script::ArgRead
     auto num = [&](const std::string& s, long long dflt) {
       if (s.empty()) return dflt;
       auto v = parse_integer(s);
-      if (!v) args.fail(target, fmt::format("expected an {} or a range, got '{}'", style == "atom" ? "atom id" : "atom type", t));
+      if (!v)
+        args.fail(target, fmt::format("expected an {} or a range, got '{}'",
+                                      style == "atom" ? "atom id" : "atom type", t));
       return *v;
     };
     if (star == std::string::npos) {
@@ -461,13 +498,17 @@ void SimulationSession::cmd_set(Command& c) {
   if (c.args.done()) c.args.fail_expected("a set keyword");
   core::Particles& p = sim_.particles;
   while (!c.args.done()) {
-    const std::string kw = c.args.choice(
-        "a set keyword", {"diameter", "density", "vx", "vy", "vz", "omegax", "omegay", "omegaz", "type", "x", "y", "z", "mass"});
+    const std::string kw =
+        c.args.choice("a set keyword", {"diameter", "density", "vx", "vy", "vz", "omegax", "omegay",
+                                        "omegaz", "type", "x", "y", "z", "mass"});
     const double v = c.args.number(fmt::format("a value for '{}'", kw));
-    if (kw == "diameter" && v < 0) c.args.fail(c.args.previous(), "invalid diameter in set command (must be >= 0)");
-    if ((kw == "density" || kw == "mass") && !(v > 0)) c.args.fail(c.args.previous(), fmt::format("invalid {} in set command (must be > 0)", kw));
+    if (kw == "diameter" && v < 0)
+      c.args.fail(c.args.previous(), "invalid diameter in set command (must be >= 0)");
+    if ((kw == "density" || kw == "mass") && !(v > 0))
+      c.args.fail(c.args.previous(), fmt::format("invalid {} in set command (must be > 0)", kw));
     if (kw == "type" && (v < 1 || v > sim_.ntypes || v != std::floor(v)))
-      c.args.fail(c.args.previous(), fmt::format("invalid type {} in set command (1..{})", v, sim_.ntypes));
+      c.args.fail(c.args.previous(),
+                  fmt::format("invalid type {} in set command (1..{})", v, sim_.ntypes));
     for (std::size_t i : chosen) {
       if (kw == "diameter") {
         p.radius[i] = 0.5 * v;
@@ -494,7 +535,8 @@ void SimulationSession::cmd_set(Command& c) {
 
 void SimulationSession::cmd_group(Command& c) {
   const script::Word& name = c.args.next("a group name");
-  const std::string style = c.args.choice("a group style", {"region", "type", "id", "delete", "subtract", "union", "intersect"});
+  const std::string style = c.args.choice(
+      "a group style", {"region", "type", "id", "delete", "subtract", "union", "intersect"});
   if (style == "delete") {
     c.args.fail(c.args.previous(), "group delete is not supported yet");
   }
@@ -505,12 +547,14 @@ void SimulationSession::cmd_group(Command& c) {
   if (style == "region" || style == "type" || style == "id") {
     const std::string sel = style == "id" ? "atom" : style;
     do {
-      const script::Word& target = c.args.next(style == "region" ? "a region ID" : "an ID or range");
+      const script::Word& target =
+          c.args.next(style == "region" ? "a region ID" : "an ID or range");
       for (std::size_t i : select_particles(sim_, c.args, sel, target)) p.mask[i] |= bit;
     } while (style != "region" && !c.args.done());
   } else {
     std::vector<std::uint32_t> bits;
-    while (!c.args.done()) bits.push_back(fix::group_bit_or_error(sim_, c.args.next("a group name"), c.args));
+    while (!c.args.done())
+      bits.push_back(fix::group_bit_or_error(sim_, c.args.next("a group name"), c.args));
     if (bits.empty()) c.args.fail_expected("a group name");
     for (std::size_t i = 0; i < p.size(); ++i) {
       bool in = false;
@@ -551,8 +595,9 @@ void SimulationSession::cmd_neighbor(Command& c) {
 void SimulationSession::cmd_neigh_modify(Command& c) {
   auto& s = sim_.neighbor.settings;
   while (!c.args.done()) {
-    const std::string kw = c.args.choice("a neigh_modify keyword",
-                                         {"delay", "every", "check", "once", "one", "page", "contact_distance_factor", "binsize"});
+    const std::string kw = c.args.choice(
+        "a neigh_modify keyword",
+        {"delay", "every", "check", "once", "one", "page", "contact_distance_factor", "binsize"});
     if (kw == "delay") {
       const long long n = c.args.integer("a delay in steps");
       if (n < 0) c.args.fail(c.args.previous(), "delay must be >= 0");
@@ -597,7 +642,10 @@ void SimulationSession::cmd_pair_coeff(Command& c) {
     for (char ch : w.text) ok = ok && (std::isdigit(static_cast<unsigned char>(ch)) || ch == '*');
     if (!ok) c.args.fail(w, fmt::format("expected an atom type or range, got '{}'", w.text));
   }
-  if (!c.args.done()) c.args.fail(c.args.peek(), "incorrect args for pair coefficients: pair gran takes no coefficients (use 'pair_coeff * *')");
+  if (!c.args.done())
+    c.args.fail(c.args.peek(),
+                "incorrect args for pair coefficients: pair gran takes no coefficients (use "
+                "'pair_coeff * *')");
 }
 
 // ---- fixes and computes ---------------------------------------------------------------------
@@ -612,7 +660,8 @@ void SimulationSession::cmd_fix(Command& c) {
   if (it == fix_styles_.end()) {
     std::vector<std::string> names;
     for (const auto& [k, v] : fix_styles_) names.push_back(k);
-    c.args.fail(style, fmt::format("unknown fix style '{}'{}", style.text, did_you_mean(style.text, names)));
+    c.args.fail(style, fmt::format("unknown fix style '{}'{}", style.text,
+                                   did_you_mean(style.text, names)));
   }
   // Redefining an ID replaces the old fix in place (LIGGGHTS); a different style is allowed
   // too, except that restart state only goes to the same style.
@@ -621,15 +670,22 @@ void SimulationSession::cmd_fix(Command& c) {
     if (sim_.fixes[k]->id == id.text) position = k;
   std::unique_ptr<core::Fix> old;
   if (position < sim_.fixes.size()) old = std::move(sim_.fixes[position]);
-  sim_.fixes.erase(sim_.fixes.begin() + static_cast<std::ptrdiff_t>(std::min(position, sim_.fixes.size())),
-                   sim_.fixes.begin() + static_cast<std::ptrdiff_t>(std::min(position + (old ? 1 : 0), sim_.fixes.size())));
+  sim_.fixes.erase(
+      sim_.fixes.begin() + static_cast<std::ptrdiff_t>(std::min(position, sim_.fixes.size())),
+      sim_.fixes.begin() +
+          static_cast<std::ptrdiff_t>(std::min(position + (old ? 1 : 0), sim_.fixes.size())));
   old.reset();
-  fix::FixArgs args{sim_, id.text, group.text, groupbit, style, c.args, c.name.span,
-                    [this](const script::Word& w) { return interp_.substitute_word(w); }};
+  fix::FixArgs args{
+      sim_,        id.text,
+      group.text,  groupbit,
+      style,       c.args,
+      c.name.span, [this](const script::Word& w) { return interp_.substitute_word(w); }};
   std::unique_ptr<core::Fix> f = it->second(args);
   f->defined_at = c.name.span;
   if (pending_restart_) claim_restart_state(*f);
-  sim_.fixes.insert(sim_.fixes.begin() + static_cast<std::ptrdiff_t>(std::min(position, sim_.fixes.size())), std::move(f));
+  sim_.fixes.insert(
+      sim_.fixes.begin() + static_cast<std::ptrdiff_t>(std::min(position, sim_.fixes.size())),
+      std::move(f));
   sim_.request_rebuild();
 }
 
@@ -641,8 +697,10 @@ void SimulationSession::cmd_unfix(Command& c) {
     if (auto* m = dynamic_cast<fix::MeshSurface*>(sim_.fixes[k].get())) {
       for (const auto& f : sim_.fixes)
         if (f->id == m->used_by_wall)
-          c.args.fail(id, fmt::format("cannot unfix mesh '{}' while fix {} wall/gran uses it; unfix the wall first",
-                                      id.text, f->id));
+          c.args.fail(
+              id, fmt::format(
+                      "cannot unfix mesh '{}' while fix {} wall/gran uses it; unfix the wall first",
+                      id.text, f->id));
     }
     if (auto* w = dynamic_cast<fix::WallGran*>(sim_.fixes[k].get()))
       for (const auto& mid : w->params().mesh_ids)
@@ -653,7 +711,8 @@ void SimulationSession::cmd_unfix(Command& c) {
   }
   std::vector<std::string> names;
   for (const auto& f : sim_.fixes) names.push_back(f->id);
-  c.args.fail(id, fmt::format("could not find fix ID '{}' to delete{}", id.text, did_you_mean(id.text, names)));
+  c.args.fail(id, fmt::format("could not find fix ID '{}' to delete{}", id.text,
+                              did_you_mean(id.text, names)));
 }
 
 void SimulationSession::cmd_fix_modify(Command& c) {
@@ -662,7 +721,8 @@ void SimulationSession::cmd_fix_modify(Command& c) {
   if (!f) {
     std::vector<std::string> names;
     for (const auto& x : sim_.fixes) names.push_back(x->id);
-    c.args.fail(id, fmt::format("could not find fix_modify ID '{}'{}", id.text, did_you_mean(id.text, names)));
+    c.args.fail(id, fmt::format("could not find fix_modify ID '{}'{}", id.text,
+                                did_you_mean(id.text, names)));
   }
   auto* modifiable = dynamic_cast<fix::ModifiableFix*>(f);
   if (c.args.done()) c.args.fail_expected("a fix_modify option");
@@ -679,13 +739,16 @@ void SimulationSession::cmd_fix_modify(Command& c) {
       for (const auto& n : modifiable->modify_option_names()) names.push_back(n);
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    c.args.fail(option, fmt::format("unknown fix_modify option '{}' for fix {} ({}){}; valid options: {}", option.text,
-                                    f->id, f->style, did_you_mean(option.text, names), list));
+    c.args.fail(option,
+                fmt::format("unknown fix_modify option '{}' for fix {} ({}){}; valid options: {}",
+                            option.text, f->id, f->style, did_you_mean(option.text, names), list));
   }
 }
 
-std::unique_ptr<core::Compute> SimulationSession::make_compute(Command& c, const std::string& id, std::uint32_t groupbit) {
-  const std::string style = c.args.choice("a compute style", {"ke", "erotate/sphere", "property/atom", "reduce"});
+std::unique_ptr<core::Compute> SimulationSession::make_compute(Command& c, const std::string& id,
+                                                               std::uint32_t groupbit) {
+  const std::string style =
+      c.args.choice("a compute style", {"ke", "erotate/sphere", "property/atom", "reduce"});
   if (style == "ke" || style == "erotate/sphere") {
     if (!c.args.done()) c.args.accept("halfstep");
     c.args.expect_end();
@@ -694,7 +757,8 @@ std::unique_ptr<core::Compute> SimulationSession::make_compute(Command& c, const
   }
   if (style == "property/atom") {
     std::vector<std::string> fields;
-    while (!c.args.done()) fields.push_back(c.args.choice("a per-particle field", compute::particle_field_names()));
+    while (!c.args.done())
+      fields.push_back(c.args.choice("a per-particle field", compute::particle_field_names()));
     if (fields.empty()) c.args.fail_expected("a per-particle field");
     return std::make_unique<compute::ComputePropertyAtom>(id, groupbit, std::move(fields));
   }
@@ -722,17 +786,21 @@ std::unique_ptr<core::Compute> SimulationSession::make_compute(Command& c, const
       int column = 0;
       if (auto open = ref.find('['); open != std::string::npos) {
         auto n = parse_integer(ref.substr(open + 1, ref.size() - open - 2));
-        if (!n || ref.back() != ']' || *n < 1) c.args.fail(w, fmt::format("bad compute reference '{}'", w.text));
+        if (!n || ref.back() != ']' || *n < 1)
+          c.args.fail(w, fmt::format("bad compute reference '{}'", w.text));
         column = static_cast<int>(*n) - 1;
         ref = ref.substr(0, open);
       }
       core::Compute* src = sim_.find_compute(ref);
       if (!src || src->peratom_columns() <= column)
-        c.args.fail(w, fmt::format("compute '{}' does not exist or has no per-particle column {}", ref, column + 1));
-      inputs.push_back([src, column](core::Simulation& s, std::vector<double>& out) { src->peratom(s, column, out); });
+        c.args.fail(w, fmt::format("compute '{}' does not exist or has no per-particle column {}",
+                                   ref, column + 1));
+      inputs.push_back([src, column](core::Simulation& s, std::vector<double>& out) {
+        src->peratom(s, column, out);
+      });
     } else {
-      c.args.fail(w, fmt::format("expected a per-particle field, c_ID or v_name, got '{}'{}", w.text,
-                                 did_you_mean(w.text, compute::particle_field_names())));
+      c.args.fail(w, fmt::format("expected a per-particle field, c_ID or v_name, got '{}'{}",
+                                 w.text, did_you_mean(w.text, compute::particle_field_names())));
     }
   }
   if (inputs.empty()) c.args.fail_expected("a per-particle input");
@@ -771,7 +839,10 @@ void SimulationSession::cmd_thermo(Command& c) {
     return;
   }
   auto n = parse_integer(w.text);
-  if (!n || *n < 0) c.args.fail(w, fmt::format("expected a thermo interval (a whole number >= 0 or v_name), got '{}'", w.text));
+  if (!n || *n < 0)
+    c.args.fail(w,
+                fmt::format("expected a thermo interval (a whole number >= 0 or v_name), got '{}'",
+                            w.text));
   thermo_settings_.every = *n;
   thermo_settings_.every_variable.clear();
 }
@@ -803,10 +874,14 @@ void SimulationSession::cmd_thermo_style(Command& c) {
 
 void SimulationSession::cmd_thermo_modify(Command& c) {
   while (!c.args.done()) {
-    const std::string kw = c.args.choice("a thermo_modify keyword", {"lost", "norm", "flush", "format", "line", "every", "lost/bond", "temp", "press"});
+    const std::string kw = c.args.choice(
+        "a thermo_modify keyword",
+        {"lost", "norm", "flush", "format", "line", "every", "lost/bond", "temp", "press"});
     if (kw == "lost") {
       const std::string p = c.args.choice("a lost policy", {"ignore", "warn", "error"});
-      sim_.lost_policy = p == "error" ? core::LostPolicy::error : (p == "warn" ? core::LostPolicy::warn : core::LostPolicy::ignore);
+      sim_.lost_policy = p == "error"
+                             ? core::LostPolicy::error
+                             : (p == "warn" ? core::LostPolicy::warn : core::LostPolicy::ignore);
     } else if (kw == "norm") {
       thermo_settings_.norm = c.args.yes_no();
     } else if (kw == "flush") {
@@ -816,7 +891,8 @@ void SimulationSession::cmd_thermo_modify(Command& c) {
     } else if (kw == "format") {
       const script::Word& which = c.args.next("'int', 'float' or a column number");
       const script::Word& fmt_word = c.args.next("a printf format");
-      if (fmt_word.text.find('%') == std::string::npos) c.args.fail(fmt_word, "a thermo format needs a % conversion");
+      if (fmt_word.text.find('%') == std::string::npos)
+        c.args.fail(fmt_word, "a thermo format needs a % conversion");
       if (which.text == "int") {
         thermo_settings_.format_int = fmt_word.text;
       } else if (which.text == "float") {
@@ -824,12 +900,15 @@ void SimulationSession::cmd_thermo_modify(Command& c) {
       } else if (auto n = parse_integer(which.text); n && *n >= 1) {
         thermo_settings_.format_column[static_cast<int>(*n)] = fmt_word.text;
       } else {
-        c.args.fail(which, fmt::format("expected 'int', 'float' or a column number, got '{}'", which.text));
+        c.args.fail(
+            which, fmt::format("expected 'int', 'float' or a column number, got '{}'", which.text));
       }
     } else if (kw == "lost/bond") {
       c.args.next("a policy");
     } else {
-      c.args.fail(c.args.previous(), fmt::format("thermo_modify {} is not supported: granular runs have no temperature or pressure compute", kw));
+      c.args.fail(c.args.previous(), fmt::format("thermo_modify {} is not supported: granular runs "
+                                                 "have no temperature or pressure compute",
+                                                 kw));
     }
   }
 }
@@ -852,7 +931,8 @@ void SimulationSession::cmd_run(Command& c) {
   std::vector<const script::Word*> every_commands;
   long long every = 0;
   while (!c.args.done()) {
-    const std::string kw = c.args.choice("a run keyword", {"upto", "start", "stop", "pre", "post", "every"});
+    const std::string kw =
+        c.args.choice("a run keyword", {"upto", "start", "stop", "pre", "post", "every"});
     if (kw == "upto") {
       upto = true;
     } else if (kw == "start") {
@@ -871,9 +951,13 @@ void SimulationSession::cmd_run(Command& c) {
     }
   }
   long long steps = upto ? n - sim_.step : n;
-  if (steps < 0) c.args.fail(c.args.words()[0], upto ? "run upto a step before the current one" : "invalid run command N value");
-  if (o.start_step >= 0 && o.start_step > sim_.step) c.args.fail(c.name, "run command start value is after start of run");
-  if (o.stop_step >= 0 && o.stop_step < sim_.step + steps) c.args.fail(c.name, "run command stop value is before end of run");
+  if (steps < 0)
+    c.args.fail(c.args.words()[0],
+                upto ? "run upto a step before the current one" : "invalid run command N value");
+  if (o.start_step >= 0 && o.start_step > sim_.step)
+    c.args.fail(c.name, "run command start value is after start of run");
+  if (o.stop_step >= 0 && o.stop_step < sim_.step + steps)
+    c.args.fail(c.name, "run command stop value is before end of run");
   if (every == 0) {
     o.steps = steps;
     run_steps(o, c.name.span);
@@ -921,7 +1005,8 @@ void SimulationSession::cmd_velocity(Command& c) {
       given[d] = w.text != "NULL";
       if (given[d]) {
         auto v = parse_double(w.text);
-        if (!v) c.args.fail(w, fmt::format("expected a velocity component or NULL, got '{}'", w.text));
+        if (!v)
+          c.args.fail(w, fmt::format("expected a velocity component or NULL, got '{}'", w.text));
         comp[d] = *v;
       }
     }
@@ -932,8 +1017,10 @@ void SimulationSession::cmd_velocity(Command& c) {
   }
   while (!c.args.done()) {
     const std::string kw = c.args.choice("a velocity keyword", {"units", "sum"});
-    if (kw == "units") c.args.choice("'box'", {"box"});
-    else c.args.yes_no();
+    if (kw == "units")
+      c.args.choice("'box'", {"box"});
+    else
+      c.args.yes_no();
   }
 }
 

@@ -85,7 +85,8 @@ class SimulationSession {
   struct RestartState;
 
   void run_steps(const core::RunOptions& options, const SourceSpan& at);
-  std::unique_ptr<core::Compute> make_compute(Command& c, const std::string& id, std::uint32_t groupbit);
+  std::unique_ptr<core::Compute> make_compute(Command& c, const std::string& id,
+                                              std::uint32_t groupbit);
 
   Interpreter& interp_;
   Console& console_;
@@ -96,7 +97,7 @@ class SimulationSession {
   std::unique_ptr<Context> context_;
   std::unique_ptr<VariableBridge> bridge_;
   std::map<std::string, fix::FixFactory> fix_styles_;
-  bool pending_restart_ = false;  // read_restart happened; fixes are being redefined
+  bool pending_restart_ = false;           // read_restart happened; fixes are being redefined
   std::shared_ptr<RestartState> restart_;  // pending sections, `restart N` schedule
   // Output (sim_output.cpp): dumps in definition order, the thermo-only file, the progress line.
   std::vector<std::unique_ptr<io::Dump>> dumps_;

@@ -9,12 +9,12 @@
 #include "fix/gravity.h"
 #include "fix/insert_pack.h"
 #include "fix/insert_stream.h"
-#include "fix/particledistribution_discrete.h"
-#include "fix/particletemplate_sphere.h"
 #include "fix/mesh_surface.h"
 #include "fix/mesh_surface_stress_servo.h"
 #include "fix/move_mesh.h"
 #include "fix/nve_sphere.h"
+#include "fix/particledistribution_discrete.h"
+#include "fix/particletemplate_sphere.h"
 #include "fix/print.h"
 #include "fix/property_global.h"
 #include "fix/wall_gran.h"
@@ -28,7 +28,8 @@ std::map<std::string, fix::FixFactory> make_fix_styles() {
       {"gravity", fix::make_gravity},
       {"particletemplate/sphere", fix::make_particletemplate_sphere},
       {"particledistribution/discrete", fix::make_particledistribution_discrete},
-      {"particledistribution/discrete/numberbased", fix::make_particledistribution_discrete_numberbased},
+      {"particledistribution/discrete/numberbased",
+       fix::make_particledistribution_discrete_numberbased},
       {"insert/pack", fix::make_insert_pack},
       {"insert/stream", fix::make_insert_stream},
       {"check/timestep/gran", fix::make_check_timestep_gran},

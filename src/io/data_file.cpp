@@ -1,15 +1,15 @@
 #include "io/data_file.h"
 
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <fmt/format.h>
-#include <algorithm>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 #include <vector>
 
 #include "util/error.h"
@@ -70,8 +70,9 @@ void read_data(core::Simulation& sim, const std::string& path) {
       have_box[d] = true;
     } else if (w.size() >= 4 && w[3] == "xy") {
       bad("triclinic boxes are not supported");
-    } else if (w.size() >= 2 && (w[1] == "bonds" || w[1] == "angles" || w[1] == "dihedrals" || w[1] == "impropers" ||
-                                 w[1] == "extra" || (w.size() >= 3 && w[2] == "types"))) {
+    } else if (w.size() >= 2 &&
+               (w[1] == "bonds" || w[1] == "angles" || w[1] == "dihedrals" || w[1] == "impropers" ||
+                w[1] == "extra" || (w.size() >= 3 && w[2] == "types"))) {
       if (number(0) != 0) bad(fmt::format("'{}' is not supported for granular atoms", line));
     } else {
       section = w[0];
@@ -81,7 +82,9 @@ void read_data(core::Simulation& sim, const std::string& path) {
   if (natoms < 0) io_error(fmt::format("{}: no 'atoms' count in the header", path));
   if (ntypes < 1) io_error(fmt::format("{}: no 'atom types' count in the header", path));
   for (int d = 0; d < 3; ++d)
-    if (!have_box[d]) io_error(fmt::format("{}: no '{}lo {}hi' line in the header", path, char('x' + d), char('x' + d)));
+    if (!have_box[d])
+      io_error(
+          fmt::format("{}: no '{}lo {}hi' line in the header", path, char('x' + d), char('x' + d)));
   sim.box.lo = lo;
   sim.box.hi = hi;
   sim.box.initial_lo = lo;
@@ -98,7 +101,9 @@ void read_data(core::Simulation& sim, const std::string& path) {
         const auto w = split(strip_comment(line));
         if (w.empty()) continue;
         if (w.size() != 7 && w.size() != 10)
-          bad(fmt::format("an Atoms line of atom style granular has 7 or 10 values (id type diameter density x y z "
+          bad(
+              fmt::format("an Atoms line of atom style granular has 7 or 10 values (id type "
+                          "diameter density x y z "
                           "[ix iy iz]), got {}",
                           w.size()));
         double v[10];
@@ -109,15 +114,18 @@ void read_data(core::Simulation& sim, const std::string& path) {
         }
         const auto id = static_cast<core::ParticleId>(v[0]);
         const int type = static_cast<int>(v[1]);
-        if (type < 1 || type > ntypes) bad(fmt::format("atom type {} is outside 1..{}", type, ntypes));
+        if (type < 1 || type > ntypes)
+          bad(fmt::format("atom type {} is outside 1..{}", type, ntypes));
         if (id < 1) bad(fmt::format("atom id {} must be positive", id));
         if (sim.particles.index_of(id) >= 0) bad(fmt::format("atom id {} appears twice", id));
         const std::size_t i = sim.particles.add(id, type, Vec3{v[4], v[5], v[6]}, 0.5 * v[2], v[3]);
         if (w.size() == 10)
-          sim.particles.image[i] = {static_cast<int>(v[7]), static_cast<int>(v[8]), static_cast<int>(v[9])};
+          sim.particles.image[i] = {static_cast<int>(v[7]), static_cast<int>(v[8]),
+                                    static_cast<int>(v[9])};
         ++read;
       }
-      if (read != natoms) bad(fmt::format("the Atoms section ends after {} of {} atoms", read, natoms));
+      if (read != natoms)
+        bad(fmt::format("the Atoms section ends after {} of {} atoms", read, natoms));
       have_atoms = true;
     } else if (section == "Velocities") {
       long long read = 0;
@@ -125,7 +133,10 @@ void read_data(core::Simulation& sim, const std::string& path) {
         ++lineno;
         const auto w = split(strip_comment(line));
         if (w.empty()) continue;
-        if (w.size() != 7) bad(fmt::format("a Velocities line has 7 values (id vx vy vz omegax omegay omegaz), got {}", w.size()));
+        if (w.size() != 7)
+          bad(fmt::format(
+              "a Velocities line has 7 values (id vx vy vz omegax omegay omegaz), got {}",
+              w.size()));
         double v[7];
         for (std::size_t k = 0; k < 7; ++k) {
           auto x = parse_double(w[k]);
@@ -133,13 +144,16 @@ void read_data(core::Simulation& sim, const std::string& path) {
           v[k] = *x;
         }
         const auto index = sim.particles.index_of(static_cast<core::ParticleId>(v[0]));
-        if (index < 0) bad(fmt::format("velocity for unknown atom id {}", static_cast<long long>(v[0])));
+        if (index < 0)
+          bad(fmt::format("velocity for unknown atom id {}", static_cast<long long>(v[0])));
         sim.particles.v[static_cast<std::size_t>(index)] = {v[1], v[2], v[3]};
         sim.particles.omega[static_cast<std::size_t>(index)] = {v[4], v[5], v[6]};
         ++read;
       }
     } else {
-      bad(fmt::format("unknown or unsupported section '{}' (granular data files have Atoms and Velocities)", section));
+      bad(fmt::format(
+          "unknown or unsupported section '{}' (granular data files have Atoms and Velocities)",
+          section));
     }
     while (std::getline(in, line)) {
       ++lineno;
@@ -162,7 +176,8 @@ void write_file_atomically(const std::string& path, const std::string& text) {
     if (!out) io_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
     const bool ok = std::fwrite(text.data(), 1, text.size(), out) == text.size();
     const int err = errno;
-    if (std::fclose(out) != 0 || !ok) io_error(fmt::format("cannot write '{}': {}", path, std::strerror(ok ? errno : err)));
+    if (std::fclose(out) != 0 || !ok)
+      io_error(fmt::format("cannot write '{}': {}", path, std::strerror(ok ? errno : err)));
     return;
   }
   const std::string tmp = path + ".tmp";
@@ -198,23 +213,28 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   }
 }
 
-void write_data(const core::Simulation& sim, const std::string& path, const std::string& program_version) {
+void write_data(const core::Simulation& sim, const std::string& path,
+                const std::string& program_version) {
   const core::Particles& p = sim.particles;
-  std::string out = fmt::format("LAMMPS data file via write_data, version {}, timestep = {}\n\n", program_version, sim.step);
+  std::string out = fmt::format("LAMMPS data file via write_data, version {}, timestep = {}\n\n",
+                                program_version, sim.step);
   out += fmt::format("{} atoms\n{} atom types\n\n", p.size(), sim.ntypes);
   for (int d = 0; d < 3; ++d)
-    out += fmt::format("{:.16e} {:.16e} {}lo {}hi\n", sim.box.lo[d], sim.box.hi[d], char('x' + d), char('x' + d));
+    out += fmt::format("{:.16e} {:.16e} {}lo {}hi\n", sim.box.lo[d], sim.box.hi[d], char('x' + d),
+                       char('x' + d));
   out += "\nAtoms\n\n";
   std::vector<std::size_t> order(p.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
   for (std::size_t i : order)
-    out += fmt::format("{} {} {:.16e} {:.16e} {:.16e} {:.16e} {:.16e} {} {} {}\n", p.id[i], p.type[i], 2.0 * p.radius[i],
-                       p.density[i], p.x[i].x, p.x[i].y, p.x[i].z, p.image[i][0], p.image[i][1], p.image[i][2]);
+    out += fmt::format("{} {} {:.16e} {:.16e} {:.16e} {:.16e} {:.16e} {} {} {}\n", p.id[i],
+                       p.type[i], 2.0 * p.radius[i], p.density[i], p.x[i].x, p.x[i].y, p.x[i].z,
+                       p.image[i][0], p.image[i][1], p.image[i][2]);
   out += "\nVelocities\n\n";
   for (std::size_t i : order)
-    out += fmt::format("{} {:.16e} {:.16e} {:.16e} {:.16e} {:.16e} {:.16e}\n", p.id[i], p.v[i].x, p.v[i].y, p.v[i].z,
-                       p.omega[i].x, p.omega[i].y, p.omega[i].z);
+    out += fmt::format("{} {:.16e} {:.16e} {:.16e} {:.16e} {:.16e} {:.16e}\n", p.id[i], p.v[i].x,
+                       p.v[i].y, p.v[i].z, p.omega[i].x, p.omega[i].y, p.omega[i].z);
   write_file_atomically(path, out);
 }
 

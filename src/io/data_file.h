@@ -15,7 +15,8 @@ void read_data(core::Simulation& sim, const std::string& path);
 
 /// Writes the current state; written to a temporary file and renamed, so a failure leaves no
 /// half-written file under `path`.
-void write_data(const core::Simulation& sim, const std::string& path, const std::string& program_version);
+void write_data(const core::Simulation& sim, const std::string& path,
+                const std::string& program_version);
 
 /// Writes `text` to `path` through `path.tmp`, fsync and rename. Throws an io error saying why.
 void write_file_atomically(const std::string& path, const std::string& text);

@@ -1,9 +1,9 @@
 #include "io/thermo.h"
 
+#include <fmt/format.h>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <fmt/format.h>
 #include <fstream>
 #include <string>
 
@@ -24,7 +24,8 @@ double kinetic_energy(const core::Simulation& sim) {
 double rotational_energy(const core::Simulation& sim) {
   const core::Particles& p = sim.particles;
   double e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) e += 0.4 * p.mass[i] * p.radius[i] * p.radius[i] * norm2(p.omega[i]);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    e += 0.4 * p.mass[i] * p.radius[i] * p.radius[i] * norm2(p.omega[i]);
   return 0.5 * e;
 }
 
@@ -42,8 +43,10 @@ struct Builtin {
 
 const Builtin builtins[] = {
     {"step", "Step", true, [](core::Simulation& s) { return static_cast<double>(s.step); }},
-    {"elapsed", "Elapsed", true, [](core::Simulation& s) { return static_cast<double>(s.step - s.run_first_step); }},
-    {"elaplong", "Elaplong", true, [](core::Simulation& s) { return static_cast<double>(s.step - s.run_first_step); }},
+    {"elapsed", "Elapsed", true,
+     [](core::Simulation& s) { return static_cast<double>(s.step - s.run_first_step); }},
+    {"elaplong", "Elaplong", true,
+     [](core::Simulation& s) { return static_cast<double>(s.step - s.run_first_step); }},
     {"dt", "Dt", false, [](core::Simulation& s) { return s.dt; }},
     {"time", "Time", false, [](core::Simulation& s) { return s.time(); }},
     {"cpu", "CPU", false, [](core::Simulation& s) { return elapsed_seconds(s); }},
@@ -63,7 +66,8 @@ const Builtin builtins[] = {
        const double done = static_cast<double>(s.step - s.run_first_step);
        return done > 0 ? t / done * static_cast<double>(s.run_last_step - s.step) : 0.0;
      }},
-    {"atoms", "Atoms", true, [](core::Simulation& s) { return static_cast<double>(s.particles.size()); }},
+    {"atoms", "Atoms", true,
+     [](core::Simulation& s) { return static_cast<double>(s.particles.size()); }},
     {"ke", "KinEng", false, [](core::Simulation& s) { return kinetic_energy(s); }},
     {"erotate", "RotKEng", false, [](core::Simulation& s) { return rotational_energy(s); }},
     {"vol", "Volume", false, [](core::Simulation& s) { return s.box.volume(); }},
@@ -76,7 +80,8 @@ const Builtin builtins[] = {
     {"yhi", "Yhi", false, [](core::Simulation& s) { return s.box.hi.y; }},
     {"zlo", "Zlo", false, [](core::Simulation& s) { return s.box.lo.z; }},
     {"zhi", "Zhi", false, [](core::Simulation& s) { return s.box.hi.z; }},
-    {"nbuild", "Nbuild", true, [](core::Simulation& s) { return static_cast<double>(s.neighbor.builds); }},
+    {"nbuild", "Nbuild", true,
+     [](core::Simulation& s) { return static_cast<double>(s.neighbor.builds); }},
 };
 
 // "c_ID" / "f_ID[3]" → prefix, id, index (0 scalar).
@@ -133,27 +138,35 @@ ThermoColumn make_thermo_column(core::Simulation& sim, const std::string& keywor
   std::string id;
   int index = 0;
   if (!split_reference(keyword, prefix, id, index)) {
-    error(fmt::format("unknown thermo keyword '{}'{}", keyword, did_you_mean(keyword, thermo_keyword_names())));
+    error(fmt::format("unknown thermo keyword '{}'{}", keyword,
+                      did_you_mean(keyword, thermo_keyword_names())));
     return c;
   }
   c.header = keyword;
   if (prefix == 'c') {
     core::Compute* comp = sim.find_compute(id);
     if (!comp) error(fmt::format("could not find thermo compute ID '{}'", id));
-    if (index == 0 && !comp->has_scalar()) error(fmt::format("thermo compute '{}' does not compute a scalar", id));
+    if (index == 0 && !comp->has_scalar())
+      error(fmt::format("thermo compute '{}' does not compute a scalar", id));
     if (index > 0 && index > comp->vector_size())
-      error(fmt::format("thermo compute vector '{}' is accessed out of range ([{}] of {})", keyword, index,
-                        comp->vector_size()));
+      error(fmt::format("thermo compute vector '{}' is accessed out of range ([{}] of {})", keyword,
+                        index, comp->vector_size()));
     c.extensive = comp->extensive();
-    c.value = [comp, index](core::Simulation& s) { return index == 0 ? comp->scalar(s) : comp->vector(s, index - 1); };
+    c.value = [comp, index](core::Simulation& s) {
+      return index == 0 ? comp->scalar(s) : comp->vector(s, index - 1);
+    };
   } else if (prefix == 'f') {
     core::Fix* f = sim.find_fix(id);
     if (!f) error(fmt::format("could not find thermo fix ID '{}'", id));
-    if (index == 0 && !f->has_scalar()) error(fmt::format("thermo fix '{}' does not compute a scalar", id));
+    if (index == 0 && !f->has_scalar())
+      error(fmt::format("thermo fix '{}' does not compute a scalar", id));
     if (index > 0 && index > f->vector_size())
-      error(fmt::format("thermo fix vector '{}' is accessed out of range ([{}] of {})", keyword, index, f->vector_size()));
+      error(fmt::format("thermo fix vector '{}' is accessed out of range ([{}] of {})", keyword,
+                        index, f->vector_size()));
     c.extensive = f->vector_extensive();
-    c.value = [f, index](core::Simulation& s) { return index == 0 ? f->scalar(s) : f->vector(s, index - 1); };
+    c.value = [f, index](core::Simulation& s) {
+      return index == 0 ? f->scalar(s) : f->vector(s, index - 1);
+    };
   } else {
     if (index != 0) error(fmt::format("thermo variable '{}' cannot be indexed", keyword));
     if (!sim.variables || !sim.variables->is_equal_style(id))
@@ -163,7 +176,8 @@ ThermoColumn make_thermo_column(core::Simulation& sim, const std::string& keywor
   return c;
 }
 
-void Thermo::configure(core::Simulation& sim, const std::function<void(const std::string&)>& error) {
+void Thermo::configure(core::Simulation& sim,
+                       const std::function<void(const std::string&)>& error) {
   columns_.clear();
   for (const auto& k : settings_.keywords) columns_.push_back(make_thermo_column(sim, k, error));
 }
@@ -211,7 +225,8 @@ void Thermo::run_setup(core::Simulation& sim) {
   sim.console.flush_deferred();
   const double mbytes = static_cast<double>(simulation_memory_bytes(sim)) / (1024.0 * 1024.0);
   std::string header = fmt::format("Memory usage per processor = {:.4g} Mbytes\n", mbytes);
-  for (const auto& c : columns_) header += c.integer ? fmt::format("{:>8} ", c.header) : fmt::format("{:>14} ", c.header);
+  for (const auto& c : columns_)
+    header += c.integer ? fmt::format("{:>8} ", c.header) : fmt::format("{:>14} ", c.header);
   header += '\n';
   sim.console.to_both(header);
   in_block_ = true;
@@ -233,8 +248,8 @@ void Thermo::run_end(core::Simulation& sim) {
   in_block_ = false;
   const core::Timing& t = sim.timing;
   const std::int64_t steps = sim.step - sim.run_first_step;
-  std::string out = fmt::format("Loop time of {:.6g} on 1 procs for {} steps with {} atoms\n\n", t.total, steps,
-                                sim.particles.size());
+  std::string out = fmt::format("Loop time of {:.6g} on 1 procs for {} steps with {} atoms\n\n",
+                                t.total, steps, sim.particles.size());
   const double total = t.total > 0 ? t.total : 1.0;
   const auto line = [&](const char* name, double v) {
     out += fmt::format("{:<5} time (%) = {:.6g} ({:.6g})\n", name, v, 100.0 * v / total);
@@ -245,16 +260,24 @@ void Thermo::run_end(core::Simulation& sim) {
   line("Integ", t.integrate);
   line("Outpt", t.output);
   line("Other", t.other);
-  const double ps = steps > 0 && sim.particles.size() > 0 ? t.total / (static_cast<double>(steps) * sim.particles.size()) : 0;
-  const double per_particle = sim.particles.empty() ? 0.0 : static_cast<double>(sim.touching_pairs) / sim.particles.size();
-  out += fmt::format("\nNeighbor list builds = {}\nPair list entries = {} ({:.3g} per particle), touching = {:.3g} per particle\n",
-                     sim.run_neighbor_builds, sim.pair_contacts.entries(),
-                     sim.particles.empty() ? 0.0 : static_cast<double>(sim.pair_contacts.entries()) / sim.particles.size(),
-                     2.0 * per_particle);
+  const double ps = steps > 0 && sim.particles.size() > 0
+                        ? t.total / (static_cast<double>(steps) * sim.particles.size())
+                        : 0;
+  const double per_particle =
+      sim.particles.empty() ? 0.0 : static_cast<double>(sim.touching_pairs) / sim.particles.size();
+  out += fmt::format(
+      "\nNeighbor list builds = {}\nPair list entries = {} ({:.3g} per particle), touching = "
+      "{:.3g} per particle\n",
+      sim.run_neighbor_builds, sim.pair_contacts.entries(),
+      sim.particles.empty()
+          ? 0.0
+          : static_cast<double>(sim.pair_contacts.entries()) / sim.particles.size(),
+      2.0 * per_particle);
   out += fmt::format("Cost = {:.4g} ns per particle-step\n", ps * 1e9);
   const std::size_t peak = peak_memory_bytes();
   if (peak > 0 && !sim.particles.empty())
-    out += fmt::format("Peak memory = {:.4g} MB ({:.0f} bytes per particle)\n", static_cast<double>(peak) / (1024.0 * 1024.0),
+    out += fmt::format("Peak memory = {:.4g} MB ({:.0f} bytes per particle)\n",
+                       static_cast<double>(peak) / (1024.0 * 1024.0),
                        static_cast<double>(peak) / static_cast<double>(sim.particles.size()));
   if (sim.lost_particles > 0) out += fmt::format("Lost particles = {}\n", sim.lost_particles);
   out += '\n';
@@ -267,7 +290,8 @@ std::size_t peak_memory_bytes() {
   std::ifstream status("/proc/self/status");
   std::string line;
   while (std::getline(status, line))
-    if (line.rfind("VmHWM:", 0) == 0) return static_cast<std::size_t>(std::stoull(line.substr(6))) * 1024;
+    if (line.rfind("VmHWM:", 0) == 0)
+      return static_cast<std::size_t>(std::stoull(line.substr(6))) * 1024;
   return 0;
 }
 

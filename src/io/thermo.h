@@ -32,15 +32,15 @@ const std::vector<std::string>& thermo_keyword_names();
 std::optional<double> thermo_keyword_value(core::Simulation& sim, const std::string& keyword);
 
 struct ThermoSettings {
-  std::int64_t every = 0;         ///< print every N steps; 0: first and last only
-  std::string every_variable;     ///< `thermo v_name`
+  std::int64_t every = 0;      ///< print every N steps; 0: first and last only
+  std::string every_variable;  ///< `thermo v_name`
   std::vector<std::string> keywords{"step", "atoms", "ke", "cpu"};  ///< LIGGGHTS' style `one`
   bool norm = false;
   bool flush = false;
   std::string format_float = "%14.8g";
   std::string format_int = "%8d";
   std::map<int, std::string> format_column;  ///< 1-based column → printf format
-  std::string csv_path;  ///< also write the table as CSV (servodem extension)
+  std::string csv_path;                      ///< also write the table as CSV (servodem extension)
 };
 
 class Thermo : public core::StepObserver {

@@ -21,14 +21,16 @@ ModelSettings parse_model_words(script::ArgReader& args) {
   while (!args.done()) {
     if (args.accept("tangential")) {
       const std::string t = args.choice("a tangential model", {"no_history", "history", "off"});
-      s.tangential = t == "history" ? TangentialModel::history
-                                    : (t == "off" ? TangentialModel::off : TangentialModel::no_history);
+      s.tangential = t == "history"
+                         ? TangentialModel::history
+                         : (t == "off" ? TangentialModel::off : TangentialModel::no_history);
     } else if (args.accept("cohesion")) {
       const std::string c = args.choice("a cohesion model", {"off", "sjkr"});
       s.cohesion = c == "sjkr" ? CohesionModel::sjkr : CohesionModel::off;
     } else if (args.accept("rolling_friction")) {
       const std::string r = args.choice("a rolling friction model", {"off", "cdt", "epsd2"});
-      s.rolling = r == "cdt" ? RollingModel::cdt : (r == "epsd2" ? RollingModel::epsd2 : RollingModel::off);
+      s.rolling =
+          r == "cdt" ? RollingModel::cdt : (r == "epsd2" ? RollingModel::epsd2 : RollingModel::off);
     } else if (args.accept("surface")) {
       args.choice("a surface model", {"default"});
     } else {
@@ -39,8 +41,9 @@ ModelSettings parse_model_words(script::ArgReader& args) {
 }
 
 const std::vector<std::string>& model_setting_names() {
-  static const std::vector<std::string> names{"tangential_damping", "limitForce", "ktToKnUser", "torsionTorque",
-                                              "tangential_reduce",  "soft_particles", "hard_particles"};
+  static const std::vector<std::string> names{
+      "tangential_damping", "limitForce",     "ktToKnUser",    "torsionTorque",
+      "tangential_reduce",  "soft_particles", "hard_particles"};
   return names;
 }
 
@@ -49,16 +52,25 @@ int parse_model_settings(script::ArgReader& args, ModelSettings& s) {
   while (!args.done()) {
     bool* target = nullptr;
     const std::string& word = args.peek().text;
-    if (word == "tangential_damping") target = &s.tangential_damping;
-    else if (word == "limitForce") target = &s.limit_force;
-    else if (word == "ktToKnUser") target = &s.kt_to_kn_user;
-    else if (word == "torsionTorque") target = &s.torsion_torque;
-    else if (word == "tangential_reduce") target = &s.tangential_reduce;
-    else if (word == "soft_particles") target = &s.soft_particles;
-    else if (word == "hard_particles") target = &s.hard_particles;
-    else break;
+    if (word == "tangential_damping")
+      target = &s.tangential_damping;
+    else if (word == "limitForce")
+      target = &s.limit_force;
+    else if (word == "ktToKnUser")
+      target = &s.kt_to_kn_user;
+    else if (word == "torsionTorque")
+      target = &s.torsion_torque;
+    else if (word == "tangential_reduce")
+      target = &s.tangential_reduce;
+    else if (word == "soft_particles")
+      target = &s.soft_particles;
+    else if (word == "hard_particles")
+      target = &s.hard_particles;
+    else
+      break;
     args.next("a setting");
-    const std::string value = args.choice("'on' or 'off' ('yes' or 'no')", {"on", "off", "yes", "no"});
+    const std::string value =
+        args.choice("'on' or 'off' ('yes' or 'no')", {"on", "off", "yes", "no"});
     *target = value == "on" || value == "yes";
     ++count;
   }
@@ -72,20 +84,22 @@ std::vector<double> per_type(const core::Simulation& sim, const std::string& nam
   const core::GlobalProperty* p = sim.find_property(name);
   if (!p) {
     if (required)
-      setup_error(fmt::format("could not find a fix property/global storing '{}' as requested by {}; define "
-                              "it with 'fix ID all property/global {} peratomtype …'",
-                              name, caller, name));
+      setup_error(fmt::format(
+          "could not find a fix property/global storing '{}' as requested by {}; define "
+          "it with 'fix ID all property/global {} peratomtype …'",
+          name, caller, name));
     return {};
   }
   if (p->style != "peratomtype" && p->style != "atomtype" && p->style != "vector")
-    setup_error(fmt::format("fix {} property/global {}: style peratomtype required, got '{}'", p->fix_id, name,
-                            p->style),
+    setup_error(fmt::format("fix {} property/global {}: style peratomtype required, got '{}'",
+                            p->fix_id, name, p->style),
                 p->defined_at);
   if (static_cast<int>(p->values.size()) < ntypes)
-    setup_error(fmt::format("fix {} property/global {}: {} value(s) given but there are {} atom types (as "
-                            "used by {})",
-                            p->fix_id, name, p->values.size(), ntypes, caller),
-                p->defined_at);
+    setup_error(
+        fmt::format("fix {} property/global {}: {} value(s) given but there are {} atom types (as "
+                    "used by {})",
+                    p->fix_id, name, p->values.size(), ntypes, caller),
+        p->defined_at);
   return p->values;
 }
 
@@ -94,20 +108,23 @@ contact::TypePairMatrix per_pair(const core::Simulation& sim, const std::string&
   const core::GlobalProperty* p = sim.find_property(name);
   if (!p) {
     if (required)
-      setup_error(fmt::format("could not find a fix property/global storing '{}' as requested by {}; define "
-                              "it with 'fix ID all property/global {} peratomtypepair N …'",
-                              name, caller, name));
+      setup_error(fmt::format(
+          "could not find a fix property/global storing '{}' as requested by {}; define "
+          "it with 'fix ID all property/global {} peratomtypepair N …'",
+          name, caller, name));
     return {};
   }
   if (p->style != "peratomtypepair" && p->style != "atomtypepair" && p->style != "matrix")
-    setup_error(fmt::format("fix {} property/global {}: style peratomtypepair required, got '{}'", p->fix_id,
-                            name, p->style),
+    setup_error(fmt::format("fix {} property/global {}: style peratomtypepair required, got '{}'",
+                            p->fix_id, name, p->style),
                 p->defined_at);
   if (p->columns < ntypes)
-    setup_error(fmt::format("fix {} property/global {}: a {}x{} matrix is given but there are {} atom types "
-                            "(as used by {})",
-                            p->fix_id, name, p->columns, p->columns, ntypes, caller),
-                p->defined_at);
+    setup_error(
+        fmt::format(
+            "fix {} property/global {}: a {}x{} matrix is given but there are {} atom types "
+            "(as used by {})",
+            p->fix_id, name, p->columns, p->columns, ntypes, caller),
+        p->defined_at);
   return contact::TypePairMatrix{p->columns, p->values};
 }
 
@@ -122,10 +139,10 @@ contact::MaterialTable build_materials(const core::Simulation& sim, const ModelS
   props.restitution = per_pair(sim, "coefficientRestitution", ntypes, caller, true);
   props.friction = per_pair(sim, "coefficientFriction", ntypes, caller,
                             settings.tangential != TangentialModel::off);
-  props.rolling_friction =
-      per_pair(sim, "coefficientRollingFriction", ntypes, caller, settings.rolling != RollingModel::off);
-  props.cohesion_energy_density =
-      per_pair(sim, "cohesionEnergyDensity", ntypes, caller, settings.cohesion != CohesionModel::off);
+  props.rolling_friction = per_pair(sim, "coefficientRollingFriction", ntypes, caller,
+                                    settings.rolling != RollingModel::off);
+  props.cohesion_energy_density = per_pair(sim, "cohesionEnergyDensity", ntypes, caller,
+                                           settings.cohesion != CohesionModel::off);
   if (const core::GlobalProperty* v = sim.find_property("characteristicVelocity")) {
     props.has_characteristic_velocity = true;
     props.characteristic_velocity = v->values.empty() ? 0.0 : v->values[0];

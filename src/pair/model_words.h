@@ -23,7 +23,8 @@ const std::vector<std::string>& model_setting_names();
 
 /// Collects the `fix property/global` material values and builds the checked table for
 /// types 1..ntypes. `caller` names the requester in errors.
-contact::MaterialTable build_materials(const core::Simulation& sim, const contact::ModelSettings& settings,
+contact::MaterialTable build_materials(const core::Simulation& sim,
+                                       const contact::ModelSettings& settings,
                                        const std::string& caller);
 
 }  // namespace servodem::pair

@@ -1,7 +1,7 @@
 #include "pair/pair_gran.h"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 #include "contact/contact_law.h"
 #include "pair/model_words.h"
@@ -17,9 +17,10 @@ PairGranParams parse_pair_gran(script::ArgReader& args) {
   if (!args.done()) {
     const auto& w = args.peek();
     std::vector<std::string> known = model_setting_names();
-    for (const char* m : {"tangential", "cohesion", "rolling_friction", "surface"}) known.emplace_back(m);
-    args.fail(w, fmt::format("unknown pair_style gran setting or wrong keyword order: '{}'{}", w.text,
-                             did_you_mean(w.text, known)));
+    for (const char* m : {"tangential", "cohesion", "rolling_friction", "surface"})
+      known.emplace_back(m);
+    args.fail(w, fmt::format("unknown pair_style gran setting or wrong keyword order: '{}'{}",
+                             w.text, did_you_mean(w.text, known)));
   }
   return p;
 }
@@ -86,20 +87,18 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
         if constexpr (hs > 0) {
           // Most entries within the skin are not touching and already clear: read, not write.
           double* h = history + static_cast<std::size_t>(k) * hs;
-          bool live = false;
-          for (int c = 0; c < hs; ++c) live = live || h[c] != 0.0;
-          if (update_history && live) contact::clear_history(h, hs);
+          if (update_history && contact::history_live(h, hs)) contact::clear_history(h, hs);
         }
         continue;
       }
       ++touching;
+      const double mj = mass[j];
+      // Independent of the distance: this packed division overlaps the square root.
+      contact::divide_pair(ri * rj, radsum, mi * mj, mi + mj, g.r_eff, g.m_eff);
       const double dist = std::sqrt(rsq);
       const double inv = 1.0 / dist;
       g.n = d * inv;
       g.delta_n = radsum - dist;
-      g.r_eff = ri * rj / radsum;
-      const double mj = mass[j];
-      g.m_eff = mi * mj / (mi + mj);
       g.ci = ri - 0.5 * g.delta_n;
       g.cj = rj - 0.5 * g.delta_n;
       g.ri = ri;
@@ -109,7 +108,8 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
       g.omega_i = omega[i];
       g.omega_j = omega[j];
       Law::evaluate(local_settings, row[type[j] - 1], g, dt,
-                    hs > 0 ? history + static_cast<std::size_t>(k) * hs : nullptr, update_history, r);
+                    hs > 0 ? history + static_cast<std::size_t>(k) * hs : nullptr, update_history,
+                    r);
       fi += r.force_i;
       f[j] -= r.force_i;
       ti += r.torque_i;

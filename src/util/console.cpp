@@ -1,8 +1,8 @@
 #include "util/console.h"
 
+#include <fmt/format.h>
 #include <cerrno>
 #include <cstring>
-#include <fmt/format.h>
 
 #include "util/error.h"
 

@@ -6,18 +6,25 @@ namespace servodem {
 
 int exit_code_for(ErrorKind kind) {
   switch (kind) {
-    case ErrorKind::script: return exit_code::script;
-    case ErrorKind::setup: return exit_code::setup;
-    case ErrorKind::runtime: return exit_code::runtime;
-    case ErrorKind::io: return exit_code::io;
+    case ErrorKind::script:
+      return exit_code::script;
+    case ErrorKind::setup:
+      return exit_code::setup;
+    case ErrorKind::runtime:
+      return exit_code::runtime;
+    case ErrorKind::io:
+      return exit_code::io;
   }
   return exit_code::internal;
 }
 
 Error::Error(ErrorKind kind, std::string message, std::optional<SourceSpan> where,
              std::vector<std::string> notes)
-    : std::runtime_error(message), kind_(kind), message_(std::move(message)),
-      where_(std::move(where)), notes_(std::move(notes)) {}
+    : std::runtime_error(message),
+      kind_(kind),
+      message_(std::move(message)),
+      where_(std::move(where)),
+      notes_(std::move(notes)) {}
 
 std::string location_string(const SourceSpan& span) {
   if (!span.valid()) return {};
@@ -32,7 +39,8 @@ std::string caret_excerpt(const SourceSpan& span) {
   for (std::size_t i = 0; i < col && i < text.size(); ++i) caret += (text[i] == '\t') ? '\t' : ' ';
   caret += '^';
   const int extra = span.length > 1 ? span.length - 1 : 0;
-  for (int i = 0; i < extra && col + 1 + static_cast<std::size_t>(i) < text.size() + 1; ++i) caret += '~';
+  for (int i = 0; i < extra && col + 1 + static_cast<std::size_t>(i) < text.size() + 1; ++i)
+    caret += '~';
   return fmt::format("{}\n{}\n", text, caret);
 }
 

@@ -17,13 +17,13 @@ enum class ErrorKind { script, setup, runtime, io };
 /// Process exit codes, documented in man/servodem.1.
 namespace exit_code {
 inline constexpr int success = 0;
-inline constexpr int usage = 1;       ///< bad command line
-inline constexpr int script = 2;      ///< the script has a syntax or argument error
-inline constexpr int setup = 3;       ///< the script is well formed but the setup is inconsistent
-inline constexpr int runtime = 4;     ///< the simulation failed while running (NaN, lost atoms…)
-inline constexpr int io = 5;          ///< a file could not be read or written
-inline constexpr int interrupted = 6; ///< stopped by SIGINT or SIGTERM
-inline constexpr int internal = 70;   ///< a bug in servodem
+inline constexpr int usage = 1;        ///< bad command line
+inline constexpr int script = 2;       ///< the script has a syntax or argument error
+inline constexpr int setup = 3;        ///< the script is well formed but the setup is inconsistent
+inline constexpr int runtime = 4;      ///< the simulation failed while running (NaN, lost atoms…)
+inline constexpr int io = 5;           ///< a file could not be read or written
+inline constexpr int interrupted = 6;  ///< stopped by SIGINT or SIGTERM
+inline constexpr int internal = 70;    ///< a bug in servodem
 }  // namespace exit_code
 
 int exit_code_for(ErrorKind kind);
@@ -54,7 +54,8 @@ class Error : public std::runtime_error {
 
 /// Shorthands that read like the failure they describe.
 [[noreturn]] void script_error(const SourceSpan& where, const std::string& message);
-[[noreturn]] void setup_error(const std::string& message, std::optional<SourceSpan> where = std::nullopt);
+[[noreturn]] void setup_error(const std::string& message,
+                              std::optional<SourceSpan> where = std::nullopt);
 [[noreturn]] void runtime_error(const std::string& message);
 [[noreturn]] void io_error(const std::string& message);
 

@@ -20,8 +20,8 @@ struct SourceSpan;
 
 /// Why a word is not literally in the file: it came from a `$` substitution.
 struct SubstitutionOrigin {
-  std::string reference;        ///< the text that was replaced, e.g. "${kp}"
-  std::string variable;         ///< the variable name, e.g. "kp"
+  std::string reference;                           ///< the text that was replaced, e.g. "${kp}"
+  std::string variable;                            ///< the variable name, e.g. "kp"
   std::shared_ptr<const SourceFile> defined_file;  ///< where the variable was defined (may be null:
   int defined_line = 0;                            ///< command line, or built in)
   int defined_column = 0;

@@ -1,11 +1,11 @@
 #include "util/strings.h"
 
+#include <fmt/format.h>
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
-#include <cctype>
-#include <fmt/format.h>
 
 namespace servodem {
 

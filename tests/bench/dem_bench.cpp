@@ -12,6 +12,8 @@
 //    under gravity. Steps per size = steps-budget / N (at least 100).
 // Each row is the median of --repeat runs (default 3) of the run's own "Cost" line.
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,8 +22,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -46,7 +46,8 @@ int run_servodem(const fs::path& dir, const std::string& script) {
   if (pid == 0) {
     if (chdir(dir.c_str()) != 0) _exit(127);
     if (!freopen("/dev/null", "w", stdout)) _exit(127);
-    execl(SERVODEM_BINARY, SERVODEM_BINARY, "-in", script.c_str(), "-log", "log.bench", static_cast<char*>(nullptr));
+    execl(SERVODEM_BINARY, SERVODEM_BINARY, "-in", script.c_str(), "-log", "log.bench",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   int status = 0;
@@ -63,17 +64,21 @@ Figures parse(const std::string& log) {
     double a = 0, b = 0;
     long long n = 0, m = 0;
     char name[64];
-    if (std::sscanf(line.c_str(), "Loop time of %lf on 1 procs for %lld steps with %lld atoms", &a, &n, &m) == 3) {
+    if (std::sscanf(line.c_str(), "Loop time of %lf on 1 procs for %lld steps with %lld atoms", &a,
+                    &n, &m) == 3) {
       f.wall_s = a;
       f.steps = n;
       f.atoms = m;
     } else if (std::sscanf(line.c_str(), "Neighbor list builds = %lld", &n) == 1) {
       f.builds = n;
-    } else if (std::sscanf(line.c_str(), "Pair list entries = %lld (%lf per particle), touching = %lf", &n, &a, &b) == 3) {
+    } else if (std::sscanf(line.c_str(),
+                           "Pair list entries = %lld (%lf per particle), touching = %lf", &n, &a,
+                           &b) == 3) {
       f.contacts = b;
     } else if (std::sscanf(line.c_str(), "Cost = %lf ns per particle-step", &a) == 1) {
       f.ns_per_ps = a;
-    } else if (std::sscanf(line.c_str(), "Peak memory = %lf MB (%lf bytes per particle)", &a, &b) == 2) {
+    } else if (std::sscanf(line.c_str(), "Peak memory = %lf MB (%lf bytes per particle)", &a, &b) ==
+               2) {
       f.peak_mb = a;
       f.bytes_per_particle = b;
     }
@@ -89,17 +94,21 @@ void write_bed(const fs::path& dir, long long n, long long steps) {
   const double lx = nx * spacing + 0.5 * r, ly = ny * spacing + 0.5 * r, lz = 2.0 * nz * spacing;
   std::ofstream data(dir / "bed.data");
   data << "bench bed\n\n" << n << " atoms\n1 atom types\n\n";
-  data << 0.0 << " " << lx << " xlo xhi\n" << 0.0 << " " << ly << " ylo yhi\n" << 0.0 << " " << lz << " zlo zhi\n\nAtoms\n\n";
+  data << 0.0 << " " << lx << " xlo xhi\n"
+       << 0.0 << " " << ly << " ylo yhi\n"
+       << 0.0 << " " << lz << " zlo zhi\n\nAtoms\n\n";
   data.precision(17);
   long long id = 0;
   for (long long k = 0; k < nz && id < n; ++k)
     for (long long j = 0; j < ny && id < n; ++j)
       for (long long i = 0; i < nx && id < n; ++i) {
         ++id;
-        data << id << " 1 " << d << " 2500 " << r + i * spacing << " " << r + j * spacing << " " << r + k * spacing << "\n";
+        data << id << " 1 " << d << " 2500 " << r + i * spacing << " " << r + j * spacing << " "
+             << r + k * spacing << "\n";
       }
   std::ofstream in(dir / "in.bench");
-  in << "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\ncommunicate single vel yes\nunits si\n"
+  in << "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\ncommunicate "
+        "single vel yes\nunits si\n"
      << "read_data bed.data\nneighbor 0.001 bin\nneigh_modify delay 0\n"
      << "fix m1 all property/global youngsModulus peratomtype 5.e6\n"
      << "fix m2 all property/global poissonsRatio peratomtype 0.45\n"
@@ -108,16 +117,20 @@ void write_bed(const fs::path& dir, long long n, long long steps) {
      << "pair_style gran model hertz tangential history\npair_coeff * *\ntimestep 2.e-5\n"
      << "fix grav all gravity 9.81 vector 0.0 0.0 -1.0\n"
      << "fix xw1 all wall/gran model hertz tangential history primitive type 1 xplane 0\n"
-     << "fix xw2 all wall/gran model hertz tangential history primitive type 1 xplane " << lx << "\n"
+     << "fix xw2 all wall/gran model hertz tangential history primitive type 1 xplane " << lx
+     << "\n"
      << "fix yw1 all wall/gran model hertz tangential history primitive type 1 yplane 0\n"
-     << "fix yw2 all wall/gran model hertz tangential history primitive type 1 yplane " << ly << "\n"
+     << "fix yw2 all wall/gran model hertz tangential history primitive type 1 yplane " << ly
+     << "\n"
      << "fix zw1 all wall/gran model hertz tangential history primitive type 1 zplane 0\n"
-     << "fix integr all nve/sphere\nthermo_style custom step atoms ke\nthermo_modify lost ignore norm no\nthermo 1000\n"
+     << "fix integr all nve/sphere\nthermo_style custom step atoms ke\nthermo_modify lost ignore "
+        "norm no\nthermo 1000\n"
      << "run 10\nrun " << steps << "\n";
 }
 
 Figures median(std::vector<Figures> runs) {
-  std::sort(runs.begin(), runs.end(), [](const Figures& a, const Figures& b) { return a.ns_per_ps < b.ns_per_ps; });
+  std::sort(runs.begin(), runs.end(),
+            [](const Figures& a, const Figures& b) { return a.ns_per_ps < b.ns_per_ps; });
   return runs[runs.size() / 2];
 }
 
@@ -130,28 +143,35 @@ int main(int argc, char** argv) {
   std::string only;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
-    if (a == "--repeat" && k + 1 < argc) repeat = std::max(1, std::atoi(argv[++k]));
-    else if (a == "--steps-budget" && k + 1 < argc) budget = std::atof(argv[++k]);
-    else if (a == "--scene" && k + 1 < argc) only = argv[++k];
+    if (a == "--repeat" && k + 1 < argc)
+      repeat = std::max(1, std::atoi(argv[++k]));
+    else if (a == "--steps-budget" && k + 1 < argc)
+      budget = std::atof(argv[++k]);
+    else if (a == "--scene" && k + 1 < argc)
+      only = argv[++k];
     else if (a == "--sizes" && k + 1 < argc) {
       sizes.clear();
       std::stringstream s(argv[++k]);
       for (std::string t; std::getline(s, t, ',');) sizes.push_back(std::atoll(t.c_str()));
     } else {
-      std::fprintf(stderr, "usage: dem_bench [--repeat N] [--sizes a,b,c] [--steps-budget PS] [--scene servo_plate|beds]\n");
+      std::fprintf(stderr,
+                   "usage: dem_bench [--repeat N] [--sizes a,b,c] [--steps-budget PS] [--scene "
+                   "servo_plate|beds]\n");
       return 1;
     }
   }
   const fs::path work = fs::temp_directory_path() / ("servodem-bench-" + std::to_string(getpid()));
   fs::create_directories(work);
-  std::printf("%-12s %9s %8s %10s %12s %9s %10s %10s %10s\n", "scene", "N", "steps", "wall [s]", "ns/(p*step)",
-              "rebuilds", "contacts", "peak [MB]", "B/particle");
+  std::printf("%-12s %9s %8s %10s %12s %9s %10s %10s %10s\n", "scene", "N", "steps", "wall [s]",
+              "ns/(p*step)", "rebuilds", "contacts", "peak [MB]", "B/particle");
   const auto row = [](const std::string& name, const Figures& f) {
-    std::printf("%-12s %9lld %8lld %10.3f %12.1f %9lld %10.2f %10.1f %10.0f\n", name.c_str(), f.atoms, f.steps, f.wall_s,
-                f.ns_per_ps, f.builds, f.contacts, f.peak_mb, f.bytes_per_particle);
+    std::printf("%-12s %9lld %8lld %10.3f %12.1f %9lld %10.2f %10.1f %10.0f\n", name.c_str(),
+                f.atoms, f.steps, f.wall_s, f.ns_per_ps, f.builds, f.contacts, f.peak_mb,
+                f.bytes_per_particle);
     std::fflush(stdout);
   };
-  const fs::path shared = fs::path(SERVODEM_SOURCE_DIR).parent_path() / "shared" / "scenes" / "servo_plate";
+  const fs::path shared =
+      fs::path(SERVODEM_SOURCE_DIR).parent_path() / "shared" / "scenes" / "servo_plate";
   if ((only.empty() || only == "servo_plate") && fs::exists(shared)) {
     const fs::path dir = work / "servo_plate";
     fs::create_directories(dir);
@@ -171,7 +191,8 @@ int main(int argc, char** argv) {
     for (long long n : sizes) {
       const fs::path dir = work / ("bed_" + std::to_string(n));
       fs::create_directories(dir);
-      const long long steps = std::max(100LL, static_cast<long long>(budget / static_cast<double>(n)));
+      const long long steps =
+          std::max(100LL, static_cast<long long>(budget / static_cast<double>(n)));
       write_bed(dir, n, steps);
       std::vector<Figures> runs;
       for (int k = 0; k < repeat; ++k) {

@@ -1,11 +1,11 @@
 #include "e2e_support.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace e2e {
 
@@ -65,14 +65,17 @@ std::string slurp(const fs::path& p) {
 }
 }  // namespace
 
-RunResult run(const TempDir& dir, const std::vector<std::string>& args, const std::string& stdin_text) {
-  const fs::path in = dir.path() / ".stdin", out = dir.path() / ".stdout", err = dir.path() / ".stderr";
+RunResult run(const TempDir& dir, const std::vector<std::string>& args,
+              const std::string& stdin_text) {
+  const fs::path in = dir.path() / ".stdin", out = dir.path() / ".stdout",
+                 err = dir.path() / ".stderr";
   std::ofstream(in, std::ios::binary) << stdin_text;
   std::fflush(nullptr);  // the child must not repeat our buffered output
   const pid_t pid = fork();
   if (pid == 0) {
     if (chdir(dir.path().c_str()) != 0) _exit(127);
-    if (!freopen(in.c_str(), "r", stdin) || !freopen(out.c_str(), "w", stdout) || !freopen(err.c_str(), "w", stderr))
+    if (!freopen(in.c_str(), "r", stdin) || !freopen(out.c_str(), "w", stdout) ||
+        !freopen(err.c_str(), "w", stderr))
       _exit(127);
     std::vector<char*> argv;
     std::string bin = binary();

@@ -42,7 +42,8 @@ std::string repo_root();
 std::string shared_root();
 
 /// Runs `servodem ARGS` in `dir` with standard input from `stdin_text`.
-RunResult run(const TempDir& dir, const std::vector<std::string>& args, const std::string& stdin_text = "");
+RunResult run(const TempDir& dir, const std::vector<std::string>& args,
+              const std::string& stdin_text = "");
 
 /// One thermo block: the header's column names and the numeric rows.
 struct ThermoBlock {

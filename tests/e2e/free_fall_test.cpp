@@ -1,7 +1,7 @@
 // A particle in free fall under fix gravity with nve/sphere: velocity Verlet is exact for a
 // constant force, so z(t) = z0 + v0 t - g t²/2 holds to round-off at every printed step.
-#include <cmath>
 #include <doctest/doctest.h>
+#include <cmath>
 
 #include "e2e_support.h"
 

@@ -5,24 +5,31 @@
 
 namespace {
 std::string script(const std::string& youngs, const std::string& settings) {
-  return "units si\natom_style granular\nboundary f f f\nregion box block -1 1 -1 1 -1 1 units box\n"
+  return "units si\natom_style granular\nboundary f f f\nregion box block -1 1 -1 1 -1 1 units "
+         "box\n"
          "create_box 1 box\ncreate_atoms 1 single 0 0 0\nset atom 1 diameter 0.01 density 2500\n"
-         "fix m1 all property/global youngsModulus peratomtype " + youngs + "\n"
+         "fix m1 all property/global youngsModulus peratomtype " +
+         youngs +
+         "\n"
          "fix m2 all property/global poissonsRatio peratomtype 0.3\n"
          "fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5\n"
          "fix m4 all property/global coefficientFriction peratomtypepair 1 0.5\n"
-         "pair_style gran model hertz tangential history" + settings + "\npair_coeff * *\n"
+         "pair_style gran model hertz tangential history" +
+         settings +
+         "\npair_coeff * *\n"
          "fix integ all nve/sphere\ntimestep 1e-5\nrun 10\n";
 }
 }  // namespace
 
-TEST_CASE("a Young's modulus outside LIGGGHTS' range is a setup error unless soft/hard_particles yes") {
+TEST_CASE(
+    "a Young's modulus outside LIGGGHTS' range is a setup error unless soft/hard_particles yes") {
   e2e::TempDir dir;
   dir.write("in.soft", script("1e5", ""));
   auto r = e2e::run(dir, {"-in", "in.soft", "-log", "none", "-screen", "none"});
   CHECK(r.exit_code == 3);
   CHECK(r.err ==
-        "in.soft:12:1: error: youngsModulus >= 5e6 required for SI units (type 1 has 100000; use keyword "
+        "in.soft:12:1: error: youngsModulus >= 5e6 required for SI units (type 1 has 100000; use "
+        "keyword "
         "'soft_particles yes' to override)\n"
         "pair_style gran model hertz tangential history\n"
         "^~~~~~~~~~\n");

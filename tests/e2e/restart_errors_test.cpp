@@ -225,7 +225,8 @@ endsolid plate
   physics.erase(physics.find("fix servo all"),
                 physics.find("thermo_style") - physics.find("fix servo all"));
   physics.erase(physics.find("fix zw1"), physics.find("fix integr") - physics.find("fix zw1"));
-  physics.erase(physics.find("thermo_style"), physics.find("thermo_modify") - physics.find("thermo_style"));
+  physics.erase(physics.find("thermo_style"),
+                physics.find("thermo_modify") - physics.find("thermo_style"));
   r = fx.read("good.rst", physics);
   CHECK_MESSAGE(r.exit_code == 0, r.err);
   CHECK(r.log.find("WARNING: restart file 'good.rst': no fix claimed the state of fix servo "

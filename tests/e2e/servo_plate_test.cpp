@@ -1,7 +1,7 @@
 // The public reference scene shared/scenes/servo_plate, run unchanged, against the figures
 // LIGGGHTS 3.8 gives there (its README states the tolerances servodem must meet).
-#include <cmath>
 #include <doctest/doctest.h>
+#include <cmath>
 
 #include "e2e_support.h"
 
@@ -20,8 +20,9 @@ TEST_CASE("servo_plate: the LIGGGHTS 3.8 reference scene runs unchanged and matc
   REQUIRE(blocks.size() == 1);
   const auto& b = blocks[0];
   // Same columns as LIGGGHTS' table (named as written in the script).
-  CHECK(b.columns == std::vector<std::string>{"Step", "Time", "Atoms", "KinEng", "f_servo[1]", "f_servo[2]",
-                                              "f_servo[3]", "f_servo[7]", "f_servo[8]", "f_servo[9]"});
+  CHECK(b.columns == std::vector<std::string>{"Step", "Time", "Atoms", "KinEng", "f_servo[1]",
+                                              "f_servo[2]", "f_servo[3]", "f_servo[7]",
+                                              "f_servo[8]", "f_servo[9]"});
   REQUIRE(b.rows.size() == 201);
   const int fz = b.column("f_servo[3]"), zc = b.column("f_servo[9]");
   // First contact step: LIGGGHTS 2400, within ±2 %.
@@ -48,7 +49,8 @@ TEST_CASE("servo_plate: the LIGGGHTS 3.8 reference scene runs unchanged and matc
   bool reached = false;
   for (const auto& row : b.rows) {
     if (!reached && row[fz] >= 19.8) reached = true;
-    if (reached) CHECK_MESSAGE(std::abs(row[fz] - 20.0) <= 0.2, "step " << row[0] << " force " << row[fz]);
+    if (reached)
+      CHECK_MESSAGE(std::abs(row[fz] - 20.0) <= 0.2, "step " << row[0] << " force " << row[fz]);
   }
   CHECK(reached);
   // The wall never moves faster than vel_max = 0.5 m/s (100 steps of 2e-5 s between rows).

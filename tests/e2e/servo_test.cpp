@@ -1,14 +1,15 @@
 // The servo wall's behaviour through scripts: saturation with a positive target, stages,
 // the skin bound, and robustness at extreme gains.
-#include <cmath>
 #include <doctest/doctest.h>
+#include <cmath>
 
 #include "e2e_support.h"
 
 namespace {
 
 // A small bed: 4x4x3 spheres on a floor, a square plate above them. `servo` is the servo line.
-std::string scene(const std::string& servo, const std::string& after = "", const std::string& steps = "3000") {
+std::string scene(const std::string& servo, const std::string& after = "",
+                  const std::string& steps = "3000") {
   std::string s = R"(units si
 atom_style granular
 atom_modify map array
@@ -91,7 +92,8 @@ TEST_CASE("servo: a positive target with ki > 0 does not reverse after saturatio
   // uses the signed set point here and reverses at nearly vel_max after the first clamp.
   e2e::TempDir dir;
   dir.write("plate.stl", plate);
-  dir.write("in.s", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 ctrlPV force "
+  dir.write("in.s", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 "
+                          "0.029 ctrlPV force "
                           "axis 0 0 -1 target_val 2 vel_max 0.2 kp 5 ki 50",
                           "", "400"));
   const auto r = e2e::run(dir, {"-in", "in.s"});
@@ -117,7 +119,8 @@ run 500
 fix_modify servo integrate start servo/target_val -3
 run 8000
 )";
-  dir.write("in.s", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 ctrlPV force "
+  dir.write("in.s", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 "
+                          "0.029 ctrlPV force "
                           "axis 0 0 1 target_val -1.5 vel_max 0.2 kp 0.5",
                           stages));
   const auto r = e2e::run(dir, {"-in", "in.s"});
@@ -125,7 +128,8 @@ run 8000
   const auto blocks = e2e::thermo_blocks(r.log);
   REQUIRE(blocks.size() == 4);
   const auto& hold = blocks[2];
-  const int z = hold.column("f_servo[9]"), u = hold.column("f_servo[13]"), fz = hold.column("f_servo[3]");
+  const int z = hold.column("f_servo[9]"), u = hold.column("f_servo[13]"),
+            fz = hold.column("f_servo[3]");
   for (const auto& row : hold.rows) {
     CHECK(row[z] == hold.rows.front()[z]);
     CHECK(row[u] == 0.0);
@@ -138,24 +142,29 @@ TEST_CASE("servo: vel_max just under skin/(2 dt) runs; at the bound it is a setu
   // skin 0.002 m, dt 2e-5 s: the bound is 50 m/s.
   e2e::TempDir dir;
   dir.write("plate.stl", plate);
-  dir.write("in.ok", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 ctrlPV force "
+  dir.write("in.ok", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 "
+                           "0.029 ctrlPV force "
                            "axis 0 0 1 target_val -1 vel_max 49.99 kp 0.001",
                            "", "50"));
   const auto ok = e2e::run(dir, {"-in", "in.ok", "-log", "none"});
   CHECK_MESSAGE(ok.exit_code == 0, ok.err);
-  dir.write("in.bad", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 ctrlPV force "
+  dir.write("in.bad", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 "
+                            "0.029 ctrlPV force "
                             "axis 0 0 1 target_val -1 vel_max 50 kp 0.001",
                             "", "50"));
   const auto bad = e2e::run(dir, {"-in", "in.bad", "-log", "none"});
   CHECK(bad.exit_code == 3);
-  CHECK(bad.err.find("error: fix servo mesh/surface/stress/servo: vel_max = 50 must be below skin/(2*dt) = 50 "
-                     "(skin 0.002, dt 2e-05)") != std::string::npos);
+  CHECK(
+      bad.err.find(
+          "error: fix servo mesh/surface/stress/servo: vel_max = 50 must be below skin/(2*dt) = 50 "
+          "(skin 0.002, dt 2e-05)") != std::string::npos);
 }
 
 TEST_CASE("servo: a gain 1000x too high oscillates within vel_max and never gives NaN") {
   e2e::TempDir dir;
   dir.write("plate.stl", plate);
-  dir.write("in.s", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 ctrlPV force "
+  dir.write("in.s", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 "
+                          "0.029 ctrlPV force "
                           "axis 0 0 1 target_val -1.5 vel_max 0.2 kp 500",
                           "", "3000"));
   const auto r = e2e::run(dir, {"-in", "in.s"});
