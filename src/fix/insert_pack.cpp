@@ -238,7 +238,7 @@ InsertPack::InsertPack(std::string fix_id, std::uint32_t group_bit, InsertPackPa
     : core::Fix(std::move(fix_id), "insert/pack", group_bit),
       params_(std::move(p)),
       rng_(params_.seed),
-      next_step_(params_.start >= 0 ? params_.start : step_now + 1) {}
+      progress_{params_.start >= 0 ? params_.start : step_now + 1, false, 0, 0.0, {}} {}
 
 void InsertPack::init(core::Simulation& sim) {
   dist_ = dynamic_cast<ParticleDistributionDiscrete*>(sim.find_fix(params_.distribution_id));
@@ -260,20 +260,20 @@ void InsertPack::init(core::Simulation& sim) {
                     id, params_.region_id),
         params_.region_span);
   // A schedule left behind by reset_timestep catches up with the current step.
-  if (!finished_ && next_step_ <= sim.step) {
+  if (!progress_.finished && progress_.next_step <= sim.step) {
     if (params_.every > 0)
-      next_step_ += ((sim.step - next_step_) / params_.every + 1) * params_.every;
+      progress_.next_step += ((sim.step - progress_.next_step) / params_.every + 1) * params_.every;
     else
-      next_step_ = sim.step + 1;
+      progress_.next_step = sim.step + 1;
   }
 }
 
 bool InsertPack::pre_exchange(core::Simulation& sim) {
-  if (finished_ || sim.step != next_step_) return false;
+  if (progress_.finished || sim.step != progress_.next_step) return false;
   if (params_.every > 0)
-    next_step_ += params_.every;
+    progress_.next_step += params_.every;
   else
-    finished_ = true;
+    progress_.finished = true;
   return insert(sim) > 0;
 }
 
@@ -306,7 +306,7 @@ std::int64_t InsertPack::insert(core::Simulation& sim) {
       break;
   }
   if (wanted <= 0) return 0;
-  const std::vector<std::int64_t> counts = dist_->split(wanted, per_template_);
+  const std::vector<std::int64_t> counts = dist_->split(wanted, progress_.per_template);
 
   const double r_new = dist_->max_radius();
   // A local grid: its memory goes when the insertion is done.
@@ -352,8 +352,8 @@ std::int64_t InsertPack::insert(core::Simulation& sim) {
       }
     }
   }
-  inserted_ += added;
-  mass_inserted_ += mass_added;
+  progress_.inserted += added;
+  progress_.mass_inserted += mass_added;
   if (added < wanted) {
     const std::string msg = fmt::format(
         "Particle insertion: Less insertions than requested (fix {} insert/pack at step {}: {} of "
@@ -378,24 +378,32 @@ std::int64_t InsertPack::insert(core::Simulation& sim) {
   return added;
 }
 
+void InsertionProgress::write(core::StateWriter& out) const {
+  out.put_i64(next_step);
+  out.put_bool(finished);
+  out.put_i64(inserted);
+  out.put_double(mass_inserted);
+  out.put_u64(per_template.size());
+  for (std::int64_t c : per_template) out.put_i64(c);
+}
+
+void InsertionProgress::read(core::StateReader& in) {
+  next_step = in.get_i64();
+  finished = in.get_bool();
+  inserted = in.get_i64();
+  mass_inserted = in.get_double();
+  per_template.resize(in.get_count(8));
+  for (std::int64_t& c : per_template) c = in.get_i64();
+}
+
 void InsertPack::write_restart(core::StateWriter& out) const {
   rng_.write(out);
-  out.put_i64(next_step_);
-  out.put_bool(finished_);
-  out.put_i64(inserted_);
-  out.put_double(mass_inserted_);
-  out.put_u64(per_template_.size());
-  for (std::int64_t c : per_template_) out.put_i64(c);
+  progress_.write(out);
 }
 
 void InsertPack::read_restart(core::StateReader& in, int /*version*/) {
   rng_.read(in);
-  next_step_ = in.get_i64();
-  finished_ = in.get_bool();
-  inserted_ = in.get_i64();
-  mass_inserted_ = in.get_double();
-  per_template_.resize(in.get_count(8));
-  for (std::int64_t& c : per_template_) c = in.get_i64();
+  progress_.read(in);
 }
 
 std::unique_ptr<core::Fix> make_insert_pack(FixArgs& a) {

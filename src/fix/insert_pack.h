@@ -73,6 +73,17 @@ struct InsertPackParams {
 
 InsertPackParams parse_insert_pack(FixArgs& a);
 
+/// What every insertion fix carries from one insertion to the next, and into restart files.
+struct InsertionProgress {
+  std::int64_t next_step = 0;              ///< step of the next insertion
+  bool finished = false;                   ///< `insert_every once` done, or the target reached
+  std::int64_t inserted = 0;               ///< particles inserted so far
+  double mass_inserted = 0;                ///< their mass [kg]
+  std::vector<std::int64_t> per_template;  ///< running counts, for the distribution split
+  void write(core::StateWriter& out) const;
+  void read(core::StateReader& in);
+};
+
 class InsertPack : public core::Fix {
  public:
   InsertPack(std::string fix_id, std::uint32_t group_bit, InsertPackParams p,
@@ -84,7 +95,7 @@ class InsertPack : public core::Fix {
   /// [0] particles inserted so far, [1] their mass [kg].
   int vector_size() const override { return 2; }
   double vector(core::Simulation&, int i) override {
-    return i == 0 ? static_cast<double>(inserted_) : mass_inserted_;
+    return i == 0 ? static_cast<double>(progress_.inserted) : progress_.mass_inserted;
   }
 
   bool has_restart_state() const override { return true; }
@@ -93,19 +104,15 @@ class InsertPack : public core::Fix {
 
   /// Inserts now (the pre_exchange body); returns the number of particles added.
   std::int64_t insert(core::Simulation& sim);
-  std::int64_t inserted() const { return inserted_; }
-  std::int64_t next_step() const { return next_step_; }
+  std::int64_t inserted() const { return progress_.inserted; }
+  std::int64_t next_step() const { return progress_.next_step; }
 
  private:
   InsertPackParams params_;
   ParticleDistributionDiscrete* dist_ = nullptr;
   core::Region* region_ = nullptr;
   RandomPark rng_;
-  std::int64_t next_step_;
-  bool finished_ = false;
-  std::int64_t inserted_ = 0;
-  double mass_inserted_ = 0;
-  std::vector<std::int64_t> per_template_;  // running counts, for the distribution split
+  InsertionProgress progress_;
 };
 
 std::unique_ptr<core::Fix> make_insert_pack(FixArgs& a);

@@ -108,7 +108,7 @@ InsertStream::InsertStream(std::string fix_id, std::uint32_t group_bit, InsertSt
     : core::Fix(std::move(fix_id), "insert/stream", group_bit),
       params_(std::move(p)),
       rng_(params_.seed),
-      next_step_(params_.start >= 0 ? params_.start : step_now + 1) {}
+      progress_{params_.start >= 0 ? params_.start : step_now + 1, false, 0, 0.0, {}} {}
 
 void InsertStream::init(core::Simulation& sim) {
   const std::string me = fmt::format("fix {} insert/stream", id);
@@ -152,13 +152,13 @@ void InsertStream::init(core::Simulation& sim) {
         params_.face_span);
   normal_ = vn > 0 ? n0 : -n0;
   sweep_ = params_.velocity / std::abs(vn);
-  if (!finished_ && next_step_ <= sim.step)
-    next_step_ += ((sim.step - next_step_) / params_.every + 1) * params_.every;
+  if (!progress_.finished && progress_.next_step <= sim.step)
+    progress_.next_step += ((sim.step - progress_.next_step) / params_.every + 1) * params_.every;
 }
 
 bool InsertStream::pre_exchange(core::Simulation& sim) {
-  if (finished_ || sim.step != next_step_) return false;
-  next_step_ += params_.every;
+  if (progress_.finished || sim.step != progress_.next_step) return false;
+  progress_.next_step += params_.every;
   return insert(sim) > 0;
 }
 
@@ -167,15 +167,16 @@ std::int64_t InsertStream::insert(core::Simulation& sim) {
   const double unit = params_.by_mass ? dist_->mean_mass() : 1.0;
   std::int64_t wanted = static_cast<std::int64_t>(std::floor(amount / unit));
   carry_ = amount - static_cast<double>(wanted) * unit;
-  const double done = params_.by_mass ? mass_inserted_ : static_cast<double>(inserted_);
+  const double done =
+      params_.by_mass ? progress_.mass_inserted : static_cast<double>(progress_.inserted);
   const std::int64_t left =
       static_cast<std::int64_t>(std::ceil((params_.total - done) / unit - 1e-9));
   if (wanted >= left) {
     wanted = std::max<std::int64_t>(0, left);
-    finished_ = true;
+    progress_.finished = true;
   }
   if (wanted <= 0) return 0;
-  const std::vector<std::int64_t> counts = dist_->split(wanted, per_template_);
+  const std::vector<std::int64_t> counts = dist_->split(wanted, progress_.per_template);
   const double depth = params_.extrude_length;
   core::Particles& p = sim.particles;
   const double r_new = dist_->max_radius();
@@ -236,8 +237,8 @@ std::int64_t InsertStream::insert(core::Simulation& sim) {
       }
     }
   }
-  inserted_ += added;
-  mass_inserted_ += mass_added;
+  progress_.inserted += added;
+  progress_.mass_inserted += mass_added;
   if (added < wanted) {
     const std::string msg = fmt::format(
         "Particle insertion: Less insertions than requested (fix {} insert/stream at step {}: {} "
@@ -258,24 +259,14 @@ std::int64_t InsertStream::insert(core::Simulation& sim) {
 
 void InsertStream::write_restart(core::StateWriter& out) const {
   rng_.write(out);
-  out.put_i64(next_step_);
-  out.put_bool(finished_);
-  out.put_i64(inserted_);
-  out.put_double(mass_inserted_);
+  progress_.write(out);
   out.put_double(carry_);
-  out.put_u64(per_template_.size());
-  for (std::int64_t c : per_template_) out.put_i64(c);
 }
 
 void InsertStream::read_restart(core::StateReader& in, int /*version*/) {
   rng_.read(in);
-  next_step_ = in.get_i64();
-  finished_ = in.get_bool();
-  inserted_ = in.get_i64();
-  mass_inserted_ = in.get_double();
+  progress_.read(in);
   carry_ = in.get_double();
-  per_template_.resize(in.get_count(8));
-  for (std::int64_t& c : per_template_) c = in.get_i64();
 }
 
 std::unique_ptr<core::Fix> make_insert_stream(FixArgs& a) {

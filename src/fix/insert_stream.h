@@ -54,14 +54,14 @@ class InsertStream : public core::Fix {
   /// [0] particles inserted so far, [1] their mass [kg].
   int vector_size() const override { return 2; }
   double vector(core::Simulation&, int i) override {
-    return i == 0 ? static_cast<double>(inserted_) : mass_inserted_;
+    return i == 0 ? static_cast<double>(progress_.inserted) : progress_.mass_inserted;
   }
   bool has_restart_state() const override { return true; }
   void write_restart(core::StateWriter& out) const override;
   void read_restart(core::StateReader& in, int version) override;
   /// One insertion now; returns the number of particles added.
   std::int64_t insert(core::Simulation& sim);
-  std::int64_t inserted() const { return inserted_; }
+  std::int64_t inserted() const { return progress_.inserted; }
 
  private:
   InsertStreamParams params_;
@@ -72,12 +72,8 @@ class InsertStream : public core::Fix {
   std::vector<double> cumulative_area_;
   Vec3 normal_, sweep_;
   RandomPark rng_;
-  std::int64_t next_step_;
-  bool finished_ = false;
-  std::int64_t inserted_ = 0;
-  double mass_inserted_ = 0;
+  InsertionProgress progress_;
   double carry_ = 0;  // fraction of a particle (or mass) owed from earlier insertions
-  std::vector<std::int64_t> per_template_;
 };
 
 std::unique_ptr<core::Fix> make_insert_stream(FixArgs& a);
