@@ -67,6 +67,12 @@ TEST_CASE("restart: exact continuation with the servo in auto mode") {
   continuation("mode auto ratio 0.01");
 }
 
+TEST_CASE("restart: a servo saturated at the restart (kp 5, ki 1) resumes without a jump") {
+  // kp·vel_max = 2.5 m/s is clamped to vel_max in free flight, with anti-windup active; the
+  // continued rows (wall position included) match the uninterrupted run digit for digit.
+  continuation("kp 5 ki 1");
+}
+
 TEST_CASE("restart: files from `restart N FILE1 FILE2` and from `run … every` continue exactly") {
   e2e::TempDir dir;
   if (!restart_scene::copy_scene(dir)) return;
