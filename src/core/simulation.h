@@ -127,6 +127,14 @@ class Simulation {
   std::int64_t touching_pairs = 0;
 
   double time() const { return atime + static_cast<double>(step - atimestep) * dt; }
+  /// A warning that never breaks a thermo block: kept until the block ends while a run
+  /// prints, written at once otherwise.
+  void warn(std::string text) {
+    if (running)
+      console.deferred_warning(std::move(text));
+    else
+      console.warning(text);
+  }
   void set_timestep(double new_dt);
 
   Fix* find_fix(const std::string& fix_id) const;

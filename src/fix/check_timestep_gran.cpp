@@ -175,10 +175,7 @@ void CheckTimestepGran::check(core::Simulation& sim) {
     const std::string text =
         fmt::format("fix {} check/timestep/gran at step {}: {}", id, sim.step, msg);
     if (params_.error) runtime_error(text);
-    if (sim.running)
-      sim.console.deferred_warning(text);
-    else
-      sim.console.warning(text);
+    sim.warn(text);
   }
 }
 

@@ -366,10 +366,7 @@ std::int64_t InsertPack::insert(core::Simulation& sim) {
             m += static_cast<double>(counts[t]) * entries[t].mass;
           return m;
         }());
-    if (sim.running)
-      sim.console.deferred_warning(msg);
-    else
-      sim.console.warning(msg);
+    sim.warn(msg);
   }
   if (params_.verbose)
     sim.console.to_both(

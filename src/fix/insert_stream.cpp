@@ -245,10 +245,7 @@ std::int64_t InsertStream::insert(core::Simulation& sim) {
         "of {} particles "
         "inserted; the stream is too dense for extrude_length {} m: lengthen it or lower the rate)",
         id, sim.step, added, wanted, depth);
-    if (sim.running)
-      sim.console.deferred_warning(msg);
-    else
-      sim.console.warning(msg);
+    sim.warn(msg);
   }
   if (params_.verbose)
     sim.console.to_both(
