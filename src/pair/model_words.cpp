@@ -1,6 +1,7 @@
 #include "pair/model_words.h"
 
 #include <fmt/format.h>
+#include <initializer_list>
 
 #include "util/error.h"
 #include "util/strings.h"
@@ -79,21 +80,35 @@ int parse_model_settings(script::ArgReader& args, ModelSettings& s) {
 
 namespace {
 
-std::vector<double> per_type(const core::Simulation& sim, const std::string& name, int ntypes,
-                             const std::string& caller, bool required) {
+// The property `name` if defined with one of `styles` (nullptr if absent and optional).
+// `layout` is how the error tells the user to define it, e.g. "peratomtype".
+const core::GlobalProperty* find_checked(const core::Simulation& sim, const std::string& name,
+                                         std::initializer_list<const char*> styles,
+                                         const char* layout, const std::string& caller,
+                                         bool required) {
   const core::GlobalProperty* p = sim.find_property(name);
   if (!p) {
     if (required)
       setup_error(fmt::format(
           "could not find a fix property/global storing '{}' as requested by {}; define "
-          "it with 'fix ID all property/global {} peratomtype …'",
-          name, caller, name));
-    return {};
+          "it with 'fix ID all property/global {} {}'",
+          name, caller, name, layout));
+    return nullptr;
   }
-  if (p->style != "peratomtype" && p->style != "atomtype" && p->style != "vector")
-    setup_error(fmt::format("fix {} property/global {}: style peratomtype required, got '{}'",
-                            p->fix_id, name, p->style),
+  bool style_ok = false;
+  for (const char* st : styles) style_ok = style_ok || p->style == st;
+  if (!style_ok)
+    setup_error(fmt::format("fix {} property/global {}: style {} required, got '{}'", p->fix_id,
+                            name, *styles.begin(), p->style),
                 p->defined_at);
+  return p;
+}
+
+std::vector<double> per_type(const core::Simulation& sim, const std::string& name, int ntypes,
+                             const std::string& caller, bool required) {
+  const core::GlobalProperty* p = find_checked(sim, name, {"peratomtype", "atomtype", "vector"},
+                                               "peratomtype …", caller, required);
+  if (!p) return {};
   if (static_cast<int>(p->values.size()) < ntypes)
     setup_error(
         fmt::format("fix {} property/global {}: {} value(s) given but there are {} atom types (as "
@@ -105,19 +120,10 @@ std::vector<double> per_type(const core::Simulation& sim, const std::string& nam
 
 contact::TypePairMatrix per_pair(const core::Simulation& sim, const std::string& name, int ntypes,
                                  const std::string& caller, bool required) {
-  const core::GlobalProperty* p = sim.find_property(name);
-  if (!p) {
-    if (required)
-      setup_error(fmt::format(
-          "could not find a fix property/global storing '{}' as requested by {}; define "
-          "it with 'fix ID all property/global {} peratomtypepair N …'",
-          name, caller, name));
-    return {};
-  }
-  if (p->style != "peratomtypepair" && p->style != "atomtypepair" && p->style != "matrix")
-    setup_error(fmt::format("fix {} property/global {}: style peratomtypepair required, got '{}'",
-                            p->fix_id, name, p->style),
-                p->defined_at);
+  const core::GlobalProperty* p =
+      find_checked(sim, name, {"peratomtypepair", "atomtypepair", "matrix"}, "peratomtypepair N …",
+                   caller, required);
+  if (!p) return {};
   if (p->columns < ntypes)
     setup_error(
         fmt::format(
