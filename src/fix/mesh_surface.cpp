@@ -130,6 +130,28 @@ bool parse_stress_keyword(script::ArgReader& args, StressParams& p) {
   return true;
 }
 
+void MeshSurface::check_inside_box(const core::Simulation& sim,
+                                   const std::function<std::string()>& consequence) const {
+  static constexpr const char* side_name[3][2] = {{"xlo", "xhi"}, {"ylo", "yhi"}, {"zlo", "zhi"}};
+  const core::Box& box = sim.box;
+  for (int d = 0; d < 3; ++d)
+    for (int side = 0; side < 2; ++side) {
+      if (box.boundary[d][side] != core::BoundaryStyle::fixed) continue;
+      const double bound = side == 0 ? box.lo[d] : box.hi[d];
+      for (int t = 0; t < mesh_.size(); ++t) {
+        const double c = (mesh_.node(t, 0)[d] + mesh_.node(t, 1)[d] + mesh_.node(t, 2)[d]) / 3.0;
+        if (side == 0 ? c >= bound : c <= bound) continue;
+        const Vec3 centroid = (mesh_.node(t, 0) + mesh_.node(t, 1) + mesh_.node(t, 2)) / 3.0;
+        runtime_error(fmt::format(
+            "fix {}: triangle {} of '{}' left the box through the fixed boundary {} = {} m at step "
+            "{} "
+            "(its centroid is at ({:.9g}, {:.9g}, {:.9g}) m){}",
+            id, mesh_.file_index(t), params_.file, side_name[d][side], bound, sim.step, centroid.x,
+            centroid.y, centroid.z, consequence ? consequence() : std::string{}));
+      }
+    }
+}
+
 void check_mesh_params(const FixArgs& a, const MeshParams& p, const script::Word& style_word) {
   if (p.file.empty())
     a.args.fail(style_word,

@@ -3,6 +3,7 @@
 // surface. The geometry lives here; `fix wall/gran … mesh` computes the contacts and, when
 // stress is on, adds the wall force and torque to this fix's accumulators.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -80,16 +81,36 @@ class MeshSurface : public core::Fix {
   const MeshParams& params() const { return params_; }
 
   /// Adds one particle–triangle contact: `force_on_particle` [N] at `contact_point` [m];
-  /// the wall feels the opposite. kn [N/m] and gamma_n [kg/s] feed the servo's estimates.
+  /// the wall feels the opposite. kn [N/m] and gamma_n [kg/s] feed the servo's estimates,
+  /// weighted by how much the servo's motion compresses the contact (see set_motion_projection).
   void add_contact(int tri, const Vec3& force_on_particle, const Vec3& contact_point, double kn,
                    double gamma_n) {
     const Vec3 on_wall = -force_on_particle;
     total_force_ += on_wall;
     total_torque_ += cross(contact_point - reference_point_, on_wall);
     if (!triangle_force_.empty()) triangle_force_[static_cast<std::size_t>(tri)] += on_wall;
-    stiffness_sum_ += kn;
-    damping_sum_ += gamma_n;
+    double weight = 1.0;
+    if (projection_ != MotionProjection::none) {
+      // Overlap change per unit of servo motion: n·a (translation) or n·(a × r) (rotation);
+      // the face normal stands for the contact normal (exact for face contacts).
+      const Vec3& n = mesh_.face(tri).normal;
+      const double c = projection_ == MotionProjection::translation
+                           ? dot(n, projection_axis_)
+                           : dot(n, cross(projection_axis_, contact_point - projection_centre_));
+      weight = c * c;
+    }
+    stiffness_sum_ += kn * weight;
+    damping_sum_ += gamma_n * weight;
     ++contacts_;
+  }
+  /// How the stiffness and damping sums are weighted: none (Σ kn [N/m]), translation along
+  /// unit `axis` (Σ kn (n·a)² [N/m]) or rotation about `axis` through `centre` [m]
+  /// (Σ kn (n·(a × r))² [N m/rad]): the servo's view of the bed.
+  enum class MotionProjection { none, translation, rotation };
+  void set_motion_projection(MotionProjection p, const Vec3& axis, const Vec3& centre) {
+    projection_ = p;
+    projection_axis_ = axis;
+    projection_centre_ = centre;
   }
   void clear_accumulators();
   const Vec3& total_force() const { return total_force_; }  ///< force on the mesh [N]
@@ -99,8 +120,10 @@ class MeshSurface : public core::Fix {
   const Vec3& reference_point() const { return reference_point_; }
   void set_reference_point(const Vec3& p) { reference_point_ = p; }
   const std::vector<Vec3>& triangle_forces() const { return triangle_force_; }
-  double stiffness_sum() const { return stiffness_sum_; }  ///< Σ kn of this step's contacts [N/m]
-  double damping_sum() const { return damping_sum_; }      ///< Σ γn [kg/s]
+  /// Σ kn of this step's contacts, weighted as set_motion_projection says [N/m or N m/rad].
+  double stiffness_sum() const { return stiffness_sum_; }
+  /// Σ γn, weighted the same way [kg/s or kg m²/(s rad)].
+  double damping_sum() const { return damping_sum_; }
   int contact_count() const { return contacts_; }
   /// Particle–triangle pairs within one skin of a moving mesh in this step's force pass.
   void note_in_reach() { ++in_reach_; }
@@ -114,6 +137,12 @@ class MeshSurface : public core::Fix {
   /// Whether the geometry moves during a run (a servo or move/mesh); moving meshes use the
   /// full skin in the candidate test and count their motion toward the rebuild trigger.
   bool moving() const { return movers > 0; }
+  /// Moving meshes, after each move: stops the run when a triangle's centroid has crossed a
+  /// fixed boundary of the box (LIGGGHTS stops too: such elements would be lost). The message
+  /// names the step, the triangle (1-based) and the boundary; `consequence` is appended.
+  /// `consequence` is called only then (building text every step would cost time).
+  void check_inside_box(const core::Simulation& sim,
+                        const std::function<std::string()>& consequence = {}) const;
   /// Called by the wall fix after it rebuilt its candidates.
   void record_build() { nodes_at_build_.assign(mesh_.nodes().begin(), mesh_.nodes().end()); }
 
@@ -124,6 +153,8 @@ class MeshSurface : public core::Fix {
   Vec3 total_force_, total_torque_, reference_point_;
   std::vector<Vec3> triangle_force_;
   double stiffness_sum_ = 0, damping_sum_ = 0;
+  MotionProjection projection_ = MotionProjection::none;
+  Vec3 projection_axis_, projection_centre_;
   int contacts_ = 0;
   int in_reach_ = 0;
   std::vector<Vec3> nodes_at_build_;

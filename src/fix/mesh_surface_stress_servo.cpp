@@ -187,6 +187,9 @@ void MeshSurfaceStressServo::init(core::Simulation& sim) {
                             name, servo_.vel_max, bound, skin, sim.dt),
                 servo_.vel_max_span);
   out_max_ = servo_.quantity == ServoQuantity::torque ? servo_.vel_max / r_max_ : servo_.vel_max;
+  set_motion_projection(servo_.quantity == ServoQuantity::force ? MotionProjection::translation
+                                                                : MotionProjection::rotation,
+                        axis_, state_.centre);
   // Smallest radius in the fix group; particles may not exist yet (insertion later).
   double r_min = 0;
   bool any = false;
@@ -198,7 +201,7 @@ void MeshSurfaceStressServo::init(core::Simulation& sim) {
   if (servo_.mode == ServoMode::automatic) {
     const double v_min = any ? servo_.ratio * r_min / sim.dt : servo_.vel_max;
     if (any && !(v_min < bound))
-      setup_error(fmt::format("{}: the in-contact speed ratio*r_min/dt = {} must be below "
+      setup_error(fmt::format("{}: the in-contact speed ratio*r_min/dt = {:.6g} must be below "
                               "skin/(2*dt) = {} (ratio {}, "
                               "r_min {}, dt {})",
                               name, v_min, bound, servo_.ratio, r_min, sim.dt),
@@ -215,16 +218,20 @@ void MeshSurfaceStressServo::setup(core::Simulation& sim) {
 void MeshSurfaceStressServo::check_loop_gain(core::Simulation& sim) {
   if (servo_.mode != ServoMode::pid || contact_count() == 0) return;
   const double target = std::abs(evaluate_target(sim));
-  const double stiffness = stiffness_sum();  // contacts under the wall act in parallel [N/m]
-  const double gain = controller_.gains.kp * servo_.vel_max * stiffness * sim.dt / target;
+  // Contacts under the wall act in parallel: K = Σ kn, projected on the wall's motion
+  // [N/m, torque mode N m/rad]; out_max_ is vel_max [m/s] or vel_max/r_max [rad/s].
+  const double stiffness = stiffness_sum();
+  const double gain = controller_.gains.kp * out_max_ * stiffness * sim.dt / target;
+  const bool torque = servo_.quantity == ServoQuantity::torque;
   if (gain > 1.0)
-    sim.console.warning(
-        fmt::format("fix {}: the servo loop gain kp*vel_max*K*dt/|target| = {:.3g} (kp {}, vel_max "
-                    "{} m/s, bed stiffness K ~ {:.3g} "
-                    "N/m from {} wall contacts, dt {} s) is above 1: expect oscillation; a "
-                    "monotone approach needs kp < {:.3g}",
-                    id, gain, controller_.gains.kp, servo_.vel_max, stiffness, contact_count(),
-                    sim.dt, controller_.gains.kp / gain));
+    sim.console.warning(fmt::format(
+        "fix {}: the servo loop gain kp*{}*K*dt/|target| = {:.3g} (kp {}, {} {:.4g} {}, bed "
+        "stiffness K ~ {:.3g} {} from {} wall contacts, dt {} s) is above 1: expect oscillation; "
+        "a monotone approach needs kp < {:.3g}",
+        id, torque ? "omega_max" : "vel_max", gain, controller_.gains.kp,
+        torque ? "omega_max = vel_max/r_max" : "vel_max", out_max_, torque ? "rad/s" : "m/s",
+        stiffness, torque ? "N m/rad" : "N/m", contact_count(), sim.dt,
+        controller_.gains.kp / gain));
 }
 
 void MeshSurfaceStressServo::set_node_velocities() {
@@ -247,6 +254,27 @@ void MeshSurfaceStressServo::initial_integrate(core::Simulation& sim) {
     mesh_.place_rotated(axis_, state_.centre, state_.angle);
   }
   reference_point_ = state_.centre;
+  set_motion_projection(servo_.quantity == ServoQuantity::force ? MotionProjection::translation
+                                                                : MotionProjection::rotation,
+                        axis_, state_.centre);
+  // A wall driven out of the box has passed through the bed: the target was out of reach.
+  check_inside_box(sim, [this, &sim] { return out_of_box_consequence(sim); });
+}
+
+std::string MeshSurfaceStressServo::out_of_box_consequence(core::Simulation& sim) const {
+  if (contact_count() == 0)
+    return fmt::format(
+        ". No particle touches the servo wall, so it moved towards target_val {:g} "
+        "at up to vel_max; check the target's sign (a negative target moves the "
+        "wall along -axis)",
+        evaluate_target(sim));
+  return fmt::format(
+      ". The servo did not reach target_val {:g}: the {} on the wall along its axis was {:.6g} at "
+      "the last step. The bed cannot carry this target with this contact model (particles are "
+      "pushed through the wall or out of the box: {} lost so far); lower the target or stop the "
+      "wall at a position",
+      evaluate_target(sim), servo_.quantity == ServoQuantity::force ? "force [N]" : "torque [N m]",
+      last_pv_, sim.lost_particles);
 }
 
 void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
@@ -313,9 +341,11 @@ void MeshSurfaceStressServo::watch_chatter(core::Simulation& sim) {
         "force alternates and "
         "never settles. Gains kp {} ki {} kd {} with vel_max {} are too high for this bed; lower "
         "kp·vel_max (a "
-        "stable range is kp·vel_max·K·dt/|target| < 1, here K ~ {:.3g} N/m) or use 'mode adaptive'",
+        "stable range is kp·vel_max·K·dt/|target| < 1, here K ~ {:.3g} {}) or use 'mode "
+        "adaptive'",
         id, sim.step - reversal_run_, controller_.gains.kp, controller_.gains.ki,
-        controller_.gains.kd, servo_.vel_max, stiffness_sum()));
+        controller_.gains.kd, servo_.vel_max, stiffness_sum(),
+        servo_.quantity == ServoQuantity::torque ? "N m/rad" : "N/m"));
   }
 }
 
@@ -360,10 +390,12 @@ bool MeshSurfaceStressServo::modify_option(script::ArgReader& args) {
   } else if (option == "ctrlParam") {
     args.next("ctrlParam");
     contact::ServoGains g;
-    g.kp = args.number("kp");
-    g.ki = args.number("ki");
-    g.kd = args.number("kd");
-    if (g.kp < 0 || g.ki < 0 || g.kd < 0) args.fail(args.previous(), "kp, ki and kd must be >= 0");
+    // Each gain is checked as it is read, so the caret points at the negative one.
+    for (auto [gain, name] : {std::pair{&g.kp, "kp"}, {&g.ki, "ki"}, {&g.kd, "kd"}}) {
+      *gain = args.number(name);
+      if (*gain < 0)
+        args.fail(args.previous(), fmt::format("'{}' must be >= 0, got {}", name, *gain));
+    }
     if (servo_.mode == ServoMode::pid && g.kp == 0 && g.ki == 0 && g.kd == 0)
       args.fail(args.previous(), "kp, ki and kd are all zero: the wall would never move");
     controller_.gains = g;

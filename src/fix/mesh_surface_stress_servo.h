@@ -80,6 +80,8 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   void set_node_velocities();
   void check_loop_gain(core::Simulation& sim);
   void watch_chatter(core::Simulation& sim);
+  /// The end of the message when the wall leaves the box: why, and what to change.
+  std::string out_of_box_consequence(core::Simulation& sim) const;
 
   ServoParams servo_;
   ServoState state_;

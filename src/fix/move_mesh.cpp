@@ -161,6 +161,7 @@ void MoveMesh::initial_integrate(core::Simulation& sim) {
   mesh::TriMesh& tm = mesh_->mesh();
   if (first_) tm.zero_velocities();
   params_.motion.step(tm, time_, sim.dt, last_);
+  if (last_) mesh_->check_inside_box(sim);
 }
 
 void MoveMesh::write_restart(core::StateWriter& out) const {
