@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "util/error.h"
 
@@ -165,6 +166,47 @@ void Simulation::remove_particles(const std::vector<char>& remove) {
   rebuild_requested_ = true;
 }
 
+namespace {
+
+/// Stops the run for particle i, which the boundary pass found with a non-finite position,
+/// velocity or force, or with a force that alone moves it farther than the skin in one step.
+/// A blow-up names the particle with the largest acceleration: the one where it started.
+[[noreturn]] void report_blow_up(const Particles& p, std::size_t i, double skin, std::int64_t step,
+                                 double dt) {
+  const Vec3& xi = p.x[i];
+  const Vec3& vi = p.v[i];
+  const Vec3& fi = p.f[i];
+  // The force first: a non-finite one has already spoilt the velocity in this step's kick.
+  if (!std::isfinite(fi.x + fi.y + fi.z))
+    runtime_error(fmt::format(
+        "particle {} got a non-finite force at step {}: "
+        "a contact without a defined normal, e.g. two spheres or a sphere and a mesh face at "
+        "the same centre",
+        p.id[i], step - 1));
+  if (!std::isfinite(xi.x + xi.y + xi.z + vi.x + vi.y + vi.z))
+    runtime_error(fmt::format(
+        "particle {} has a non-finite position or velocity at step {}; the time step {} s is "
+        "probably too large for the contact stiffness (see fix check/timestep/gran), or "
+        "particles were created overlapping",
+        p.id[i], step, dt));
+  std::size_t worst = i;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    if (norm2(p.f[k]) * (p.mass[worst] * p.mass[worst]) >
+        norm2(p.f[worst]) * (p.mass[k] * p.mass[k]))
+      worst = k;
+  const double accel = norm(p.f[worst]) / p.mass[worst];
+  runtime_error(fmt::format(
+      "particle {} is blowing up at step {}: its force {:.4g} N changes its velocity by {:.4g} "
+      "m/s in one step and alone moves it {:.4g} m per step, farther than the skin {:.4g} m "
+      "(speed now {:.4g} m/s). The time step {:.4g} s is probably too large for the contact "
+      "stiffness (see the run's 'Time step:' line and fix check/timestep/gran), or particles "
+      "were created overlapping",
+      p.id[worst], step, norm(p.f[worst]), accel * dt, accel * dt * dt, skin, norm(p.v[worst]),
+      dt));
+}
+
+}  // namespace
+
 bool Simulation::boundary_pass() {
   const std::size_t n = particles.size();
   // Bounds a particle may not cross: fixed sides only (others are ±inf, never crossed).
@@ -177,22 +219,37 @@ bool Simulation::boundary_pass() {
   const bool track_x_build = neighbor.x_at_build.size() == n;
   const Vec3* x = particles.x.data();
   const Vec3* v = particles.v.data();
-  std::size_t first_lost = n;
-  for (std::size_t i = 0; i < n; ++i) {
-    // One sum catches NaN and infinity in any of the six components.
+  // Blow-up guard: a force that alone moves a particle farther than the skin in one step
+  // (|F|·dt²/m > skin) makes contacts pass unseen; an unstable time step gets there many steps
+  // before any value overflows, while fast ballistic motion (free fall, streams) never does.
+  const Vec3* f = particles.f.data();
+  const double* mass = particles.mass.data();
+  const double skin = neighbor.settings.skin;
+  const double dt4 = dt * dt * dt * dt;
+  const double skin2 = skin > 0.0 ? skin * skin : HUGE_VAL;
+  const auto healthy = [&](std::size_t i) {
+    // One sum catches NaN and infinity in any of the six components (|NaN| <= max is false).
     const double sum = x[i].x + x[i].y + x[i].z + v[i].x + v[i].y + v[i].z;
-    const bool outside = (x[i].x < lo_fixed.x) | (x[i].x > hi_fixed.x) | (x[i].y < lo_fixed.y) |
-                         (x[i].y > hi_fixed.y) | (x[i].z < lo_fixed.z) | (x[i].z > hi_fixed.z);
-    if (!std::isfinite(sum)) {
-      runtime_error(fmt::format(
-          "particle {} has a non-finite position or velocity at step {}; the time step {} s is "
-          "probably "
-          "too large for the contact stiffness (see fix check/timestep/gran), or particles were "
-          "created overlapping",
-          particles.id[i], step, dt));
-    }
-    if (outside && first_lost == n) first_lost = i;
+    return (std::abs(sum) <= std::numeric_limits<double>::max()) &
+           (norm2(f[i]) * dt4 <= skin2 * (mass[i] * mass[i]));
+  };
+  const auto outside = [&](std::size_t i) {
+    return (x[i].x < lo_fixed.x) | (x[i].x > hi_fixed.x) | (x[i].y < lo_fixed.y) |
+           (x[i].y > hi_fixed.y) | (x[i].z < lo_fixed.z) | (x[i].z > hi_fixed.z);
+  };
+  // Branch-free over all particles; the rare hit is located in a second pass.
+  bool all_healthy = true, any_outside = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    all_healthy &= healthy(i);
+    any_outside |= outside(i);
   }
+  if (!all_healthy)
+    for (std::size_t i = 0; i < n; ++i)
+      if (!healthy(i)) report_blow_up(particles, i, skin, step, dt);
+  std::size_t first_lost = n;
+  if (any_outside)
+    for (std::size_t i = 0; i < n && first_lost == n; ++i)
+      if (outside(i)) first_lost = i;
   if (periodic) {
     for (std::size_t i = 0; i < n; ++i) {
       Vec3& xi = particles.x[i];
