@@ -571,7 +571,7 @@ class Evaluator {
       case NodeKind::thermo:
         n.handle = ctx_.resolve_atom_field(n.name, n.span);
         if (n.handle >= 0) {
-          n.per_atom = true;
+          copy_atom_values(n);
           return;
         }
         break;
@@ -581,7 +581,7 @@ class Evaluator {
                        ? ctx_.resolve_atom_compute(n.name, static_cast<int>(n.index), n.span)
                        : ctx_.resolve_atom_fix(n.name, static_cast<int>(n.index), n.span);
         if (n.handle >= 0) {
-          n.per_atom = true;
+          copy_atom_values(n);
           return;
         }
         break;
@@ -614,14 +614,24 @@ class Evaluator {
         return binary(n, at(n.args[0], p), at(n.args[1], p));
       case NodeKind::function:
         return function(n, [&](int k) { return at(n.args[static_cast<std::size_t>(k)], p); });
-      case NodeKind::variable:
-        return p < n.values.size() ? n.values[p] : 0.0;
       default:
-        return ctx_.atom_value(n.handle, p);
+        return p < n.values.size() ? n.values[p] : 0.0;
     }
   }
 
+  /// Particles of this evaluation (context.atom_count(), taken before bind()).
+  void set_atom_count(std::size_t count) { count_ = count; }
+
  private:
+  // The context's handles only live until the next atom-style evaluation starts, and binding
+  // a nested atom variable starts one: take the values now.
+  void copy_atom_values(Node& n) {
+    n.per_atom = true;
+    n.values.resize(count_);
+    for (std::size_t p = 0; p < count_; ++p) n.values[p] = ctx_.atom_value(n.handle, p);
+  }
+
+  std::size_t count_ = 0;
   Expression::Tree& t_;
   ExpressionContext& ctx_;
   VariableResolver& vars_;
@@ -842,8 +852,9 @@ double Expression::evaluate(ExpressionContext& context, VariableResolver& variab
 void Expression::evaluate_atoms(ExpressionContext& context, VariableResolver& variables,
                                 std::vector<double>& out) {
   Evaluator ev(*tree_, context, variables);
-  ev.bind(tree_->root);
   const std::size_t n = context.atom_count();
+  ev.set_atom_count(n);
+  ev.bind(tree_->root);
   out.resize(n);
   for (std::size_t p = 0; p < n; ++p) out[p] = ev.at(tree_->root, p);
 }
