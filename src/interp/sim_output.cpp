@@ -48,19 +48,24 @@ bool split_index(const std::string& ref, std::string& id, int& index) {
 }  // namespace
 
 void SimulationSession::register_output() {
-  auto screen_due = [this](std::int64_t step) -> std::optional<bool> {
-    if (!console_.screen()) return false;
-    if (!thermo_settings_.every_variable.empty()) return std::nullopt;
-    if (step >= sim_.run_last_step) return true;
-    const std::int64_t every = thermo_settings_.every;
-    if (every > 0 && step % every == 0) return true;
-    for (const auto& f : sim_.fixes)
-      if (auto* p = dynamic_cast<const fix::FixPrint*>(f.get()); p && p->prints_to_screen_at(step))
-        return true;
-    return false;
+  // Built at each run start: the fixes (and so the fix prints) do not change during a run.
+  auto make_screen_due = [this](core::Simulation& sim) -> io::ProgressLine::ScreenDue {
+    std::vector<const fix::FixPrint*> prints;
+    for (const auto& f : sim.fixes)
+      if (auto* p = dynamic_cast<const fix::FixPrint*>(f.get())) prints.push_back(p);
+    return [this, prints = std::move(prints)](std::int64_t step) -> std::optional<bool> {
+      if (!console_.screen()) return false;
+      if (!thermo_settings_.every_variable.empty()) return std::nullopt;
+      if (step >= sim_.run_last_step) return true;
+      const std::int64_t every = thermo_settings_.every;
+      if (every > 0 && step % every == 0) return true;
+      for (const fix::FixPrint* p : prints)
+        if (p->prints_to_screen_at(step)) return true;
+      return false;
+    };
   };
   progress_ = std::make_unique<io::ProgressLine>(stderr, io::ProgressLine::stderr_is_terminal(),
-                                                 screen_due);
+                                                 make_screen_due);
   sim_.observers.push_back(progress_.get());
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <iterator>
 
@@ -26,9 +27,17 @@ void ParticleDump::gather(core::Simulation& sim) {
   }
 }
 
+// std::to_chars with a precision is specified to print as printf does with that precision, and
+// costs about a third of the instructions of fmt's runtime-parsed "{:g}".
+char* put_g(char* p, double v) {
+  return std::to_chars(p, p + 32, v, std::chars_format::general, 6).ptr;
+}
+
+char* put_int(char* p, double v) { return std::to_chars(p, p + 24, static_cast<int>(v)).ptr; }
+
 void append_g(std::string& out, double v) {
-  // fmt's 'g' follows printf's %g (precision 6, trailing zeros removed, e±XX exponents).
-  fmt::format_to(std::back_inserter(out), "{:g}", v);
+  char buf[32];
+  out.append(buf, put_g(buf, v));
 }
 
 DumpCustom::DumpCustom(DumpSettings settings, std::vector<DumpColumn> columns)
@@ -70,24 +79,36 @@ void DumpCustom::write_snapshot(core::Simulation& sim, const std::string& path) 
   const bool single = !is_multifile(settings_.pattern);
   if (single && !file_) file_ = open_output(path, settings_.append, "dump file");
   std::FILE* f = single ? file_ : open_output(path, false, "dump file");
-  text_ = header(sim, selected_.size());
+  const std::string head = header(sim, selected_.size());
+  text_.clear();
+  text_.append(head.data(), head.data() + head.size());
   const std::size_t ncol = columns_.size();
+  std::vector<const double*> column(ncol);
+  std::vector<char> integer(ncol);
+  for (std::size_t c = 0; c < ncol; ++c) {
+    column[c] = values_[c].data();
+    integer[c] = columns_[c].integer;
+  }
+  // Each row goes straight into the buffer: room for the longest row first, then the real end.
+  const std::size_t row_max = 32 * ncol + 1;
+  bool ok = true;
   for (std::uint32_t i : selected_) {
+    const std::size_t at = text_.size();
+    text_.resize(at + row_max);
+    char* const start = text_.data() + at;
+    char* p = start;
     for (std::size_t c = 0; c < ncol; ++c) {
-      const double v = values_[c][i];
-      if (columns_[c].integer)
-        fmt::format_to(std::back_inserter(text_), "{}", static_cast<int>(v));
-      else
-        append_g(text_, v);
-      text_ += ' ';
+      p = integer[c] ? put_int(p, column[c][i]) : put_g(p, column[c][i]);
+      *p++ = ' ';
     }
-    text_ += '\n';
+    *p++ = '\n';
+    text_.resize(at + static_cast<std::size_t>(p - start));
     if (text_.size() > (1u << 20)) {
-      std::fwrite(text_.data(), 1, text_.size(), f);
+      ok = ok && std::fwrite(text_.data(), 1, text_.size(), f) == text_.size();
       text_.clear();
     }
   }
-  const bool ok = std::fwrite(text_.data(), 1, text_.size(), f) == text_.size();
+  ok = ok && std::fwrite(text_.data(), 1, text_.size(), f) == text_.size();
   if (f != file_) {
     if (std::fclose(f) != 0 || !ok)
       io_error(fmt::format("cannot write dump file '{}': {}", path, std::strerror(errno)));

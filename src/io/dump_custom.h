@@ -3,6 +3,8 @@
 //   ITEM: TIMESTEP / ITEM: NUMBER OF ATOMS / ITEM: BOX BOUNDS ff ff ff / ITEM: ATOMS id type …
 // with integers as %d and reals as %g, each value followed by a space, as LIGGGHTS 3.8 writes.
 
+#include <fmt/format.h>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -39,6 +41,11 @@ class ParticleDump : public Dump {
 /// Appends `v` as printf's "%g" would print it (LAMMPS' default real format).
 void append_g(std::string& out, double v);
 
+/// Writes `v` at `p` as printf's "%g" would print it (at most 13 characters); returns the end.
+char* put_g(char* p, double v);
+/// Writes the integer value of `v` at `p` (at most 11 characters); returns the end.
+char* put_int(char* p, double v);
+
 class DumpCustom : public ParticleDump {
  public:
   DumpCustom(DumpSettings settings, std::vector<DumpColumn> columns);
@@ -54,7 +61,7 @@ class DumpCustom : public ParticleDump {
 
  private:
   std::FILE* file_ = nullptr;  // the single file (not per-step patterns)
-  std::string text_;           // reused output buffer
+  fmt::memory_buffer text_;    // reused output buffer
 };
 
 }  // namespace servodem::io

@@ -40,10 +40,12 @@ class DumpCustomVtk : public ParticleDump {
   std::size_t xcol_ = 0, ycol_ = 0, zcol_ = 0;
   bool xml_ = false;
   TimeSeriesIndex index_;
-  std::string text_;
+  fmt::memory_buffer text_;  // reused output buffer
 };
 
 /// Shortest text that reads back to the same double ("-0" printed as "0").
 void append_exact(std::string& out, double v);
+/// The same at `p` (at most 24 characters); returns the end.
+char* put_exact(char* p, double v);
 
 }  // namespace servodem::io

@@ -7,8 +7,8 @@
 namespace servodem::io {
 
 ProgressLine::ProgressLine(std::FILE* out, bool enabled,
-                           std::function<std::optional<bool>(std::int64_t)> screen_due)
-    : out_(out), enabled_(enabled), screen_due_(std::move(screen_due)) {
+                           std::function<ScreenDue(core::Simulation&)> make_screen_due)
+    : out_(out), enabled_(enabled), make_screen_due_(std::move(make_screen_due)) {
   // SERVODEM_PROGRESS_DELAY (seconds) lets tests see the line in short runs.
   if (const char* d = std::getenv("SERVODEM_PROGRESS_DELAY")) delay_ = std::atof(d);
 }
@@ -38,7 +38,8 @@ void ProgressLine::erase() {
   shown_ = false;
 }
 
-void ProgressLine::run_setup(core::Simulation&) {
+void ProgressLine::run_setup(core::Simulation& sim) {
+  screen_due_ = enabled_ && make_screen_due_ ? make_screen_due_(sim) : ScreenDue{};
   start_ = std::chrono::steady_clock::now();
   last_draw_ = start_;
   shown_ = false;

@@ -17,11 +17,15 @@ namespace servodem::io {
 
 class ProgressLine : public core::StepObserver {
  public:
+  /// Whether the screen prints at a step (the line is erased the step before); nullopt when
+  /// that is not known (the line then stays off).
+  using ScreenDue = std::function<std::optional<bool>(std::int64_t)>;
+
   /// `out` is the stream (stderr); `enabled` false turns the line off (not a terminal).
-  /// `screen_due(step)` tells whether the screen prints at that step (the line is erased the
-  /// step before); it returns nullopt when that is not known (the line then stays off).
+  /// `make_screen_due(sim)` is called at each run start (only when enabled) and returns the
+  /// predicate for that run, so the per-step check does not search the fixes.
   ProgressLine(std::FILE* out, bool enabled,
-               std::function<std::optional<bool>(std::int64_t)> screen_due);
+               std::function<ScreenDue(core::Simulation&)> make_screen_due);
 
   /// True when standard error is a terminal (and SERVODEM_PROGRESS is not "0").
   static bool stderr_is_terminal();
@@ -39,7 +43,8 @@ class ProgressLine : public core::StepObserver {
 
   std::FILE* out_;
   bool enabled_;
-  std::function<std::optional<bool>(std::int64_t)> screen_due_;
+  std::function<ScreenDue(core::Simulation&)> make_screen_due_;
+  ScreenDue screen_due_;
   bool shown_ = false;
   double delay_ = 1.0;      // seconds before the first draw, so short runs stay quiet
   double interval_ = 0.25;  // seconds between redraws

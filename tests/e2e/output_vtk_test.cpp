@@ -1,0 +1,154 @@
+// VTK output read back by VTK itself: legacy POLYDATA and XML PolyData particle dumps, the
+// bounding box grid and the mesh/vtk UNSTRUCTURED_GRID, loaded with the readers ParaView uses
+// (python3-vtk9). Skipped, with a message, where no Python has the vtk module.
+
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "e2e_support.h"
+
+namespace {
+
+// Loads each FILE:CLASS:POINTS:CELLS:ARRAYS argument with VTK's readers and checks the dataset
+// class, the counts and the array names with their component counts; prints the sums of the
+// x coordinates and of the first array named "id", for a comparison with the text dump. The
+// legacy reader reads every SCALARS/VECTORS section, as ParaView's does (mesh/vtk writes
+// several, as LIGGGHTS does; VTK's default keeps only the first of each).
+const char* checker = R"(import sys, vtk
+for arg in sys.argv[1:]:
+    path, kind, npts, ncells, arrays = arg.split(':')
+    if path.endswith('.vtp'):
+        r = vtk.vtkXMLPolyDataReader()
+    else:
+        r = vtk.vtkGenericDataObjectReader()
+        r.ReadAllScalarsOn()
+        r.ReadAllVectorsOn()
+    r.SetFileName(path)
+    r.Update()
+    if r.GetErrorCode() != 0:
+        sys.exit(f'{path}: reader error {r.GetErrorCode()}')
+    d = r.GetOutput()
+    if d is None or d.GetClassName() != kind:
+        sys.exit(f'{path}: {d.GetClassName() if d else None}, expected {kind}')
+    if d.GetNumberOfPoints() != int(npts) or d.GetNumberOfCells() != int(ncells):
+        sys.exit(f'{path}: {d.GetNumberOfPoints()} points, {d.GetNumberOfCells()} cells')
+    data = d.GetCellData() if kind == 'vtkUnstructuredGrid' else d.GetPointData()
+    have = sorted(data.GetArrayName(k) + '/' + str(data.GetArray(k).GetNumberOfComponents())
+                  for k in range(data.GetNumberOfArrays()))
+    want = sorted(a for a in arrays.split(',') if a)
+    if have != want:
+        sys.exit(f'{path}: arrays {have}, expected {want}')
+    xs = sum(d.GetPoint(k)[0] for k in range(d.GetNumberOfPoints()))
+    ids = data.GetArray('id')
+    idsum = sum(ids.GetValue(k) for k in range(ids.GetNumberOfTuples())) if ids else 0
+    print(f'{path} {xs!r} {idsum}')
+)";
+
+const char* plate_stl = R"(solid plate
+facet normal 0 0 1
+outer loop
+vertex -0.05 -0.05 0.001
+vertex 0.05 -0.05 0.001
+vertex 0.05 0.05 0.001
+endloop
+endfacet
+facet normal 0 0 1
+outer loop
+vertex -0.05 -0.05 0.001
+vertex 0.05 0.05 0.001
+vertex -0.05 0.05 0.001
+endloop
+endfacet
+endsolid plate
+)";
+
+const char* scene = R"(atom_style granular
+atom_modify map array
+boundary f f f
+units si
+region box block -0.05 0.05 -0.05 0.05 0. 0.15 units box
+create_box 1 box
+neighbor 0.002 bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype 5.e6
+fix m2 all property/global poissonsRatio peratomtype 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 0.00001
+fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
+fix plate all mesh/surface file plate.stl type 1
+fix floor all wall/gran model hertz tangential history mesh n_meshes 1 meshes plate
+region fill block -0.04 0.04 -0.04 0.04 0.002 0.02 units box
+fix t1 all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.0025
+fix d1 all particledistribution/discrete 15485867 1 t1 1.0
+fix ins all insert/pack seed 32452843 distributiontemplate d1 vel constant 0. 0. -0.5 &
+    insert_every once overlapcheck yes all_in yes particles_in_region 200 region fill
+fix integr all nve/sphere
+run 1
+dump t all custom 400 post/t*.txt id x
+dump l all custom/vtk 400 post/l_*.vtk id type type x y z ix iy iz vx vy vz fx fy fz omegax omegay omegaz radius
+dump x all custom/vtk 400 post/x_*.vtp id type x y z vx vy vz radius
+dump m all mesh/vtk 400 post/m_*.vtk stress vel area plate
+run 800
+)";
+
+std::string python_with_vtk() {
+  for (const char* py : {"/usr/bin/python3", "python3"}) {
+    const std::string cmd = std::string(py) + " -c 'import vtk' > /dev/null 2>&1";
+    if (std::system(cmd.c_str()) == 0) return py;
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("VTK's own readers load the particle, box and mesh VTK files") {
+  const std::string py = python_with_vtk();
+  if (py.empty()) {
+    MESSAGE("skipped: no python3 with the vtk module (Debian: apt-get install python3-vtk9)");
+    return;
+  }
+  e2e::TempDir dir;
+  dir.write("plate.stl", plate_stl);
+  dir.write("in.vtk", scene);
+  dir.write("check.py", checker);
+  const auto r = e2e::run(dir, {"-in", "in.vtk", "-log", "none"});
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const std::string cmd =
+      "cd '" + dir.path().string() + "' && " + py +
+      " check.py post/l_800.vtk:vtkPolyData:200:200:id/1,type/1,i/3,v/3,f/3,omega/3,radius/1 "
+      "post/l_800_boundingBox.vtk:vtkRectilinearGrid:8:1: "
+      "post/x_800.vtp:vtkPolyData:200:200:id/1,type/1,v/3,radius/1 "
+      "post/m_800.vtk:vtkUnstructuredGrid:6:2:pressure/1,shearstress/1,area/1,v/3 "
+      "> vtk.txt 2> vtk.err";
+  const int rc = std::system(cmd.c_str());
+  REQUIRE_MESSAGE(rc == 0, dir.read("vtk.err"));
+  // The sums VTK read equal those of the text dump of the same step (same particles).
+  double xs = 0, ids = 0;
+  std::istringstream dump(dir.read("post/t800.txt"));
+  std::string line;
+  for (int k = 0; k < 9; ++k) std::getline(dump, line);
+  double id, x;
+  while (dump >> id >> x) {
+    ids += id;
+    xs += x;
+  }
+  std::istringstream out(dir.read("vtk.txt"));
+  std::string path;
+  double vx, vid;
+  int files = 0;
+  while (out >> path >> vx >> vid) {
+    ++files;
+    if (path == "post/l_800.vtk" || path == "post/x_800.vtp") {
+      CHECK(vid == ids);
+      CHECK(vx == doctest::Approx(xs).epsilon(1e-5));  // the text dump has 6 digits
+    }
+  }
+  CHECK(files == 4);
+}
