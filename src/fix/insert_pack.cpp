@@ -142,6 +142,7 @@ InsertPackParams parse_insert_pack(FixArgs& a) {
                                              "all_in",
                                              "maxattempt",
                                              "verbose",
+                                             "ntry_mc",
                                              "region",
                                              "volumefraction_region",
                                              "particles_in_region",
@@ -193,6 +194,11 @@ InsertPackParams parse_insert_pack(FixArgs& a) {
       p.maxattempt = static_cast<int>(std::min(n, 1000000000LL));
     } else if (kw == "verbose") {
       p.verbose = args.yes_no();
+    } else if (kw == "ntry_mc") {
+      // LIGGGHTS estimates region volumes with this many Monte Carlo points; servodem's
+      // regions have exact volumes, so the count is checked and has no other effect.
+      const long long n = args.integer("a number of Monte Carlo points");
+      if (n < 1) args.fail(args.previous(), fmt::format("ntry_mc must be >= 1, got {}", n));
     } else if (kw == "region") {
       const script::Word& w = args.next("a region ID");
       if (!a.sim.regions.count(w.text)) {

@@ -1,10 +1,11 @@
 #pragma once
 // `fix ID group insert/pack seed S distributiontemplate D [vel constant vx vy vz]
 // [omega constant wx wy wz] [insert_every once|N] [start step] [overlapcheck yes|no]
-// [all_in yes|no] [maxattempt n] [verbose yes|no] region R
+// [all_in yes|no] [maxattempt n] [verbose yes|no] [ntry_mc n] region R
 // volumefraction_region φ | particles_in_region N | mass_in_region m`:
 // fills a region with the particles of a distribution, larger ones first, at random
 // non-overlapping positions, up to a target that counts the particles already there.
+// `ntry_mc` (LIGGGHTS' Monte Carlo volume estimate) is accepted; region volumes are exact here.
 //
 // Also home of what the insertion fixes share: the overlap grid and the particle factory.
 

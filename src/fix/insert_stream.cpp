@@ -97,7 +97,6 @@ InsertStreamParams parse_insert_stream(FixArgs& a) {
   missing(have_dist, "distributiontemplate");
   missing(have_face, "insertion_face");
   missing(have_extrude, "extrude_length");
-  missing(p.every > 0, "insert_every");
   missing(p.total >= 0, "nparticles' or 'mass");
   missing(p.rate > 0, "particlerate' or 'massrate");
   return p;
@@ -152,18 +151,32 @@ void InsertStream::init(core::Simulation& sim) {
         params_.face_span);
   normal_ = vn > 0 ? n0 : -n0;
   sweep_ = params_.velocity / std::abs(vn);
+  if (every_ == 0) {
+    // Fixed at the first init: insert_every, or else, as LIGGGHTS chooses it, the number of
+    // steps the stream takes to cross extrude_length.
+    every_ = params_.every;
+    if (every_ == 0) {
+      every_ =
+          static_cast<std::int64_t>((params_.extrude_length + 1e-12) / (sim.dt * std::abs(vn)));
+      if (every_ < 1)
+        setup_error(fmt::format("{}: no insert_every given, and the insertion velocity is too high "
+                                "or extrude_length too short for a period of one step or more",
+                                me),
+                    params_.face_span);
+    }
+  }
   if (!progress_.finished && progress_.next_step <= sim.step)
-    progress_.next_step += ((sim.step - progress_.next_step) / params_.every + 1) * params_.every;
+    progress_.next_step += ((sim.step - progress_.next_step) / every_ + 1) * every_;
 }
 
 bool InsertStream::pre_exchange(core::Simulation& sim) {
   if (progress_.finished || sim.step != progress_.next_step) return false;
-  progress_.next_step += params_.every;
+  progress_.next_step += every_;
   return insert(sim) > 0;
 }
 
 std::int64_t InsertStream::insert(core::Simulation& sim) {
-  const double amount = params_.rate * static_cast<double>(params_.every) * sim.dt + carry_;
+  const double amount = params_.rate * static_cast<double>(every_) * sim.dt + carry_;
   const double unit = params_.by_mass ? dist_->mean_mass() : 1.0;
   std::int64_t wanted = static_cast<std::int64_t>(std::floor(amount / unit));
   carry_ = amount - static_cast<double>(wanted) * unit;

@@ -1,15 +1,16 @@
 #pragma once
 // `fix ID group insert/stream seed S distributiontemplate D nparticles N | mass M
-// particlerate R | massrate R insert_every N insertion_face MESH extrude_length L
+// particlerate R | massrate R [insert_every N] insertion_face MESH extrude_length L
 // [vel constant vx vy vz] [omega constant wx wy wz] [overlapcheck yes|no] [all_in yes|no]
 // [maxattempt n] [start step] [verbose yes|no]`: a steady stream of particles entering
 // through a planar mesh face.
 //
 // Every N steps it places rate·N·dt particles (fractions carry over) in the prism swept by
 // the face moving back against the velocity by `extrude_length` (measured along the face
-// normal), so each particle crosses the face. Difference from LIGGGHTS: the particles feel
-// forces from the step they appear (LIGGGHTS moves them ballistically until they pass the
-// face); keep the prism free of other particles.
+// normal), so each particle crosses the face. Without insert_every, N is the number of steps the
+// stream takes to cross that depth, floor(L / (v_n dt)), as LIGGGHTS chooses it. Difference from
+// LIGGGHTS: the particles feel forces from the step they appear (LIGGGHTS moves them ballistically
+// until they pass the face); keep the prism free of other particles.
 
 #include <cstdint>
 #include <string>
@@ -32,7 +33,7 @@ struct InsertStreamParams {
   bool by_mass = false;       ///< total and rate given as mass (mass, massrate)
   double total = -1;          ///< particles [-] or mass [kg]; < 0: not given
   double rate = -1;           ///< particles/s or kg/s; < 0: not given
-  std::int64_t every = 0;     ///< insertion period [steps]
+  std::int64_t every = 0;     ///< insertion period [steps]; 0 = from extrude_length (at init)
   std::int64_t start = -1;    ///< first insertion step; -1 = next step
   bool overlapcheck = true;
   bool all_in = false;  ///< keep particles inside the prism depth (r ≤ s ≤ L − r)
@@ -73,7 +74,8 @@ class InsertStream : public core::Fix {
   Vec3 normal_, sweep_;
   RandomPark rng_;
   InsertionProgress progress_;
-  double carry_ = 0;  // fraction of a particle (or mass) owed from earlier insertions
+  double carry_ = 0;        // fraction of a particle (or mass) owed from earlier insertions
+  std::int64_t every_ = 0;  // insertion period [steps], fixed at the first init
 };
 
 std::unique_ptr<core::Fix> make_insert_stream(FixArgs& a);
