@@ -54,13 +54,15 @@ InsertStreamParams parse_insert_stream(FixArgs& a) {
       p.every = n;
     } else if (kw == "insertion_face") {
       const script::Word& w = args.next("a mesh/surface fix ID");
-      if (!dynamic_cast<MeshSurface*>(a.sim.find_fix(w.text))) {
+      auto* face = dynamic_cast<MeshSurface*>(a.sim.find_fix(w.text));
+      if (!face) {
         std::vector<std::string> names;
         for (const auto& f : a.sim.fixes)
           if (dynamic_cast<MeshSurface*>(f.get())) names.push_back(f->id);
         args.fail(w, fmt::format("could not find mesh '{}' for insertion_face{}", w.text,
                                  did_you_mean(w.text, names)));
       }
+      face->used_as_insertion_face = true;
       p.face_id = w.text;
       p.face_span = w.span;
       have_face = true;

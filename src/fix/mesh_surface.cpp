@@ -231,7 +231,7 @@ void MeshSurface::init(core::Simulation& sim) {
     movers = 0;
     mesh_.zero_velocities();
   }
-  if (used_by_wall.empty())
+  if (used_by_wall.empty() && !used_as_insertion_face)
     sim.console.warning(fmt::format(
         "fix {}: the mesh is not used by any fix wall/gran, so nothing touches it", id));
 }

@@ -133,6 +133,8 @@ class MeshSurface : public core::Fix {
   std::int64_t candidate_count = 0;
   /// The wall/gran fix using this mesh (checked at run start), and how many fixes move it.
   std::string used_by_wall;
+  /// Whether an insert/stream uses the mesh as its insertion face (then no wall is expected).
+  bool used_as_insertion_face = false;
   int movers = 0;
   /// Whether the geometry moves during a run (a servo or move/mesh); moving meshes use the
   /// full skin in the candidate test and count their motion toward the rebuild trigger.
