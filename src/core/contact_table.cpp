@@ -31,6 +31,43 @@ struct Moved {
 
 }  // namespace
 
+ContactTable live_entries(const ContactTable& table) {
+  ContactTable out;
+  out.clear();
+  out.history_size = table.history_size;
+  out.dense = false;
+  const std::size_t hsz = static_cast<std::size_t>(table.history_size);
+  if (hsz == 0 || table.history.size() != table.entries() * hsz) return out;
+  // Sized exactly first: in a dense bed nearly every entry is live, and a grown vector's
+  // slack would cost more than the table it replaces.
+  std::size_t live_count = 0, live_rows = 0;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    std::size_t in_row = 0;
+    for (std::size_t k = table.offsets[r]; k < table.offsets[r + 1]; ++k) in_row += table.live(k);
+    live_count += in_row;
+    live_rows += in_row > 0;
+  }
+  out.owners.reserve(live_rows);
+  out.offsets.reserve(live_rows + 1);
+  out.partners.reserve(live_count);
+  out.history.reserve(live_count * hsz);
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    bool any = false;
+    for (std::size_t k = table.offsets[r]; k < table.offsets[r + 1]; ++k) {
+      if (!table.live(k)) continue;
+      any = true;
+      out.partners.push_back(table.partners[k]);
+      out.history.insert(out.history.end(), table.history.begin() + k * hsz,
+                         table.history.begin() + (k + 1) * hsz);
+    }
+    if (any) {
+      out.owners.push_back(table.owner_of_row(r));
+      out.offsets.push_back(static_cast<std::uint32_t>(out.partners.size()));
+    }
+  }
+  return out;
+}
+
 void transfer_history(const ContactTable& old_table, ContactTable& new_table,
                       const IndexRemap& remap) {
   const int hs = new_table.history_size;

@@ -60,6 +60,11 @@ struct IndexRemap {
   bool partners_are_particles = false;
 };
 
+/// The live entries of `table` only, as a sparse table (rows that hold at least one live
+/// entry, same owners and partners). Carrying this across a rebuild instead of the whole old
+/// table keeps one full pair table in memory, not two.
+ContactTable live_entries(const ContactTable& table);
+
 /// Moves the live history of `old_table` into `new_table` (whose entries must already be
 /// built and whose history is sized and zeroed).
 void transfer_history(const ContactTable& old_table, ContactTable& new_table,

@@ -5,11 +5,11 @@
 
 namespace servodem::core {
 
-void CellGrid::bin(const Particles& p, const Box& box, double min_cell) {
-  lo_ = box.lo;
-  const std::size_t n = p.size();
-  // At most a few cells per particle (and a floor for tiny systems): an empty box with a
-  // tiny cutoff must not allocate billions of cells.
+namespace {
+
+// Cell edge [m] at least `min_cell` wide with at most a few cells per particle (and a floor
+// for tiny systems): an empty box with a tiny cutoff must not allocate billions of cells.
+double bounded_cell(const Box& box, double min_cell, std::size_t n) {
   const double max_cells = 8.0 * static_cast<double>(n) + 1000.0;
   double cell = std::max(min_cell, 1e-300);
   for (;;) {
@@ -19,6 +19,14 @@ void CellGrid::bin(const Particles& p, const Box& box, double min_cell) {
     if (total <= max_cells) break;
     cell *= std::cbrt(total / max_cells) * 1.0001;
   }
+  return cell;
+}
+
+}  // namespace
+
+void CellGrid::bin(const Particles& p, const Box& box, double min_cell) {
+  lo_ = box.lo;
+  const double cell = bounded_cell(box, min_cell, p.size());
   for (int d = 0; d < 3; ++d) {
     const double len = std::max(box.length(d), 1e-300);
     periodic_[d] = box.periodic(d);
@@ -26,17 +34,37 @@ void CellGrid::bin(const Particles& p, const Box& box, double min_cell) {
     width_[d] = len / n_[d];
     inv_width_[d] = 1.0 / width_[d];
   }
+  finish_bin(p, nullptr, p.size());
+}
+
+void CellGrid::bin_subset(const Particles& p, const std::vector<std::uint32_t>& subset,
+                          const Box& box, double min_cell) {
+  lo_ = box.lo;
+  const double cell = bounded_cell(box, min_cell, subset.size());
+  for (int d = 0; d < 3; ++d) {
+    const double len = std::max(box.length(d), 1e-300);
+    periodic_[d] = box.periodic(d);
+    n_[d] = static_cast<int>(std::max(1.0, std::floor(len / cell)));
+    width_[d] = len / n_[d];
+    inv_width_[d] = 1.0 / width_[d];
+  }
+  finish_bin(p, subset.data(), subset.size());
+}
+
+void CellGrid::finish_bin(const Particles& p, const std::uint32_t* subset, std::size_t n) {
   const std::size_t ncell = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
   cell_.resize(n);
   start_.assign(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell_[i] = static_cast<std::uint32_t>(cell_of(p.x[i]));
-    ++start_[cell_[i] + 1];
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = subset ? subset[k] : k;
+    cell_[k] = static_cast<std::uint32_t>(cell_of(p.x[i]));
+    ++start_[cell_[k] + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
   sorted_.resize(n);
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t k = 0; k < n; ++k)
+    sorted_[fill[cell_[k]]++] = subset ? subset[k] : static_cast<std::uint32_t>(k);
 }
 
 int CellGrid::cell_of(const Vec3& x) const {
@@ -62,41 +90,105 @@ std::size_t CellGrid::memory_bytes() const {
   return (start_.capacity() + sorted_.capacity() + cell_.capacity()) * 4;
 }
 
+void NeighborSearch::bin(const Particles& p, const Box& box, double max_radius) {
+  const std::size_t n = p.size();
+  double rmin = max_radius;
+  for (std::size_t i = 0; i < n; ++i) rmin = std::min(rmin, p.radius[i]);
+  split_radius = max_radius;
+  large.clear();
+  if (n > 0 && max_radius > size_ratio_two_level * rmin) {
+    const double limit = size_ratio_split * rmin;
+    split_radius = rmin;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = p.radius[i];
+      if (r > limit)
+        large.push_back(static_cast<std::uint32_t>(i));
+      else
+        split_radius = std::max(split_radius, r);
+    }
+  }
+  grid.bin(p, box, cutoff(split_radius));
+}
+
 void NeighborSearch::build(const Particles& p, const Box& box, double max_radius,
                            ContactTable& pairs, bool want_pairs) {
-  grid.bin(p, box, cutoff(max_radius));
+  bin(p, box, max_radius);
   const std::size_t n = p.size();
   pairs.dense = true;
   pairs.owners.clear();
   pairs.offsets.assign(n + 1, 0);
   pairs.partners.clear();
+  std::int64_t tests = 0;
   if (want_pairs) {
     const double cdf = settings.contact_distance_factor;
     const double skin = settings.skin;
     const bool periodic = box.any_periodic();
+    const double* radius = p.radius.data();
+    const Vec3* x = p.x.data();
+    auto within = [&](std::uint32_t i, std::uint32_t j) {
+      Vec3 d = x[i] - x[j];
+      if (periodic) minimum_image(d, box);
+      const double reach = (radius[i] + radius[j]) * cdf + skin;
+      return norm2(d) < reach * reach;
+    };
+    // Pairs with a large particle, (lower index, higher index), found by the large one.
+    std::vector<std::uint64_t> extra;
+    const bool two_level = !large.empty();
+    if (two_level) {
+      coarse.bin_subset(p, large, box, cutoff(max_radius));
+      const double split = split_radius;
+      for (const std::uint32_t i : large) {
+        grid.for_each_cell_run_near(x[i], (radius[i] + split) * cdf + skin, [&](int c0, int c1) {
+          auto [begin, end] = grid.members(c0, c1);
+          for (const std::uint32_t* it = begin; it != end; ++it) {
+            const std::uint32_t j = *it;
+            if (radius[j] > split) continue;
+            ++tests;
+            if (within(i, j))
+              extra.push_back(i < j ? (std::uint64_t{i} << 32) | j : (std::uint64_t{j} << 32) | i);
+          }
+        });
+        coarse.for_each_neighbor_cell(coarse.cell_of(x[i]), [&](int c) {
+          auto [begin, end] = coarse.members(c);
+          for (const std::uint32_t* it = std::upper_bound(begin, end, i); it != end; ++it) {
+            ++tests;
+            if (within(i, *it)) extra.push_back((std::uint64_t{i} << 32) | *it);
+          }
+        });
+      }
+      std::sort(extra.begin(), extra.end());
+    }
+    std::size_t next_extra = 0;
     std::vector<std::uint32_t> row;
     for (std::size_t i = 0; i < n; ++i) {
       row.clear();
-      const Vec3 xi = p.x[i];
-      const double ri = p.radius[i];
-      const int cell = grid.cell_of(xi);
-      grid.for_each_neighbor_cell(cell, [&](int c) {
-        auto [begin, end] = grid.members(c);
-        // Members are ascending, so skip those not above i in one search.
-        const std::uint32_t* it = std::upper_bound(begin, end, static_cast<std::uint32_t>(i));
-        for (; it != end; ++it) {
-          const std::uint32_t j = *it;
-          Vec3 d = xi - p.x[j];
-          if (periodic) minimum_image(d, box);
-          const double reach = (ri + p.radius[j]) * cdf + skin;
-          if (norm2(d) < reach * reach) row.push_back(j);
-        }
-      });
+      const Vec3 xi = x[i];
+      const double ri = radius[i];
+      if (!two_level || ri <= split_radius) {
+        const int cell = grid.cell_of(xi);
+        grid.for_each_neighbor_cell(cell, [&](int c) {
+          auto [begin, end] = grid.members(c);
+          // Members are ascending, so skip those not above i in one search.
+          const std::uint32_t* it = std::upper_bound(begin, end, static_cast<std::uint32_t>(i));
+          tests += end - it;
+          for (; it != end; ++it) {
+            const std::uint32_t j = *it;
+            if (two_level && radius[j] > split_radius) continue;
+            Vec3 d = xi - x[j];
+            if (periodic) minimum_image(d, box);
+            const double reach = (ri + radius[j]) * cdf + skin;
+            if (norm2(d) < reach * reach) row.push_back(j);
+          }
+        });
+      }
+      for (; next_extra < extra.size() && (extra[next_extra] >> 32) == i; ++next_extra)
+        row.push_back(static_cast<std::uint32_t>(extra[next_extra] & 0xffffffffu));
       std::sort(row.begin(), row.end());
       pairs.partners.insert(pairs.partners.end(), row.begin(), row.end());
       pairs.offsets[i + 1] = static_cast<std::uint32_t>(pairs.partners.size());
     }
   }
+  last_build_tests = tests;
   pairs.history.assign(pairs.partners.size() * static_cast<std::size_t>(pairs.history_size), 0.0);
   ++builds;
 }

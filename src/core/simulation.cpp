@@ -121,7 +121,9 @@ void Simulation::update_shrink_wrap() {
 
 void Simulation::rebuild_neighbors() {
   update_shrink_wrap();
-  std::swap(previous_pair_contacts, pair_contacts);
+  // Only the live history crosses the rebuild; the new list is built into the old one's
+  // storage, so memory holds one pair list, not two (about 200 bytes per particle in a bed).
+  previous_pair_contacts = live_entries(pair_contacts);
   pair_contacts.history_size = pair ? pair->history_size() : 0;
   if (pair) neighbor.settings.contact_distance_factor = std::max(1.0, pair->reach_factor());
   neighbor.build(particles, box, max_radius(), pair_contacts, pair != nullptr);
@@ -133,6 +135,7 @@ void Simulation::rebuild_neighbors() {
   };
   remap.partners_are_particles = true;
   transfer_history(previous_pair_contacts, pair_contacts, remap);
+  previous_pair_contacts = ContactTable{};
   remap.partners_are_particles = false;
   for (const auto& f : fixes) f->after_rebuild(*this, remap);
   neighbor.record_build(particles, step);
@@ -293,7 +296,7 @@ bool Simulation::boundary_pass() {
 }
 
 void Simulation::sort_particles() {
-  neighbor.grid.bin(particles, box, neighbor.cutoff(max_radius()));
+  neighbor.bin(particles, box, max_radius());
   const std::vector<std::uint32_t> order = neighbor.grid.spatial_order();
   bool identity = true;
   for (std::size_t k = 0; k < order.size() && identity; ++k) identity = order[k] == k;

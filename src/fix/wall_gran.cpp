@@ -200,8 +200,13 @@ void WallGran::build_primitive_candidates(core::Simulation& sim, core::ContactTa
 void WallGran::build_mesh_candidates(core::Simulation& sim, core::ContactTable& out) {
   const core::Particles& p = sim.particles;
   const double cdf = sim.neighbor.settings.contact_distance_factor;
-  const double rmax = sim.max_radius();
-  const core::CellGrid& grid = sim.neighbor.grid;
+  // The grid holds every particle but is sized on the small ones; particles much larger than
+  // the rest (neighbor.large) are tested against every triangle instead of padding every
+  // triangle's cell range by their radius.
+  const core::NeighborSearch& ns = sim.neighbor;
+  const bool two_level = !ns.large.empty();
+  const double rmax = two_level ? ns.split_radius : sim.max_radius();
+  const core::CellGrid& grid = ns.grid;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found;  // (particle, global triangle)
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
     MeshSurface& ms = *meshes_[m];
@@ -231,12 +236,20 @@ void WallGran::build_mesh_candidates(core::Simulation& sim, core::ContactTable& 
             for (const std::uint32_t* it = begin; it != end; ++it) {
               const std::uint32_t i = *it;
               if (!(p.mask[i] & groupbit) || !(p.mask[i] & mesh_group)) continue;
+              if (two_level && p.radius[i] > rmax) continue;
               if (mesh::near_triangle(tm, t, p.x[i], p.radius[i] * cdf + skin)) {
                 found.emplace_back(i, static_cast<std::uint32_t>(mesh_offsets_[m] + t));
                 ++count;
               }
             }
           }
+      for (const std::uint32_t i : ns.large) {
+        if (!(p.mask[i] & groupbit) || !(p.mask[i] & mesh_group)) continue;
+        if (mesh::near_triangle(tm, t, p.x[i], p.radius[i] * cdf + skin)) {
+          found.emplace_back(i, static_cast<std::uint32_t>(mesh_offsets_[m] + t));
+          ++count;
+        }
+      }
     }
     ms.candidate_count = count;
   }
@@ -346,7 +359,7 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
     row.resize(end - begin);
-    bool any_touch = false;
+    int face_touches = 0;
     for (std::uint32_t k = begin; k < end; ++k) {
       Candidate& cand = row[k - begin];
       const int global = static_cast<int>(table_.partners[k]);
@@ -362,9 +375,9 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
       if (near && reach > 0.0) ms.note_in_reach();
       cand.touching = near && cand.c.distance < 0.0;
       cand.keep = cand.touching;
-      any_touch = any_touch || cand.touching;
+      face_touches += cand.touching && cand.c.feature == mesh::feature_face;
     }
-    if (any_touch) {
+    if (face_touches >= 2) {
       // A sphere on a flat patch touches the coplanar triangles around a shared edge or
       // corner with one face contact: keep one, preferring the one whose history continues.
       for (int pass = 0; pass < 2; ++pass) {

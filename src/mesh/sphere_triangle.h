@@ -71,10 +71,19 @@ inline bool edge_point_contact(const TriMesh& m, int t, int k, double u, const V
 // The projection falls outside edge k only: project onto edge k, clamping to its end nodes.
 inline bool edge_contact(const TriMesh& m, int t, int k, const Vec3& centre, double radius,
                          double reach, TriangleContact& out) {
+  const int k1 = k == 2 ? 0 : k + 1;
+  // Inside a flat patch the edge and both its corners are inactive: nothing to find there.
+  const unsigned used = (1u << k) | (1u << (3 + k)) | (1u << (3 + k1));
+  if ((m.active_bits(t) & used) == 0) {
+    out.feature = feature_edge;
+    out.feature_index = k;
+    out.distance = no_contact_distance;
+    return false;
+  }
   const double u = dot(centre - m.node(t, k), m.edge_vec(t, k));
   if (u < -edge_end_tolerance) return corner_contact(m, t, k, centre, radius, reach, out);
   if (u > m.edge_len(t, k) + edge_end_tolerance)
-    return corner_contact(m, t, k == 2 ? 0 : k + 1, centre, radius, reach, out);
+    return corner_contact(m, t, k1, centre, radius, reach, out);
   return edge_point_contact(m, t, k, u, centre, radius, reach, out);
 }
 
@@ -82,8 +91,14 @@ inline bool edge_contact(const TriMesh& m, int t, int k, const Vec3& centre, dou
 // one of its two edges; the true closest feature decides which active flag applies.
 inline bool corner_region(const TriMesh& m, int t, int k, const Vec3& centre, double radius,
                           double reach, TriangleContact& out) {
+  const int kprev = k == 0 ? 2 : k - 1;
+  if ((m.active_bits(t) & ((1u << k) | (1u << kprev) | (1u << (3 + k)))) == 0) {
+    out.feature = feature_corner;
+    out.feature_index = k;
+    out.distance = no_contact_distance;
+    return false;
+  }
   if (m.obtuse_corner(t) == k) {
-    const int kprev = k == 0 ? 2 : k - 1;
     const Vec3 r = centre - m.node(t, k);
     const double u = dot(r, m.edge_vec(t, k));       // along edge k, away from corner k
     const double w = -dot(r, m.edge_vec(t, kprev));  // along edge kprev, away from corner k
@@ -144,15 +159,40 @@ inline bool closest_point(const TriMesh& m, int tri, const Vec3& centre, double 
   return out.distance <= cutoff;
 }
 
+/// Squared distance [m²] from point p [m] to triangle `tri` (face, edges and corners alike,
+/// whatever their active flags).
+inline double distance2_to_triangle(const TriMesh& m, int tri, const Vec3& p) {
+  const TriFace& f = m.face(tri);
+  const Vec3 r = p - f.n0;
+  const double s = dot(r, f.normal);
+  const double b1 = dot(r, f.g1), b2 = dot(r, f.g2);
+  if (b1 >= 0.0 && b2 >= 0.0 && b1 + b2 <= 1.0) return s * s;
+  // The closest point lies on the boundary: the nearest of the three edges.
+  double best = HUGE_VAL;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 q = p - m.node(tri, k);
+    const double len = m.edge_len(tri, k);
+    double u = dot(q, m.edge_vec(tri, k));
+    u = u < 0.0 ? 0.0 : (u > len ? len : u);
+    const double d2 = norm2(q - u * m.edge_vec(tri, k));
+    best = d2 < best ? d2 : best;
+  }
+  return best;
+}
+
 /// Mesh neighbour-list candidate test (§7.2): the centre [m] is within `reach` [m] of the
-/// triangle's plane and no farther than `reach` outside any of its three edges (in plane).
+/// triangle (true distance to its face, edges or corners), so closest_point() can find it
+/// touching before the centre or the mesh moved `reach` − radius. Cheap plane and in-plane
+/// edge rejections come first. The distance is widened by the mesh precision (a face contact
+/// accepts a projection that far outside the triangle) and a relative 1e-12 (rounding).
 /// reach = r·contact_distance_factor + skin (full skin for a moving mesh, half for a static).
 inline bool near_triangle(const TriMesh& m, int tri, const Vec3& centre, double reach) {
   const TriFace& f = m.face(tri);
   if (std::abs(dot(centre - f.n0, f.normal)) > reach) return false;
   for (int k = 0; k < 3; ++k)
     if (dot(centre - m.node(tri, k), m.edge_normal(tri, k)) > reach) return false;
-  return true;
+  const double wide = reach * (1.0 + 1e-12) + 2.0 * m.precision();
+  return distance2_to_triangle(m, tri, centre) <= wide * wide;
 }
 
 }  // namespace servodem::mesh
