@@ -3,13 +3,15 @@
 //   build/release/tests/bench/dem_bench                 # servo_plate + settling beds 1k..64k
 //   build/release/tests/bench/dem_bench --sizes 10000,100000,1000000 --steps-budget 2e8
 //   build/release/tests/bench/dem_bench --repeat 5 --scene servo_plate
+//   build/release/tests/bench/dem_bench --scene beds --sizes 10000,100000,1000000 --steps 200
 //
 // Scenes:
 //  - servo_plate: shared/scenes/servo_plate (2500 spheres, hertz + history, five primitive
 //    walls, the servo mesh plate), 20000 steps as LIGGGHTS 3.8 ran it (213 ns per particle-step).
 //  - bed_N: N spheres (r 2.5 mm, E 5 MPa, hertz + history, μ 0.5, e 0.4) in a simple cubic
 //    packing at 0.999 of the diameter (six contacts each) in a box with five walls, settling
-//    under gravity. Steps per size = steps-budget / N (at least 100).
+//    under gravity. Steps per size = steps-budget / N (at least 100), or --steps for every size
+//    (the same physical state at every N: compare sizes with this).
 // Each row is the median of --repeat runs (default 3) of the run's own "Cost" line.
 
 #include <sys/wait.h>
@@ -139,6 +141,7 @@ Figures median(std::vector<Figures> runs) {
 int main(int argc, char** argv) {
   int repeat = 3;
   double budget = 5e7;  // particle-steps per bed size
+  long long fixed_steps = 0;
   std::vector<long long> sizes{1000, 4000, 16000, 64000};
   std::string only;
   for (int k = 1; k < argc; ++k) {
@@ -147,6 +150,8 @@ int main(int argc, char** argv) {
       repeat = std::max(1, std::atoi(argv[++k]));
     else if (a == "--steps-budget" && k + 1 < argc)
       budget = std::atof(argv[++k]);
+    else if (a == "--steps" && k + 1 < argc)
+      fixed_steps = std::max(1LL, std::atoll(argv[++k]));
     else if (a == "--scene" && k + 1 < argc)
       only = argv[++k];
     else if (a == "--sizes" && k + 1 < argc) {
@@ -154,9 +159,10 @@ int main(int argc, char** argv) {
       std::stringstream s(argv[++k]);
       for (std::string t; std::getline(s, t, ',');) sizes.push_back(std::atoll(t.c_str()));
     } else {
-      std::fprintf(stderr,
-                   "usage: dem_bench [--repeat N] [--sizes a,b,c] [--steps-budget PS] [--scene "
-                   "servo_plate|beds]\n");
+      std::fprintf(
+          stderr,
+          "usage: dem_bench [--repeat N] [--sizes a,b,c] [--steps-budget PS | --steps S] [--scene "
+          "servo_plate|beds]\n");
       return 1;
     }
   }
@@ -192,7 +198,9 @@ int main(int argc, char** argv) {
       const fs::path dir = work / ("bed_" + std::to_string(n));
       fs::create_directories(dir);
       const long long steps =
-          std::max(100LL, static_cast<long long>(budget / static_cast<double>(n)));
+          fixed_steps > 0
+              ? fixed_steps
+              : std::max(100LL, static_cast<long long>(budget / static_cast<double>(n)));
       write_bed(dir, n, steps);
       std::vector<Figures> runs;
       for (int k = 0; k < repeat; ++k) {
