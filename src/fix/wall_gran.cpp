@@ -430,7 +430,9 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
       const mesh::TriMesh& tm = ms.mesh();
       double* hist = hs > 0 ? table_.history.data() + static_cast<std::size_t>(k) * hs : nullptr;
       const double dist = ri + cand.c.distance;  // centre to the closest point
-      g.n = cand.c.delta * (-1.0 / dist);
+      // A centre exactly on the triangle has no direction to the closest point: push it out
+      // along the face normal instead of dividing 0 by 0.
+      g.n = dist > 0.0 ? cand.c.delta * (-1.0 / dist) : tm.face(cand.tri).normal;
       g.delta_n = -cand.c.distance;
       g.r_eff = ri;
       g.m_eff = p.mass[i];

@@ -288,11 +288,9 @@ TEST_CASE("extremes: two spheres created at the same centre stop with a clear me
         std::string::npos);
 }
 
-// Known gap (reported to the lead): a sphere centred exactly on a mesh triangle gets the normal
-// 0/0 in WallGran::mesh_forces, the setup force is NaN (thermo prints -nan at step 0) and the
-// run stops one step later blaming the particle and the time step, not the mesh. What should
-// happen: the face normal is used (the run ends) or an error names the mesh at step 0.
-TEST_CASE("extremes: a sphere centred on a mesh face gives no NaN" * doctest::may_fail()) {
+// A sphere centred exactly on a mesh triangle has no direction to its closest point; the wall
+// pushes it out along the face normal (it used to divide 0 by 0 and print -nan).
+TEST_CASE("extremes: a sphere centred on a mesh face gives no NaN") {
   e2e::TempDir dir;
   dir.write("plate.stl", plate);
   const std::string s =
