@@ -33,4 +33,14 @@ target_link_libraries(test_e2e PRIVATE doctest::doctest servodem_warnings)
 target_compile_definitions(test_e2e PRIVATE SERVODEM_BINARY="$<TARGET_FILE:servodem>"
   SERVODEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_e2e servodem)
-add_test(NAME e2e COMMAND test_e2e)
+# One ctest entry per test case, so `ctest -j2` runs the end-to-end scripts two at a time.
+# A ';' in a test name would split it into CMake list items that match no test case (and
+# "pass" with nothing run): refuse such names here.
+foreach(source ${e2e_sources})
+  file(STRINGS ${source} bad_names REGEX "TEST_CASE\\(\"[^\"]*;")
+  if(bad_names)
+    message(FATAL_ERROR "${source}: a TEST_CASE name contains ';' (ctest would skip it): ${bad_names}")
+  endif()
+endforeach()
+include("${doctest_DIR}/doctest.cmake")
+doctest_discover_tests(test_e2e TEST_PREFIX "e2e: ")

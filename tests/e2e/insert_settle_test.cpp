@@ -32,7 +32,7 @@ std::string shortened_settle(int steps) {
 
 }  // namespace
 
-TEST_CASE("in.settle inserts 2500 particles and runs; two runs give identical digits") {
+TEST_CASE("in.settle inserts 2500 particles and runs, and two runs give identical digits") {
   if (e2e::shared_root().empty()) {
     MESSAGE("no ../shared folder; skipped");
     return;

@@ -60,7 +60,7 @@ Trace run_phase(const e2e::TempDir& settled, const std::string& mesh, const std:
 
 }  // namespace
 
-TEST_CASE("servo examples: compaction holds 20 N; adaptive settles where P with kp 1 chatters") {
+TEST_CASE("servo examples: compaction holds 20 N, adaptive settles where P with kp 1 chatters") {
   e2e::TempDir dir;
   dir.copy_from_repo("examples/servo_compaction/in.servo_compaction", "in.servo_compaction");
   dir.copy_from_repo("examples/servo_compaction/plate.stl", "plate.stl");

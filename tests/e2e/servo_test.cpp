@@ -138,7 +138,7 @@ run 8000
   CHECK(blocks[3].rows.back()[fz] == doctest::Approx(3.0).epsilon(0.02));
 }
 
-TEST_CASE("servo: vel_max just under skin/(2 dt) runs; at the bound it is a setup error") {
+TEST_CASE("servo: vel_max just under skin/(2 dt) runs, at the bound it is a setup error") {
   // skin 0.002 m, dt 2e-5 s: the bound is 50 m/s.
   e2e::TempDir dir;
   dir.write("plate.stl", plate);
