@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 
 #include "util/error.h"
@@ -704,6 +705,16 @@ MetaFields read_meta(const RestartFile& file) {
                          m.step, m.meta.particles));
   if (m.groups[0] != "all")
     io_error(fmt::format("{}: the first group is '{}', not 'all'", r.what(), m.groups[0]));
+  // The neighbour grid and the meshes divide by the box: it must be finite and not empty.
+  if (!std::isfinite(m.dt) || !std::isfinite(m.atime))
+    io_error(fmt::format("{}: non-finite time step {} or time {}", r.what(), m.dt, m.atime));
+  for (int d = 0; d < 3; ++d) {
+    const double v[4] = {m.box.lo[d], m.box.hi[d], m.box.initial_lo[d], m.box.initial_hi[d]};
+    if (!std::all_of(v, v + 4, [](double x) { return std::isfinite(x) && std::fabs(x) < 1e200; }) ||
+        !(m.box.lo[d] < m.box.hi[d]))
+      io_error(fmt::format("{}: impossible box {} to {} in {}", r.what(), m.box.lo[d], m.box.hi[d],
+                           char('x' + d)));
+  }
   return m;
 }
 
@@ -762,9 +773,23 @@ void restore_particles(core::Simulation& sim, const RestartFile& file, const Res
   get_array(r, p.mass, n);
   get_array(r, p.image, n);
   core::ParticleId max_id = 0;
+  // Ids index a dense map (8 bytes per id up to the largest): bound it by the particle count
+  // so a corrupt id cannot ask for terabytes.
+  const core::ParticleId id_limit =
+      (core::ParticleId{1} << 20) + 1024 * static_cast<core::ParticleId>(n);
+  const auto finite = [](const Vec3& a) {
+    return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+  };
   for (std::size_t i = 0; i < n; ++i) {
-    if (p.id[i] < 1 || p.id[i] > (core::ParticleId{1} << 40))
-      io_error(fmt::format("{}: particle {} has an impossible id {}", r.what(), i, p.id[i]));
+    if (p.id[i] < 1 || p.id[i] > id_limit)
+      io_error(fmt::format("{}: particle {} has an impossible id {} (1 to {} for {} particles)",
+                           r.what(), i, p.id[i], id_limit, n));
+    if (!finite(p.x[i]) || !finite(p.v[i]) || !finite(p.omega[i]) || !finite(p.f[i]) ||
+        !finite(p.torque[i]) || !(p.radius[i] > 0) || !std::isfinite(p.radius[i]) ||
+        !(p.density[i] > 0) || !std::isfinite(p.density[i]) || !(p.mass[i] > 0) ||
+        !std::isfinite(p.mass[i]))
+      io_error(fmt::format("{}: particle id {} has a non-finite or impossible value", r.what(),
+                           p.id[i]));
     if (p.type[i] < 1 || p.type[i] > sim.ntypes)
       io_error(fmt::format("{}: particle id {} has type {} outside 1..{}", r.what(), p.id[i],
                            p.type[i], sim.ntypes));

@@ -1,6 +1,7 @@
 #include "script/expression.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -231,6 +232,11 @@ struct Token {
   std::size_t begin = 0, end = 0;
 };
 
+// Evaluation recurses over the tree and parsing over the nesting: both are bounded so a
+// formula (a 1 MB line, a fuzzer's input) can never overflow the stack.
+constexpr int max_nesting = 200;       // parentheses, unary operators and function calls
+constexpr int max_tree_depth = 10000;  // operators applied one after the other
+
 class Parser {
  public:
   Parser(const LogicalLine& line, Expression::Tree& tree) : line_(line), tree_(tree) {}
@@ -252,6 +258,26 @@ class Parser {
   std::size_t pos_ = 0;
   Token tok_;
   std::size_t last_end_ = 0;  // end of the last consumed token (tok_ is one ahead)
+  int nesting_ = 0;
+  std::vector<int> depth_;  // per node: the longest path to a leaf
+
+  // Counts one level of parentheses, unary operator or function call while it is parsed.
+  class Nest {
+   public:
+    explicit Nest(Parser& p) : p_(p) {
+      if (++p_.nesting_ > max_nesting)
+        p_.error_here(
+            fmt::format("formula nested too deeply (more than {} levels of "
+                        "parentheses, signs and function calls)",
+                        max_nesting));
+    }
+    ~Nest() { --p_.nesting_; }
+    Nest(const Nest&) = delete;
+    Nest& operator=(const Nest&) = delete;
+
+   private:
+    Parser& p_;
+  };
 
   SourceSpan span_of(std::size_t begin, std::size_t end) const {
     if (line_.origins.empty()) return line_.end_span();
@@ -336,6 +362,16 @@ class Parser {
   }
 
   int add(Node n) {
+    int depth = 1;
+    for (int k = 0; k < n.nargs; ++k)
+      depth = std::max(depth,
+                       1 + depth_[static_cast<std::size_t>(n.args[static_cast<std::size_t>(k)])]);
+    if (depth > max_tree_depth)
+      script_error(n.span,
+                   fmt::format("formula too long: more than {} operations in a chain; split "
+                               "it over several variables",
+                               max_tree_depth));
+    depth_.push_back(depth);
     tree_.nodes.push_back(std::move(n));
     return static_cast<int>(tree_.nodes.size()) - 1;
   }
@@ -382,6 +418,7 @@ class Parser {
 
   int parse_unary() {
     if (tok_.kind == Tok::op && (tok_.text == "-" || tok_.text == "!" || tok_.text == "+")) {
+      const Nest nest(*this);
       const std::string op = tok_.text;
       const SourceSpan span = tok_span();
       advance();
@@ -425,6 +462,7 @@ class Parser {
       return add(std::move(n));
     }
     if (tok_.kind == Tok::lparen) {
+      const Nest nest(*this);
       const SourceSpan open = tok_span();
       advance();
       const int inner = parse_level(0);
@@ -489,6 +527,7 @@ class Parser {
       script_error(name_span,
                    fmt::format("unknown function '{}'{}", name, did_you_mean(name, names)));
     }
+    const Nest nest(*this);
     Node n;
     n.kind = NodeKind::function;
     n.func = info->func;
@@ -525,6 +564,29 @@ class Parser {
 // ---------------------------------------------------------------------------------------------
 // Evaluation.
 
+// Recursion left for evaluation, shared by nested formulas (a v_name evaluates its own): a
+// chain of variables each referring to the next must end in an error, not a stack overflow.
+constexpr int evaluation_budget = 20000;
+constexpr int cost_of_a_formula = 16;  // the frames between one formula and the next
+thread_local int evaluation_depth = 0;
+
+class DepthGuard {
+ public:
+  DepthGuard(int cost, const SourceSpan& where) : cost_(cost) {
+    evaluation_depth += cost_;
+    if (evaluation_depth > evaluation_budget) {
+      evaluation_depth -= cost_;
+      script_error(where, "formulas nested too deeply (variables referring to variables?)");
+    }
+  }
+  ~DepthGuard() { evaluation_depth -= cost_; }
+  DepthGuard(const DepthGuard&) = delete;
+  DepthGuard& operator=(const DepthGuard&) = delete;
+
+ private:
+  int cost_;
+};
+
 class Evaluator {
  public:
   Evaluator(Expression::Tree& tree, ExpressionContext& context, VariableResolver& variables)
@@ -532,6 +594,7 @@ class Evaluator {
 
   double eval(int i) {
     Node& n = t_.nodes[static_cast<std::size_t>(i)];
+    const DepthGuard guard(1, n.span);
     switch (n.kind) {
       case NodeKind::number:
         return n.value;
@@ -560,6 +623,7 @@ class Evaluator {
   // Atom-style: decide per node whether it varies per particle, evaluating the rest once.
   void bind(int i) {
     Node& n = t_.nodes[static_cast<std::size_t>(i)];
+    const DepthGuard guard(1, n.span);
     n.per_atom = false;
     n.handle = -1;
     for (int k = 0; k < n.nargs; ++k) {
@@ -844,13 +908,21 @@ Expression Expression::parse(std::string_view text, const SourceSpan& where, For
 FormulaKind Expression::kind() const { return tree_->kind; }
 const std::string& Expression::text() const { return tree_->text; }
 
+namespace {
+SourceSpan root_span(const Expression::Tree& t) {
+  return t.root >= 0 ? t.nodes[static_cast<std::size_t>(t.root)].span : SourceSpan{};
+}
+}  // namespace
+
 double Expression::evaluate(ExpressionContext& context, VariableResolver& variables) {
+  const DepthGuard guard(cost_of_a_formula, root_span(*tree_));
   Evaluator ev(*tree_, context, variables);
   return ev.eval(tree_->root);
 }
 
 void Expression::evaluate_atoms(ExpressionContext& context, VariableResolver& variables,
                                 std::vector<double>& out) {
+  const DepthGuard guard(cost_of_a_formula, root_span(*tree_));
   Evaluator ev(*tree_, context, variables);
   const std::size_t n = context.atom_count();
   ev.set_atom_count(n);
