@@ -25,6 +25,7 @@
 #include "script/lexer.h"
 #include "util/console.h"
 #include "util/error.h"
+#include "util/stop_request.h"
 #include "util/strings.h"
 
 namespace {
@@ -38,6 +39,7 @@ struct CommandLine {
   std::string echo;
   std::string screen;
   std::string thermo;  ///< -thermo FILE: the thermo table alone
+  double timeout = 0;  ///< -timeout SECONDS: wall-clock limit [s] (0: none)
 };
 
 // LIGGGHTS users type single-dash long options (-in, -var, -log, -echo, -screen) and LAMMPS'
@@ -45,10 +47,11 @@ struct CommandLine {
 // here because they may be negative numbers.
 std::vector<std::string> normalise_arguments(int argc, char** argv, CommandLine& cl) {
   static const std::map<std::string, std::string> aliases{
-      {"-in", "--in"},         {"-i", "--in"},      {"-log", "--log"},
-      {"-l", "--log"},         {"-echo", "--echo"}, {"-e", "--echo"},
-      {"-screen", "--screen"}, {"-sc", "--screen"}, {"-thermo", "--thermo"},
-      {"-help", "--help"},     {"-h", "--help"},    {"-version", "--version"}};
+      {"-in", "--in"},          {"-i", "--in"},      {"-log", "--log"},
+      {"-l", "--log"},          {"-echo", "--echo"}, {"-e", "--echo"},
+      {"-screen", "--screen"},  {"-sc", "--screen"}, {"-thermo", "--thermo"},
+      {"-help", "--help"},      {"-h", "--help"},    {"-version", "--version"},
+      {"-timeout", "--timeout"}};
   std::vector<std::string> out;
   for (int k = 1; k < argc; ++k) {
     std::string a = argv[k];
@@ -128,6 +131,9 @@ int main(int argc, char** argv) {
                  "also write the thermo table alone to FILE (CSV if it ends in .csv)");
   app.add_option("--screen", cl.screen, "'none' to silence the screen output")
       ->check(CLI::IsMember({"none"}));
+  app.add_option("--timeout", cl.timeout,
+                 "stop after SECONDS of wall-clock time as SIGTERM would (exit code 6)")
+      ->check(CLI::PositiveNumber);
   app.footer(
       "Also: -var NAME VALUE... (repeatable) defines an index variable. LIGGGHTS' single-dash "
       "spellings "
@@ -149,6 +155,8 @@ int main(int argc, char** argv) {
     cl.input = positional;
   }
   spdlog::set_pattern("%v");
+  install_stop_handlers();
+  if (cl.timeout > 0) arm_stop_timeout(cl.timeout);
 
   Console console;
   if (cl.screen == "none") console.set_screen(nullptr);
@@ -184,6 +192,12 @@ int main(int argc, char** argv) {
     std::fputs(text.c_str(), stderr);
     console.to_log(text);
     status = exit_code_for(e.kind());
+  } catch (const Interrupted& e) {
+    const std::string text = fmt::format("servodem: {}\n", e.what());
+    console.flush();
+    std::fputs(text.c_str(), stderr);
+    console.to_log(text);
+    status = exit_code::interrupted;
   } catch (const std::exception& e) {
     const std::string text = fmt::format("internal error: {}\n", e.what());
     std::fputs(text.c_str(), stderr);

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "util/error.h"
+#include "util/stop_request.h"
 
 namespace servodem::core {
 
@@ -387,7 +388,8 @@ void Simulation::run(const RunOptions& options) {
   run_started = std::chrono::steady_clock::now();
   for (StepObserver* o : observers) o->run_setup(*this);
   try {
-    while (step < run_last_step) one_step();
+    // SIGINT, SIGTERM or -timeout: stop after a complete step (util/stop_request.h).
+    while (step < run_last_step && !stop_requested()) one_step();
   } catch (...) {
     running = false;
     throw;

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "util/error.h"
+#include "util/stop_request.h"
 #include "util/strings.h"
 
 namespace servodem::interp {
@@ -130,6 +131,11 @@ void Interpreter::process(script::LogicalLine line) {
 void Interpreter::execute(std::vector<script::Word> words) {
   if (words.empty()) return;
   const script::Word& name = words.front();
+  // Also ends a `label`/`jump` loop that never runs a step.
+  if (stop_requested())
+    throw Interrupted(fmt::format("stopped by {} before the command '{}' at {}",
+                                  stop_reason_text(stop_reason()), name.text,
+                                  location_string(name.span)));
   auto it = commands_.find(name.text);
   if (it == commands_.end())
     script_error(name.span, fmt::format("unknown command '{}'{}", name.text,

@@ -10,6 +10,7 @@
 #include "interp/sim_session.h"
 #include "io/restart.h"
 #include "util/error.h"
+#include "util/stop_request.h"
 
 namespace servodem::interp {
 
@@ -23,8 +24,22 @@ class PeriodicRestart : public core::StepObserver {
   std::size_t next_file = 0;
   SourceSpan defined_at;
 
+  std::int64_t last_written = -1;  ///< step of the last file written
+  std::string last_path;
+
   void after_step(core::Simulation& sim) override {
     if (every <= 0 || files.empty() || sim.step % every != 0) return;
+    write(sim);
+  }
+
+  /// Writes the next file now (a run stopped by a signal); "" when no restarts are asked for.
+  std::string write_final(core::Simulation& sim) {
+    if (every <= 0 || files.empty()) return "";
+    if (last_written != sim.step) write(sim);
+    return last_path;
+  }
+
+  void write(core::Simulation& sim) {
     std::string path = files[next_file];
     if (files.size() == 2) next_file = 1 - next_file;
     if (auto star = path.find('*'); star != std::string::npos)
@@ -37,6 +52,8 @@ class PeriodicRestart : public core::StepObserver {
           fmt::format("{} (restart every {} steps, at step {})", e.message(), every, sim.step),
           defined_at);
     }
+    last_written = sim.step;
+    last_path = path;
   }
 };
 
@@ -200,6 +217,19 @@ void SimulationSession::cmd_read_restart(Command& c) {
                                sim_.box.lo.y, sim_.box.lo.z, sim_.box.hi.x, sim_.box.hi.y,
                                sim_.box.hi.z));
   console_.to_both(fmt::format("  {} atoms\n", sim_.particles.size()));
+}
+
+void SimulationSession::stop_run(const SourceSpan& at) {
+  const std::string reason = stop_reason_text(stop_reason());
+  std::string message =
+      fmt::format("stopped by {} after step {} (the run at {} was to end at step {})", reason,
+                  sim_.step, location_string(at), sim_.run_last_step);
+  if (restart_) {
+    // The state after the last complete step, as `restart N` would have written it.
+    const std::string path = restart_->periodic.write_final(sim_);
+    if (!path.empty()) message += fmt::format("; restart file '{}' holds step {}", path, sim_.step);
+  }
+  throw Interrupted(message);
 }
 
 void SimulationSession::claim_restart_state(core::Fix& f) {

@@ -12,6 +12,7 @@
 #include "io/data_file.h"
 #include "pair/pair_gran.h"
 #include "util/error.h"
+#include "util/stop_request.h"
 #include "util/strings.h"
 
 namespace servodem::interp {
@@ -921,6 +922,7 @@ void SimulationSession::run_steps(const core::RunOptions& options, const SourceS
   pending_restart_ = false;
   if (options.pre || !sim_.first_run_done) fix::report_timestep_at_run_start(sim_);
   sim_.run(options);
+  if (stop_requested()) stop_run(at);
 }
 
 void SimulationSession::cmd_run(Command& c) {
@@ -958,6 +960,7 @@ void SimulationSession::cmd_run(Command& c) {
     c.args.fail(c.name, "run command start value is after start of run");
   if (o.stop_step >= 0 && o.stop_step < sim_.step + steps)
     c.args.fail(c.name, "run command stop value is before end of run");
+  steps = std::min<long long>(steps, step_limit_);
   if (every == 0) {
     o.steps = steps;
     run_steps(o, c.name.span);

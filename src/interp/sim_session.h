@@ -3,6 +3,7 @@
 // table rows for units … run, the fix/compute style tables, and the glue that lets
 // formulas read the simulation (ExpressionContext) and fixes read variables.
 
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -27,6 +28,8 @@ class SimulationSession {
   core::Simulation& simulation() { return sim_; }
   /// `-thermo FILE`: the thermo table alone in FILE (CSV when it ends in .csv); "none" stops it.
   void set_thermo_log(const std::string& path, bool append = false);
+  /// Fuzzing: every `run` command does at most `steps` steps (default: no limit).
+  void set_step_limit(std::int64_t steps) { step_limit_ = steps; }
 
  private:
   class Context;
@@ -82,6 +85,9 @@ class SimulationSession {
   void claim_restart_state(core::Fix& f);
   /// At the first run after `read_restart`: warns about state nobody claimed.
   void finish_pending_restart();
+  /// After a run stopped by a signal or -timeout: writes the final restart file when `restart N`
+  /// asked for them and throws Interrupted naming the step.
+  [[noreturn]] void stop_run(const SourceSpan& at);
   struct RestartState;
 
   void run_steps(const core::RunOptions& options, const SourceSpan& at);
@@ -103,6 +109,7 @@ class SimulationSession {
   std::vector<std::unique_ptr<io::Dump>> dumps_;
   std::unique_ptr<io::ThermoLog> thermo_log_;
   std::unique_ptr<io::ProgressLine> progress_;
+  std::int64_t step_limit_ = std::numeric_limits<std::int64_t>::max();
 };
 
 }  // namespace servodem::interp
