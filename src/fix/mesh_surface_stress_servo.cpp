@@ -463,6 +463,14 @@ void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
   std::vector<Vec3> orig = in.get_vec3s();
   if (orig.size() != static_cast<std::size_t>(n) * 3)
     io_error(fmt::format("{}: mesh node count mismatch", in.what()));
+  // A damaged file must not reach the mesh topology (which bins nodes by position) or the
+  // controller with NaN, infinity or absurd coordinates [m].
+  const auto sane = [](double value) { return std::isfinite(value) && std::abs(value) < 1e15; };
+  const auto sane3 = [&](const Vec3& a) { return sane(a.x) && sane(a.y) && sane(a.z); };
+  for (const Vec3& node : orig)
+    if (!sane3(node))
+      io_error(fmt::format("{}: fix {} holds a non-finite or impossible mesh node ({}, {}, {})",
+                           in.what(), id, node.x, node.y, node.z));
   mesh_ = mesh::TriMesh(std::move(orig), mesh_.precision(), mesh_.curvature_cos());
   state_.centre = in.get_vec3();
   state_.centre_origin = in.get_vec3();
@@ -484,6 +492,11 @@ void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
   contacts_ = in.get_i32();
   candidate_count = in.get_i64();
   state_.controller = c;
+  if (!sane3(state_.centre) || !sane3(state_.centre_origin) || !sane(state_.velocity) ||
+      !sane(state_.angle) || !sane3(axis_) || !(norm(axis_) > 0) || !sane(c.integral) ||
+      !sane(c.pv_prev) || !sane(c.output) || !sane(c.error) || !sane3(total_force_) ||
+      !sane3(total_torque_) || !sane(stiffness_sum_) || !sane(damping_sum_))
+    io_error(fmt::format("{}: fix {} holds a non-finite or impossible servo state", in.what(), id));
   if (servo_.quantity == ServoQuantity::force)
     mesh_.place_translated(state_.centre - state_.centre_origin);
   else

@@ -184,6 +184,12 @@ void MoveMesh::read_restart(core::StateReader& in, int version) {
   const int n = in.get_i32();
   if (n < 0) return;
   std::vector<Vec3> nodes = in.get_vec3s();
+  for (const Vec3& node : nodes)
+    if (!(std::isfinite(node.x) && std::isfinite(node.y) && std::isfinite(node.z)) ||
+        std::max({std::abs(node.x), std::abs(node.y), std::abs(node.z)}) >= 1e15)
+      io_error(fmt::format("{}: fix {} holds a non-finite or impossible mesh node", in.what(), id));
+  if (!std::isfinite(time_))
+    io_error(fmt::format("{}: fix {} holds a non-finite time", in.what(), id));
   if (nodes.size() != static_cast<std::size_t>(n) * 3)
     io_error(fmt::format("{}: move/mesh section holds {} nodes for {} triangles", in.what(),
                          nodes.size(), n));

@@ -38,10 +38,14 @@ std::vector<int> deduplicate_nodes(std::span<const Vec3> corners, double precisi
   std::vector<Vec3> unique;
   unique.reserve(corners.size() / 2 + 1);
   const double h = precision > 0.0 ? precision : 1e-300;
-  auto cell_of = [h](const Vec3& p) {
-    return CellKey{static_cast<std::int64_t>(std::floor(p.x / h)),
-                   static_cast<std::int64_t>(std::floor(p.y / h)),
-                   static_cast<std::int64_t>(std::floor(p.z / h))};
+  // Cell indices are clamped to ±1e18 (NaN to the low end), so an absurd or non-finite
+  // coordinate cannot overflow the integer conversion or the ±1 neighbour offsets.
+  auto cell_index = [h](double coordinate) {
+    const double c = std::floor(coordinate / h);
+    return static_cast<std::int64_t>(!(c > -1e18) ? -1e18 : (c < 1e18 ? c : 1e18));
+  };
+  auto cell_of = [&cell_index](const Vec3& p) {
+    return CellKey{cell_index(p.x), cell_index(p.y), cell_index(p.z)};
   };
   std::unordered_map<CellKey, int, CellKeyHash> head;  // cell → first node in the cell
   std::vector<int> next;                               // chain of nodes in the same cell
