@@ -234,8 +234,8 @@ struct Token {
 
 // Evaluation recurses over the tree and parsing over the nesting: both are bounded so a
 // formula (a 1 MB line, a fuzzer's input) can never overflow the stack.
-constexpr int max_nesting = 200;       // parentheses, unary operators and function calls
-constexpr int max_tree_depth = 10000;  // operators applied one after the other
+constexpr int max_nesting = 200;      // parentheses, unary operators and function calls
+constexpr int max_tree_depth = 2000;  // operators applied one after the other (ASan frames too)
 
 class Parser {
  public:

@@ -42,14 +42,14 @@ TEST_CASE("200 levels of parentheses evaluate, 201 are an error at the 201st") {
                      "parentheses, signs and function calls)") != std::string::npos);
 }
 
-TEST_CASE("a chain of 10000 operations evaluates, one more is an error") {
+TEST_CASE("a chain of 2000 operations evaluates, one more is an error") {
   const e2e::RunResult ok =
-      run_script("variable e equal " + sum_of_ones(10000) + "\nprint \"sum=${e}\"\n");
+      run_script("variable e equal " + sum_of_ones(2000) + "\nprint \"sum=${e}\"\n");
   CHECK(ok.exit_code == 0);
-  CHECK(ok.out.find("sum=10000\n") != std::string::npos);
-  const e2e::RunResult bad = run_script("variable e equal " + sum_of_ones(10002) + "\n");
+  CHECK(ok.out.find("sum=2000\n") != std::string::npos);
+  const e2e::RunResult bad = run_script("variable e equal " + sum_of_ones(2002) + "\n");
   CHECK(bad.exit_code == 2);
-  CHECK(bad.err.find("error: formula too long: more than 10000 operations in a chain; split it "
+  CHECK(bad.err.find("error: formula too long: more than 2000 operations in a chain; split it "
                      "over several variables") != std::string::npos);
 }
 
