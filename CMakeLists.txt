@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SERVODEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SERVODEM_WERROR "Treat warnings as errors" OFF)
+option(SERVODEM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
@@ -51,3 +52,5 @@ add_subdirectory(src)
 
 enable_testing()
 add_subdirectory(tests)
+# Fuzz entry functions and their regression replay always; the libFuzzer targets with SERVODEM_FUZZ.
+add_subdirectory(tests/fuzz)
