@@ -102,7 +102,7 @@ inline void CellGrid::window(int d, double c, double reach, int& first, int& cou
   const double b = std::floor((c + reach - lo_[d]) * inv_width_[d]);
   whole = false;
   if (periodic_[d]) {
-    if (b - a + 1.0 >= n_[d]) {
+    if (!(b - a + 1.0 < n_[d])) {  // also NaN (a corrupt input): scan the whole dimension
       first = 0;
       count = n_[d];
       whole = true;
@@ -112,8 +112,9 @@ inline void CellGrid::window(int d, double c, double reach, int& first, int& cou
     count = static_cast<int>(b - a) + 1;
     return;
   }
-  const int lo = a <= 0.0 ? 0 : (a >= n_[d] ? n_[d] - 1 : static_cast<int>(a));
-  const int hi = b <= 0.0 ? 0 : (b >= n_[d] ? n_[d] - 1 : static_cast<int>(b));
+  // Written so that NaN maps to cell 0: a corrupt input must not reach an undefined cast.
+  const int lo = !(a > 0.0) ? 0 : (a >= n_[d] ? n_[d] - 1 : static_cast<int>(a));
+  const int hi = !(b > 0.0) ? 0 : (b >= n_[d] ? n_[d] - 1 : static_cast<int>(b));
   first = lo;
   count = hi - lo + 1;
 }

@@ -279,6 +279,11 @@ void InsertStream::read_restart(core::StateReader& in, int /*version*/) {
   rng_.read(in);
   progress_.read(in);
   carry_ = in.get_double();
+  // The carried fraction of one particle (or of its mass) is in [0, 1 particle or 1 mean
+  // mass): anything else is a damaged file.
+  if (!(carry_ >= 0.0 && carry_ < 1e12))
+    io_error(
+        fmt::format("{}: fix {} holds an impossible insertion carry {}", in.what(), id, carry_));
 }
 
 std::unique_ptr<core::Fix> make_insert_stream(FixArgs& a) {

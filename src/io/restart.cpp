@@ -837,9 +837,9 @@ std::size_t restore_pair_history(core::Simulation& sim, const RestartFile& file)
           "{}: contact {} joins particle ids {} and {}, which are not two stored particles",
           r.what(), k, id[0], id[1]));
   };
+  // Bytes, not a double*: an entry need not be 8-byte aligned in the file (memcpy it out).
   const auto history_of = [&](std::size_t k) {
-    return reinterpret_cast<const double*>(entries + k * entry_bytes +
-                                           2 * sizeof(core::ParticleId));
+    return entries + k * entry_bytes + 2 * sizeof(core::ParticleId);
   };
   t.history_size = hs;
   t.offsets.assign(n + 1, 0);
@@ -884,8 +884,11 @@ std::size_t restore_pair_history(core::Simulation& sim, const RestartFile& file)
                              p.id[list[e].a], p.id[list[e].b]));
       ++t.offsets[list[e].a + 1];
       t.partners[e] = list[e].b;
-      const double* h = history_of(list[e].k);
-      for (std::size_t c = 0; c < hsz; ++c) t.history[e * hsz + c] = list[e].negate ? -h[c] : h[c];
+      // The file's bytes need not be 8-byte aligned: copy, then negate in place.
+      double* h = t.history.data() + e * hsz;
+      std::memcpy(h, history_of(list[e].k), sizeof(double) * hsz);
+      if (list[e].negate)
+        for (std::size_t c = 0; c < hsz; ++c) h[c] = -h[c];
     }
   }
   for (std::size_t i = 0; i < n; ++i) t.offsets[i + 1] += t.offsets[i];
