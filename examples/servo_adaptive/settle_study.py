@@ -175,7 +175,7 @@ def plot(rows, scene, png, first_steps):
     curves = ", ".join(
         f"'{r['trace']}' every ::0::{first_steps} using 0:1 with lines lw 1.5 title '{r['label']}'"
         for r in ordered)
-    s = abs(scene["set_point"]) * (1 if scene["set_point"] > 0 else -1)
+    s = scene["set_point"]
     low, high = (-0.5 * s, 3 * s) if s > 0 else (4 * s, -1.5 * s)
     script = f"""set terminal pngcairo size 900,600 noenhanced
 set output '{png}'
