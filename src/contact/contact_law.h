@@ -16,6 +16,7 @@
 
 #include "contact/materials.h"
 #include "contact/model.h"
+#include "util/lanes.h"
 #include "util/vec3.h"
 
 #if defined(__GNUC__)
@@ -27,32 +28,79 @@
 namespace servodem::contact {
 
 /// One touching contact, filled by the caller. For walls: j is the wall (infinite mass and
-/// radius), so r_eff = R_i, m_eff = m_i, cj = 0, rj = 0, omega_j = 0.
-struct ContactGeometry {
-  Vec3 n;              ///< unit normal from j to i (from the wall into the particle) [-]
-  double delta_n = 0;  ///< overlap R_i + R_j - dist (> 0) [m]
-  double r_eff = 0;    ///< R* = Ri·Rj/(Ri+Rj); walls: R_i [m]
-  double m_eff = 0;    ///< m* = mi·mj/(mi+mj); walls: m_i [kg]
-  double ci = 0;       ///< lever arm R_i - δn/2 [m]
-  double cj = 0;       ///< lever arm R_j - δn/2; walls: 0 [m]
-  double ri = 0;       ///< radius of i [m]
-  double rj = 0;       ///< radius of j; walls: 0 [m]
-  double dist = 0;     ///< centre distance; walls: centre-to-wall distance R_i - δn [m]
-  Vec3 v_rel;          ///< v_i - v_j at the centres; walls: v_i - v_wall at the contact [m/s]
-  Vec3 omega_i;        ///< angular velocity of i [rad/s]
-  Vec3 omega_j;        ///< angular velocity of j; walls: 0 [rad/s]
+/// radius), so r_eff = R_i, m_eff = m_i, cj = 0, rj = 0, omega_j = 0. D is double for one
+/// contact or Pd2 for two (lane 0 and lane 1 each a contact).
+template <class D>
+struct BasicContactGeometry {
+  Vec3Of<D> n;        ///< unit normal from j to i (from the wall into the particle) [-]
+  D delta_n = 0;      ///< overlap R_i + R_j - dist (> 0) [m]
+  D r_eff = 0;        ///< R* = Ri·Rj/(Ri+Rj); walls: R_i [m]
+  D m_eff = 0;        ///< m* = mi·mj/(mi+mj); walls: m_i [kg]
+  D ci = 0;           ///< lever arm R_i - δn/2 [m]
+  D cj = 0;           ///< lever arm R_j - δn/2; walls: 0 [m]
+  D ri = 0;           ///< radius of i [m]
+  D rj = 0;           ///< radius of j; walls: 0 [m]
+  D dist = 0;         ///< centre distance; walls: centre-to-wall distance R_i - δn [m]
+  Vec3Of<D> v_rel;    ///< v_i - v_j at the centres; walls: v_i - v_wall at the contact [m/s]
+  Vec3Of<D> omega_i;  ///< angular velocity of i [rad/s]
+  Vec3Of<D> omega_j;  ///< angular velocity of j; walls: 0 [rad/s]
 };
+using ContactGeometry = BasicContactGeometry<double>;
 
 /// What one contact does. The force on j is -force_i (walls: the force on the wall).
-struct ContactResult {
-  Vec3 force_i;           ///< total force on i [N]
-  Vec3 torque_i;          ///< torque on i about its centre [N m]
-  Vec3 torque_j;          ///< torque on j about its centre (walls: 0) [N m]
-  double fn_elastic = 0;  ///< elastic normal force kn·δn [N]
-  double fn = 0;       ///< normal force kn·δn - γn·v_n (after limitForce, without cohesion) [N]
-  double kn = 0;       ///< normal stiffness of this contact [N/m]
-  double gamma_n = 0;  ///< normal damping coefficient of this contact [kg/s]
+template <class D>
+struct BasicContactResult {
+  Vec3Of<D> force_i;   ///< total force on i [N]
+  Vec3Of<D> torque_i;  ///< torque on i about its centre [N m]
+  Vec3Of<D> torque_j;  ///< torque on j about its centre (walls: 0) [N m]
+  D fn_elastic = 0;    ///< elastic normal force kn·δn [N]
+  D fn = 0;            ///< normal force kn·δn - γn·v_n (after limitForce, without cohesion) [N]
+  D kn = 0;            ///< normal stiffness of this contact [N/m]
+  D gamma_n = 0;       ///< normal damping coefficient of this contact [kg/s]
 };
+using ContactResult = BasicContactResult<double>;
+
+/// The coefficients of two contacts' type pairs (lane 0 and lane 1).
+struct PairCoeffsX2 {
+  const PairCoeffs* lane0;
+  const PairCoeffs* lane1;
+};
+
+/// One coefficient of a contact (double) or of two (Pd2).
+SERVODEM_FORCE_INLINE double coef(const PairCoeffs& p, double PairCoeffs::*field) {
+  return p.*field;
+}
+SERVODEM_FORCE_INLINE Pd2 coef(const PairCoeffsX2& p, double PairCoeffs::*field) {
+  return Pd2::gather(&(p.lane0->*field), &(p.lane1->*field));
+}
+
+/// The history doubles of two contacts (lane 0 and lane 1; the same address is allowed, then
+/// both lanes must hold the same contact).
+struct HistoryX2 {
+  double* lane0;
+  double* lane1;
+};
+
+SERVODEM_FORCE_INLINE Vec3 load_history3(double* h, int offset) {
+  return {h[offset], h[offset + 1], h[offset + 2]};
+}
+SERVODEM_FORCE_INLINE void store_history3(double* h, int offset, const Vec3& value) {
+  h[offset] = value.x;
+  h[offset + 1] = value.y;
+  h[offset + 2] = value.z;
+}
+SERVODEM_FORCE_INLINE Vec3x2 load_history3(const HistoryX2& h, int offset) {
+  return Vec3x2::gather3(h.lane0 + offset, h.lane1 + offset);
+}
+SERVODEM_FORCE_INLINE void store_history3(const HistoryX2& h, int offset, const Vec3x2& value) {
+  value.scatter3(h.lane0 + offset, h.lane1 + offset);
+}
+
+/// x^e per lane (std::pow has no packed form).
+SERVODEM_FORCE_INLINE double lane_pow(double x, double e) { return std::pow(x, e); }
+SERVODEM_FORCE_INLINE Pd2 lane_pow(Pd2 x, double e) {
+  return per_lane(x, [e](double a) { return std::pow(a, e); });
+}
 
 /// q0 = a0/b0 and q1 = a1/b1 in one packed division where the target has one. IEEE division
 /// is correctly rounded either way, so the results are the same bits as two scalar divisions;
@@ -80,6 +128,12 @@ SERVODEM_FORCE_INLINE void sqrt_pair(double s0, double s1, double& r0, double& r
   r0 = std::sqrt(s0);
   r1 = std::sqrt(s1);
 #endif
+}
+
+/// Two lanes already use the packed unit: two packed square roots.
+SERVODEM_FORCE_INLINE void sqrt_pair(Pd2 s0, Pd2 s1, Pd2& r0, Pd2& r1) {
+  r0 = lane_sqrt(s0);
+  r1 = lane_sqrt(s1);
 }
 
 /// Whether any of a contact's history doubles is non-zero (±0 count as clear, NaN as live),
@@ -119,17 +173,37 @@ struct ContactLaw {
   static SERVODEM_FORCE_INLINE void evaluate(const ModelSettings& settings, const PairCoeffs& p,
                                              const ContactGeometry& g, double dt, double* history,
                                              bool update_history, ContactResult& out) {
-    const Vec3& n = g.n;
-    const double vn = dot(g.v_rel, n);
+    evaluate_lanes<double>(settings, p, g, dt, history, update_history, out);
+  }
+
+  /// Two touching contacts at once, lane by lane the same bits as evaluate().
+  static SERVODEM_FORCE_INLINE void evaluate(const ModelSettings& settings, const PairCoeffsX2& p,
+                                             const BasicContactGeometry<Pd2>& g, double dt,
+                                             const HistoryX2& history, bool update_history,
+                                             BasicContactResult<Pd2>& out) {
+    evaluate_lanes<Pd2>(settings, p, g, dt, history, update_history, out);
+  }
+
+  /// The law, once, for D = double (one contact) and D = Pd2 (two). Where the scalar law
+  /// branches, this selects per lane; a branch whose work is rare (sliding, capping) runs only
+  /// if some lane needs it, so the scalar form still skips it.
+  template <class D, class Coeffs, class History>
+  static SERVODEM_FORCE_INLINE void evaluate_lanes(const ModelSettings& settings, const Coeffs& p,
+                                                   const BasicContactGeometry<D>& g, double dt,
+                                                   const History& history, bool update_history,
+                                                   BasicContactResult<D>& out) {
+    using V = Vec3Of<D>;
+    const V& n = g.n;
+    const D vn = dot(g.v_rel, n);
 
     // The relative tangential velocity at the contact and the updated shear history come
     // first, so that |ξ| and the damping root can share one packed square root.
-    [[maybe_unused]] Vec3 vtr;
-    [[maybe_unused]] Vec3 xi;
-    [[maybe_unused]] double xi_mag = 0.0;
+    [[maybe_unused]] V vtr;
+    [[maybe_unused]] V xi;
+    [[maybe_unused]] D xi_mag = 0.0;
     if constexpr (T != TangentialModel::off) {
-      const Vec3 vt = g.v_rel - vn * n;
-      Vec3 spin;
+      const V vt = g.v_rel - vn * n;
+      V spin;
       if constexpr (IsWall) {
         spin = g.ci * g.omega_i;
       } else {
@@ -138,7 +212,7 @@ struct ContactLaw {
       vtr = vt + cross(n, spin);
     }
     if constexpr (T == TangentialModel::history) {
-      xi = Vec3{history[0], history[1], history[2]};
+      xi = load_history3(history, 0);
       if (update_history) {
         xi += vtr * dt;
         xi -= dot(xi, n) * n;  // onto the tangent plane, length not restored (as LIGGGHTS)
@@ -146,94 +220,93 @@ struct ContactLaw {
     }
 
     // Normal law: stiffness and damping.
-    double kn, kt, gamma_n, gamma_t;
+    D kn, kt, gamma_n, gamma_t;
     if constexpr (N == NormalModel::hertz) {
-      const double a = std::sqrt(g.r_eff * g.delta_n);
-      const double sn = 2.0 * p.y_eff * a;
-      kn = (4.0 / 3.0) * p.y_eff * a;
-      kt = 8.0 * p.g_eff * a;
-      double root;
+      const D y_eff = coef(p, &PairCoeffs::y_eff);
+      const D a = lane_sqrt(g.r_eff * g.delta_n);
+      const D sn = 2.0 * y_eff * a;
+      kn = (4.0 / 3.0) * y_eff * a;
+      kt = 8.0 * coef(p, &PairCoeffs::g_eff) * a;
+      D root;
       if constexpr (T == TangentialModel::history) {
         sqrt_pair(sn * g.m_eff, norm2(xi), root, xi_mag);
       } else {
-        root = std::sqrt(sn * g.m_eff);
+        root = lane_sqrt(sn * g.m_eff);
       }
-      gamma_n = p.hertz_damp * root;
-      gamma_t = settings.tangential_damping ? gamma_n * p.hertz_gt_over_gn : 0.0;
+      gamma_n = coef(p, &PairCoeffs::hertz_damp) * root;
+      gamma_t =
+          settings.tangential_damping ? gamma_n * coef(p, &PairCoeffs::hertz_gt_over_gn) : D(0.0);
     } else {
-      kn = p.hooke_kn_coeff * std::pow(g.r_eff * g.r_eff * g.m_eff * p.hooke_v2, 0.2);
+      kn = coef(p, &PairCoeffs::hooke_kn_coeff) *
+           lane_pow(g.r_eff * g.r_eff * g.m_eff * coef(p, &PairCoeffs::hooke_v2), 0.2);
       kt = settings.kt_to_kn_user ? (2.0 / 7.0) * kn : kn;
-      gamma_n = p.hooke_damp * std::sqrt(g.m_eff * kn);
-      gamma_t = settings.tangential_damping ? gamma_n : 0.0;
+      gamma_n = coef(p, &PairCoeffs::hooke_damp) * lane_sqrt(g.m_eff * kn);
+      gamma_t = settings.tangential_damping ? gamma_n : D(0.0);
       if constexpr (T == TangentialModel::history) xi_mag = norm(xi);
     }
-    const double fn_elastic = kn * g.delta_n;
-    double fn = fn_elastic - gamma_n * vn;
-    if (settings.limit_force && fn < 0.0) fn = 0.0;
+    const D fn_elastic = kn * g.delta_n;
+    D fn = fn_elastic - gamma_n * vn;
+    if (settings.limit_force) fn = select(fn < 0.0, D(0.0), fn);
 
     // Cohesion (simplified JKR): F = -k_coh·A along n, attractive.
-    double f_coh = 0.0;
+    D f_coh = 0.0;
     if constexpr (C == CohesionModel::sjkr) {
-      double area;
+      D area;
       if constexpr (IsWall) {
         area = std::numbers::pi * (g.ri * g.ri - g.dist * g.dist);
       } else {
-        const double r = g.dist;
-        const double rsum = g.ri + g.rj;
-        const double rdiff = g.ri - g.rj;  // negates under i<->j; (r+d)(r-d) stays exact
+        const D r = g.dist;
+        const D rsum = g.ri + g.rj;
+        const D rdiff = g.ri - g.rj;  // negates under i<->j; (r+d)(r-d) stays exact
         area = -(std::numbers::pi / 4.0) * ((r - rsum) * ((r + rdiff) * (r - rdiff)) * (r + rsum)) /
                (r * r);
       }
-      f_coh = -p.k_coh * area;
+      f_coh = -coef(p, &PairCoeffs::k_coh) * area;
     }
     // The normal force that friction and rolling see (LIGGGHTS' sidata.Fn).
-    double fn_friction = fn;
+    D fn_friction = fn;
     if constexpr (C == CohesionModel::sjkr) {
       if (settings.tangential_reduce) fn_friction = fn + f_coh;
     }
 
-    Vec3 force = (fn + f_coh) * n;
-    Vec3 torque_i{}, torque_j{};
+    V force = (fn + f_coh) * n;
+    V torque_i{}, torque_j{};
 
     // Tangential law.
     if constexpr (T != TangentialModel::off) {
-      const double ft_friction = p.mu * std::fabs(fn_friction);
-      Vec3 ft;
+      const D ft_friction = coef(p, &PairCoeffs::mu) * lane_abs(fn_friction);
+      V ft;
       if constexpr (T == TangentialModel::history) {
         ft = -kt * xi;
-        const double ft_shear = kt * xi_mag;
-        if (ft_shear > ft_friction) {
+        const D ft_shear = kt * xi_mag;
+        const auto sliding = ft_shear > ft_friction;
+        if (any(sliding)) {
           // Gross sliding: cap at Coulomb, no damping on this step.
-          if (xi_mag != 0.0) {
-            ft *= ft_friction / ft_shear;
-            if (update_history) xi = -ft / kt;
-          } else {
-            ft = Vec3{};
-          }
+          const auto has_shear = xi_mag != 0.0;
+          const V ft_capped = select(has_shear, ft * (ft_friction / ft_shear), V{});
+          if (update_history) xi = select(sliding & has_shear, -ft_capped / kt, xi);
+          ft = select(sliding, ft_capped, ft - gamma_t * vtr);
         } else {
           ft -= gamma_t * vtr;
         }
-        if (update_history) {
-          history[0] = xi.x;
-          history[1] = xi.y;
-          history[2] = xi.z;
-        }
+        if (update_history) store_history3(history, 0, xi);
       } else {
-        const double vtr_mag = norm(vtr);
-        double gamma = gamma_t;
-        if (gamma_t * vtr_mag > ft_friction) gamma = ft_friction / vtr_mag;
+        const D vtr_mag = norm(vtr);
+        D gamma = gamma_t;
+        const auto capped = gamma_t * vtr_mag > ft_friction;
+        if (any(capped)) gamma = select(capped, ft_friction / vtr_mag, gamma_t);
         ft = -gamma * vtr;
       }
       force += ft;
-      const Vec3 nxft = cross(n, ft);
+      const V nxft = cross(n, ft);
       torque_i = -g.ci * nxft;
       if constexpr (!IsWall) torque_j = -g.cj * nxft;
     }
 
     // Rolling resistance; applied as -τ on i and +τ on j.
     if constexpr (R == RollingModel::cdt) {
-      Vec3 wr;
-      double lever;
+      V wr;
+      D lever;
       if constexpr (IsWall) {
         wr = g.omega_i;  // LIGGGHTS' c·ω_i/dist has the same direction
         lever = g.ci;
@@ -241,34 +314,31 @@ struct ContactLaw {
         wr = g.omega_i - g.omega_j;
         lever = g.r_eff;
       }
-      const double wr_mag = norm(wr);
-      if (wr_mag > 0.0) {
-        Vec3 tau = wr * (p.mu_roll * fn_elastic * lever / wr_mag);
+      const D wr_mag = norm(wr);
+      const auto rolling = wr_mag > 0.0;
+      if (any(rolling)) {
+        V tau = wr * (coef(p, &PairCoeffs::mu_roll) * fn_elastic * lever / wr_mag);
         if (!settings.torsion_torque) tau -= dot(tau, n) * n;
-        torque_i -= tau;
-        if constexpr (!IsWall) torque_j += tau;
+        torque_i = select(rolling, torque_i - tau, torque_i);
+        if constexpr (!IsWall) torque_j = select(rolling, torque_j + tau, torque_j);
       }
     } else if constexpr (R == RollingModel::epsd2) {
-      Vec3 wr;
+      V wr;
       if constexpr (IsWall) {
         wr = g.omega_i * (g.ci / g.dist);
       } else {
         wr = g.omega_i - g.omega_j;
       }
-      const double reff = g.r_eff;
-      const Vec3 wr_t = wr - dot(wr, n) * n;
-      const double kr = kt * reff * reff;
-      double* m_hist = history + rolling_offset;
-      Vec3 m{m_hist[0], m_hist[1], m_hist[2]};
+      const D reff = g.r_eff;
+      const V wr_t = wr - dot(wr, n) * n;
+      const D kr = kt * reff * reff;
+      V m = load_history3(history, rolling_offset);
       m += wr_t * (dt * kr);
-      const double m_mag = norm(m);
-      const double m_max = std::fabs(fn_friction) * reff * p.mu_roll;
-      if (m_mag > m_max) m *= m_max / m_mag;
-      if (update_history) {
-        m_hist[0] = m.x;
-        m_hist[1] = m.y;
-        m_hist[2] = m.z;
-      }
+      const D m_mag = norm(m);
+      const D m_max = lane_abs(fn_friction) * reff * coef(p, &PairCoeffs::mu_roll);
+      const auto capped = m_mag > m_max;
+      if (any(capped)) m = select(capped, m * (m_max / m_mag), m);
+      if (update_history) store_history3(history, rolling_offset, m);
       torque_i -= m;
       if constexpr (!IsWall) torque_j += m;
     }
