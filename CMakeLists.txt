@@ -14,7 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SERVODEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SERVODEM_WERROR "Treat warnings as errors" OFF)
-option(SERVODEM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
+option(SERVODEM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the sanitize preset)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
@@ -36,6 +36,11 @@ endif()
 if(SERVODEM_SANITIZE)
   target_compile_options(servodem_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(servodem_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(SERVODEM_FUZZ)
+  # Coverage counters for libFuzzer in every library the fuzz targets reach; the other programs
+  # link without the fuzzer runtime (the sanitizer runtime carries no-op hooks).
+  target_compile_options(servodem_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 # One library per layer, lowest first; a layer links only the layers below it, so a wrong

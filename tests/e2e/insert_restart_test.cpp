@@ -89,7 +89,9 @@ TEST_CASE("insert/stream continues exactly through write_restart and read_restar
   const auto ref = rows_by_step(full.log);
   const auto got = rows_by_step(dir.read("log.second"));
   int compared = 0;
-  for (const auto& [step, line] : got) {
+  for (const auto& row : got) {
+    const auto& step = row.first;  // not a structured binding: clang 14 cannot capture those
+    const auto& line = row.second;
     auto it = ref.find(step);
     REQUIRE(it != ref.end());
     CHECK_MESSAGE(it->second == line, "step ", step, "\nreference: ", it->second,

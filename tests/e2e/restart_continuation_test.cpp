@@ -17,7 +17,9 @@ int compare_rows(const std::string& reference_log, const std::string& continued_
   const auto ref = rows_by_step(reference_log);
   const auto got = rows_by_step(continued_log);
   int compared = 0;
-  for (const auto& [step, line] : got) {
+  for (const auto& row : got) {
+    const auto& step = row.first;  // not a structured binding: clang 14 cannot capture those
+    const auto& line = row.second;
     CHECK(step >= from);
     auto it = ref.find(step);
     REQUIRE_MESSAGE(it != ref.end(), "step ", step, " is not in the reference run");

@@ -1,6 +1,6 @@
 # Fuzzing (issue 10). The entry functions and the replay test build with every compiler; the
-# libFuzzer targets only with -DSERVODEM_FUZZ=ON and clang (the `fuzz` preset, which also
-# instruments the libraries with -fsanitize=fuzzer-no-link,address,undefined).
+# libFuzzer targets only with -DSERVODEM_FUZZ=ON and clang (the `sanitize` preset, which also
+# instruments every library with -fsanitize=fuzzer-no-link,address,undefined).
 add_library(servodem_fuzz_entry STATIC fuzz_entry.cpp)
 target_link_libraries(servodem_fuzz_entry PUBLIC servodem_interp PRIVATE servodem_warnings)
 
@@ -16,7 +16,7 @@ add_test(NAME fuzz_regressions_restart
 
 if(SERVODEM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "SERVODEM_FUZZ needs clang (libFuzzer); configure with the fuzz preset")
+    message(FATAL_ERROR "SERVODEM_FUZZ needs clang (libFuzzer); configure with the sanitize preset")
   endif()
   foreach(target fuzz_script fuzz_restart)
     add_executable(${target} ${target}.cpp)

@@ -93,8 +93,10 @@ TEST_CASE("active flags: flat square of 8 triangles") {
   REQUIRE(m.size() == 8);
   CHECK(m.node_count() == 9);
   for (const auto& [edge, c] : edge_census(m)) {
-    CAPTURE(edge.first);
-    CAPTURE(edge.second);
+    // CAPTURE takes a reference in a lambda; clang 14 cannot capture structured bindings.
+    const auto node_a = edge.first, node_b = edge.second;
+    CAPTURE(node_a);
+    CAPTURE(node_b);
     if (c.first == 1)
       CHECK(c.second == 1);  // boundary edge
     else
