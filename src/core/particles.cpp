@@ -1,5 +1,6 @@
 #include "core/particles.h"
 
+#include <algorithm>
 #include <numbers>
 
 namespace servodem::core {
@@ -19,10 +20,22 @@ std::size_t Particles::add(ParticleId pid, int ptype, const Vec3& position, doub
   image.push_back({0, 0, 0});
   note_id(pid);
   const std::size_t index = id.size() - 1;
+  if (!sparse_ids_ && static_cast<std::size_t>(pid) > dense_id_limit(id.size())) {
+    rebuild_map();  // switches to the hash map, this particle included
+    return index;
+  }
+  set_index(pid, index);
+  return index;
+}
+
+void Particles::set_index(ParticleId pid, std::size_t index) {
+  if (sparse_ids_) {
+    sparse_map_[pid] = static_cast<std::int64_t>(index);
+    return;
+  }
   if (static_cast<std::size_t>(pid) >= map_.size())
     map_.resize(static_cast<std::size_t>(pid) + 1, -1);
   map_[static_cast<std::size_t>(pid)] = static_cast<std::int64_t>(index);
-  return index;
 }
 
 void Particles::update_mass(std::size_t i) {
@@ -79,19 +92,28 @@ void Particles::remove_if_flagged(const std::vector<char>& flag) {
 }
 
 void Particles::rebuild_map() {
-  std::fill(map_.begin(), map_.end(), -1);
-  for (std::size_t i = 0; i < id.size(); ++i) {
-    const auto pid = static_cast<std::size_t>(id[i]);
-    if (pid >= map_.size()) map_.resize(pid + 1, -1);
-    map_[pid] = static_cast<std::int64_t>(i);
+  ParticleId largest = 0;
+  for (const ParticleId pid : id) largest = std::max(largest, pid);
+  sparse_ids_ = static_cast<std::size_t>(largest) > dense_id_limit(id.size());
+  if (sparse_ids_) {
+    std::vector<std::int64_t>().swap(map_);
+    sparse_map_.clear();
+    sparse_map_.reserve(id.size());
+  } else {
+    std::unordered_map<ParticleId, std::int64_t>().swap(sparse_map_);
+    if (map_.size() > static_cast<std::size_t>(largest) + 1)
+      map_.resize(static_cast<std::size_t>(largest) + 1);
+    std::fill(map_.begin(), map_.end(), -1);
   }
+  for (std::size_t i = 0; i < id.size(); ++i) set_index(id[i], i);
 }
 
 std::size_t Particles::memory_bytes() const {
   const std::size_t n = x.capacity();
   return n * (5 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(int) + sizeof(std::uint32_t) +
               sizeof(ParticleId) + sizeof(std::array<int, 3>)) +
-         map_.capacity() * sizeof(std::int64_t);
+         map_.capacity() * sizeof(std::int64_t) +
+         sparse_map_.size() * (sizeof(ParticleId) + sizeof(std::int64_t) + 2 * sizeof(void*));
 }
 
 }  // namespace servodem::core

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "util/vec3.h"
@@ -12,6 +13,10 @@
 namespace servodem::core {
 
 using ParticleId = std::int64_t;
+
+/// The largest particle id accepted from a data or restart file (2^53: every id is exact as a
+/// double in formulas and output).
+inline constexpr ParticleId kMaxParticleId = ParticleId{1} << 53;
 
 class Particles {
  public:
@@ -45,11 +50,17 @@ class Particles {
 
   /// Local index of a stable id, or -1. Rebuilt by rebuild_map() after reorders.
   std::int64_t index_of(ParticleId pid) const {
-    return (pid >= 0 && static_cast<std::size_t>(pid) < map_.size())
-               ? map_[static_cast<std::size_t>(pid)]
-               : -1;
+    if (!sparse_ids_)
+      return (pid >= 0 && static_cast<std::size_t>(pid) < map_.size())
+                 ? map_[static_cast<std::size_t>(pid)]
+                 : -1;
+    const auto it = sparse_map_.find(pid);
+    return it == sparse_map_.end() ? -1 : it->second;
   }
   void rebuild_map();
+  /// Whether ids are looked up in a hash map (ids far above the particle count) rather than
+  /// the dense array.
+  bool sparse_ids() const { return sparse_ids_; }
   ParticleId max_id() const { return max_id_; }
   void note_id(ParticleId pid) {
     if (pid > max_id_) max_id_ = pid;
@@ -59,7 +70,16 @@ class Particles {
   std::size_t memory_bytes() const;
 
  private:
+  /// The dense map is used while the largest id is at most this (8 bytes per id: at most
+  /// 64 bytes per particle plus 8 MB); sparser ids (a data file numbered 1, 10^9, …) use a hash.
+  static std::size_t dense_id_limit(std::size_t count) {
+    return (std::size_t{1} << 20) + 8 * count;
+  }
+  void set_index(ParticleId pid, std::size_t index);
+
   std::vector<std::int64_t> map_;  // id -> local index (LIGGGHTS' "map array")
+  std::unordered_map<ParticleId, std::int64_t> sparse_map_;
+  bool sparse_ids_ = false;
   ParticleId max_id_ = 0;
 };
 

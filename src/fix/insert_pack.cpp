@@ -174,8 +174,9 @@ InsertPackParams parse_insert_pack(FixArgs& a) {
         p.every = 0;
       } else {
         const long long n = args.integer("'once' or a number of steps");
-        if (n < 1)
-          args.fail(args.previous(), fmt::format("insert_every must be 'once' or >= 1, got {}", n));
+        if (n < 1 || n > 2147483647)  // an int in LIGGGHTS
+          args.fail(args.previous(),
+                    fmt::format("insert_every must be 'once' or 1..2147483647, got {}", n));
         p.every = n;
       }
     } else if (kw == "start") {
@@ -397,6 +398,17 @@ void InsertionProgress::read(core::StateReader& in) {
   mass_inserted = in.get_double();
   per_template.resize(in.get_count(8));
   for (std::int64_t& c : per_template) c = in.get_i64();
+  // Steps and counts far beyond any run (2^62) would overflow the step arithmetic: a damaged
+  // file, not a state a run can reach.
+  constexpr std::int64_t limit = std::int64_t{1} << 62;
+  bool ok = next_step >= 0 && next_step <= limit && inserted >= 0 && inserted <= limit &&
+            std::isfinite(mass_inserted) && mass_inserted >= 0.0;
+  for (const std::int64_t c : per_template) ok = ok && c >= 0 && c <= limit;
+  if (!ok)
+    io_error(
+        fmt::format("{}: an insertion's progress is impossible (next step {}, {} inserted, "
+                    "{} kg)",
+                    in.what(), next_step, inserted, mass_inserted));
 }
 
 void InsertPack::write_restart(core::StateWriter& out) const {

@@ -50,7 +50,9 @@ InsertStreamParams parse_insert_stream(FixArgs& a) {
       p.by_mass = kw == "massrate";
     } else if (kw == "insert_every") {
       const long long n = args.integer("a number of steps");
-      if (n < 1) args.fail(args.previous(), fmt::format("insert_every must be >= 1, got {}", n));
+      // LIGGGHTS holds it in an int; a larger period would overflow the step arithmetic.
+      if (n < 1 || n > 2147483647)
+        args.fail(args.previous(), fmt::format("insert_every must be 1..2147483647, got {}", n));
       p.every = n;
     } else if (kw == "insertion_face") {
       const script::Word& w = args.next("a mesh/surface fix ID");
@@ -158,8 +160,13 @@ void InsertStream::init(core::Simulation& sim) {
     // steps the stream takes to cross extrude_length.
     every_ = params_.every;
     if (every_ == 0) {
-      every_ =
-          static_cast<std::int64_t>((params_.extrude_length + 1e-12) / (sim.dt * std::abs(vn)));
+      const double period = (params_.extrude_length + 1e-12) / (sim.dt * std::abs(vn));  // [steps]
+      if (!(period < 1e15))
+        setup_error(fmt::format("{}: no insert_every given, and crossing extrude_length takes "
+                                "{:.3g} steps at this velocity: give insert_every",
+                                me, period),
+                    params_.face_span);
+      every_ = static_cast<std::int64_t>(period);
       if (every_ < 1)
         setup_error(fmt::format("{}: no insert_every given, and the insertion velocity is too high "
                                 "or extrude_length too short for a period of one step or more",

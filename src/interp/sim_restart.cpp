@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "interp/sim_session.h"
+#include "io/dump_base.h"
 #include "io/restart.h"
 #include "util/error.h"
 #include "util/stop_request.h"
@@ -145,7 +146,17 @@ void SimulationSession::cmd_restart(Command& c) {
     return;
   }
   std::vector<std::string> files;
-  files.push_back(c.args.next("a restart file name").text);
+  // As dumps do: the folder is created now, and a path that cannot be written is an error
+  // here rather than at the first write, perhaps hours in.
+  const auto folder_exists = [&](const script::Word& w) {
+    try {
+      io::check_writable(w.text, "restart file");
+    } catch (Error& e) {
+      throw Error(e.kind(), e.message(), w.span);
+    }
+    return w.text;
+  };
+  files.push_back(folder_exists(c.args.next("a restart file name")));
   if (!c.args.done()) {
     const script::Word& w = c.args.peek();
     if (w.text == "fileper" || w.text == "nfile")
@@ -154,7 +165,7 @@ void SimulationSession::cmd_restart(Command& c) {
                  "restart {} writes one file per processor group in parallel LIGGGHTS; servodem is "
                  "serial and writes one file",
                  w.text));
-    files.push_back(c.args.next("a second restart file name").text);
+    files.push_back(folder_exists(c.args.next("a second restart file name")));
   }
   c.args.expect_end();
   if (files.size() == 2 && files[0] == files[1])

@@ -32,6 +32,16 @@ std::string strip_comment(const std::string& line) {
   return hash == std::string::npos ? line : line.substr(0, hash);
 }
 
+/// An atom id: an integer 1..kMaxParticleId (ids may have gaps; sparse ids use a hash map).
+template <class Bad>
+core::ParticleId parse_atom_id(const std::string& word, const Bad& bad) {
+  const auto id = parse_integer(word);
+  if (!id) bad(fmt::format("expected an integer atom id, got '{}'", word));
+  if (*id < 1 || *id > core::kMaxParticleId)
+    bad(fmt::format("atom id {} is outside 1..{}", *id, core::kMaxParticleId));
+  return static_cast<core::ParticleId>(*id);
+}
+
 }  // namespace
 
 void read_data(core::Simulation& sim, const std::string& path) {
@@ -112,11 +122,11 @@ void read_data(core::Simulation& sim, const std::string& path) {
           if (!x) bad(fmt::format("expected a number, got '{}'", w[k]));
           v[k] = *x;
         }
-        const auto id = static_cast<core::ParticleId>(v[0]);
-        const int type = static_cast<int>(v[1]);
-        if (type < 1 || type > ntypes)
-          bad(fmt::format("atom type {} is outside 1..{}", type, ntypes));
-        if (id < 1) bad(fmt::format("atom id {} must be positive", id));
+        const core::ParticleId id = parse_atom_id(w[0], bad);
+        const auto type_word = parse_integer(w[1]);
+        if (!type_word || *type_word < 1 || *type_word > ntypes)
+          bad(fmt::format("atom type '{}' is not an integer in 1..{}", w[1], ntypes));
+        const int type = static_cast<int>(*type_word);
         if (sim.particles.index_of(id) >= 0) bad(fmt::format("atom id {} appears twice", id));
         const std::size_t i = sim.particles.add(id, type, Vec3{v[4], v[5], v[6]}, 0.5 * v[2], v[3]);
         if (w.size() == 10)
@@ -143,9 +153,9 @@ void read_data(core::Simulation& sim, const std::string& path) {
           if (!x) bad(fmt::format("expected a number, got '{}'", w[k]));
           v[k] = *x;
         }
-        const auto index = sim.particles.index_of(static_cast<core::ParticleId>(v[0]));
-        if (index < 0)
-          bad(fmt::format("velocity for unknown atom id {}", static_cast<long long>(v[0])));
+        const core::ParticleId id = parse_atom_id(w[0], bad);
+        const auto index = sim.particles.index_of(id);
+        if (index < 0) bad(fmt::format("velocity for unknown atom id {}", id));
         sim.particles.v[static_cast<std::size_t>(index)] = {v[1], v[2], v[3]};
         sim.particles.omega[static_cast<std::size_t>(index)] = {v[4], v[5], v[6]};
         ++read;

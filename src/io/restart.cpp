@@ -773,10 +773,9 @@ void restore_particles(core::Simulation& sim, const RestartFile& file, const Res
   get_array(r, p.mass, n);
   get_array(r, p.image, n);
   core::ParticleId max_id = 0;
-  // Ids index a dense map (8 bytes per id up to the largest): bound it by the particle count
-  // so a corrupt id cannot ask for terabytes.
-  const core::ParticleId id_limit =
-      (core::ParticleId{1} << 20) + 1024 * static_cast<core::ParticleId>(n);
+  // Sparse ids go to a hash map, so any id a data file may carry is accepted (memory stays
+  // bounded by the particle count).
+  const core::ParticleId id_limit = core::kMaxParticleId;
   const auto finite = [](const Vec3& a) {
     return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
   };

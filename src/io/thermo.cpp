@@ -245,6 +245,12 @@ void Thermo::after_step(core::Simulation& sim) {
 }
 
 void Thermo::run_end(core::Simulation& sim) {
+  // A run stopped early (signal, -timeout) still shows the state it stopped in, as the last
+  // row of a finished run does.
+  if (sim.step != last_printed_) {
+    sim.console.to_both(row(sim));
+    last_printed_ = sim.step;
+  }
   in_block_ = false;
   const core::Timing& t = sim.timing;
   const std::int64_t steps = sim.step - sim.run_first_step;

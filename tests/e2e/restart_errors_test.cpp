@@ -153,10 +153,19 @@ TEST_CASE("restart errors: a full disk and an unwritable folder leave the previo
   fx.dir.write("in.nodir", restart_scene::tail("good.rst", restart_scene::physics()) +
                                "restart 10 bed.data/r.*\nrun 20\n");
   const auto nodir = e2e::run(fx.dir, {"-in", "in.nodir"});
+  // Found at the restart command, before the run, at the file name.
   CHECK(nodir.exit_code == 5);
-  CHECK(nodir.err.find("cannot create 'bed.data/r.60.tmp': Not a directory") != std::string::npos);
-  CHECK(nodir.err.find("restart every 10 steps, at step 60") != std::string::npos);
-  CHECK(nodir.err.find("in.nodir:") != std::string::npos);  // points at the restart command
+  CHECK(nodir.err.find("cannot write restart file 'bed.data/r.*': 'bed.data' is not a folder") !=
+        std::string::npos);
+  CHECK(nodir.err.find("in.nodir:") != std::string::npos);
+  CHECK(restart_scene::rows_by_step(nodir.log).count(60) == 0);  // no step was run
+  // A folder that does not exist yet is created, as for dumps.
+  fx.dir.write("in.newdir", restart_scene::tail("good.rst", restart_scene::physics()) +
+                                "restart 10 post/restart/r.*\nrun 20\n");
+  const auto newdir = e2e::run(fx.dir, {"-in", "in.newdir"});
+  CHECK(newdir.exit_code == 0);
+  CHECK(fx.dir.exists("post/restart/r.60"));
+  CHECK(fx.dir.exists("post/restart/r.70"));
   if (::geteuid() != 0) {
     std::filesystem::create_directory(fx.dir.path() / "ro");
     std::filesystem::permissions(fx.dir.path() / "ro", std::filesystem::perms::owner_read |

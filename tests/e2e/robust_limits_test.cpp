@@ -73,3 +73,72 @@ TEST_CASE("a 1 MB line is an ordinary line") {
   CHECK(r.exit_code == 0);
   CHECK(r.out.find(big + "\ndone\n") != std::string::npos);
 }
+
+TEST_CASE("sparse atom ids (1 and 4e9) read, run and continue from a restart file") {
+  e2e::TempDir dir;
+  dir.write("two.data", R"(two spheres numbered far apart
+
+2 atoms
+1 atom types
+
+0 1 xlo xhi
+0 1 ylo yhi
+0 1 zlo zhi
+
+Atoms
+
+1 1 0.1 2500 0.5 0.5 0.5
+4000000000 1 0.1 2500 0.59 0.5 0.5
+)");
+  const std::string head = R"(atom_style granular
+atom_modify map array
+boundary f f f
+units si
+)";
+  const std::string physics = R"(fix m1 all property/global youngsModulus peratomtype 5.e6
+fix m2 all property/global poissonsRatio peratomtype 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 1e-5
+fix integr all nve/sphere
+thermo_style custom step atoms ke
+thermo_modify format float %.17g
+thermo 10
+)";
+  dir.write("in.full", head + "read_data two.data\n" + physics + "run 40\n");
+  dir.write("in.first", head + "read_data two.data\n" + physics + "run 20\nwrite_restart r.*\n");
+  dir.write("in.second", head + "read_restart r.20\n" + physics + "run 20\n");
+  const auto full = e2e::run(dir, {"-in", "in.full", "-log", "log.full"});
+  REQUIRE_MESSAGE(full.exit_code == 0, full.err);
+  REQUIRE(e2e::run(dir, {"-in", "in.first", "-log", "none"}).exit_code == 0);
+  const auto second = e2e::run(dir, {"-in", "in.second", "-log", "log.second"});
+  REQUIRE_MESSAGE(second.exit_code == 0, second.err);
+  // The overlapping pair pushes apart; the continued run gives the same last row.
+  const std::string a = dir.read("log.full"), b = dir.read("log.second");
+  const auto last_row = [](const std::string& log) {
+    const auto at = log.find("\n      40 ");
+    return at == std::string::npos ? std::string() : log.substr(at, log.find('\n', at + 1) - at);
+  };
+  CHECK_FALSE(last_row(a).empty());
+  CHECK(last_row(a) == last_row(b));
+
+  dir.write("bad.data", R"(t
+
+1 atoms
+1 atom types
+
+0 1 xlo xhi
+0 1 ylo yhi
+0 1 zlo zhi
+
+Atoms
+
+1.5 1 0.1 2500 0.5 0.5 0.5
+)");
+  dir.write("in.bad", head + "read_data bad.data\n");
+  const auto bad = e2e::run(dir, {"-in", "in.bad", "-log", "none"});
+  CHECK(bad.exit_code != 0);
+  CHECK(bad.err.find("bad.data:12: expected an integer atom id, got '1.5'") != std::string::npos);
+}

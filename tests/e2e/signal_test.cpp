@@ -110,11 +110,11 @@ void check_stopped_run(const e2e::TempDir& dir, const std::string& signal_name,
   CHECK(log.find("servodem: stopped by " + signal_name) != std::string::npos);
   CHECK(log.rfind("Total wall time: ") != std::string::npos);
   CHECK(log.substr(log.size() - 1) == "\n");
-  // The thermo rows up to the stop are all there.
+  // The thermo rows up to the stop are all there, and the last one is the stop step's.
   const auto rows = restart_scene::rows_by_step(log);
   REQUIRE(!rows.empty());
-  CHECK(rows.rbegin()->first == step / 10 * 10);
-  CHECK(rows.size() == static_cast<std::size_t>(step / 10 + 1));
+  CHECK(rows.rbegin()->first == step);
+  CHECK(rows.size() == static_cast<std::size_t>(step / 10 + 1 + (step % 10 != 0 ? 1 : 0)));
   // The final restart file reads back and holds the stop step.
   REQUIRE(dir.exists(rs));
   const e2e::RunResult info = e2e::run(dir, {"restart-info", rs});
