@@ -39,32 +39,44 @@ namespace {
 
 /// Touching contacts found by the distance pass and not yet evaluated, as structure of arrays
 /// so that two consecutive entries load as one packed value. A block of them is evaluated two
-/// at a time (Pd2 lanes), then its forces are added in list order, so the sums are the same
-/// bits as evaluating and adding each contact in turn.
+/// at a time (Pd2 lanes), and each pair's forces are added lane 0 first, so every sum takes
+/// the contacts in list order: the same bits as evaluating and adding each contact in turn.
 struct TouchingBlock {
-  static constexpr std::size_t capacity = 64;  // even; ~10 KB, stays in L1 with the results
+  static constexpr std::size_t capacity = 64;  // even; ~3.6 KB, stays in L1
   alignas(16) double dx[capacity], dy[capacity], dz[capacity], rsq[capacity];
   std::uint32_t i[capacity], j[capacity], k[capacity], coeff[capacity];
-  alignas(16) double fx[capacity], fy[capacity], fz[capacity];
-  alignas(16) double tix[capacity], tiy[capacity], tiz[capacity];
-  alignas(16) double tjx[capacity], tjy[capacity], tjz[capacity];
-  std::size_t count = 0;
 
-  void push(std::uint32_t pi, std::uint32_t pj, std::uint32_t pk, std::uint32_t pcoeff,
-            const Vec3& d, double r2) {
-    const std::size_t b = count++;
+  void set(std::size_t b, std::uint32_t pi, std::uint32_t pj, std::uint32_t pk,
+           std::uint32_t pcoeff, const Vec3& d, double r2) {
     dx[b] = d.x, dy[b] = d.y, dz[b] = d.z, rsq[b] = r2;
     i[b] = pi, j[b] = pj, k[b] = pk, coeff[b] = pcoeff;
   }
   /// An odd block's last lane gets a copy of the last contact (same history address, so its
-  /// history write is the same bits); its results are never added.
-  void pad() {
+  /// history write is the same bits); its forces are not added.
+  void pad(std::size_t count) {
     if (count % 2 == 0) return;
     const std::size_t b = count - 1;
-    push(i[b], j[b], k[b], coeff[b], Vec3{dx[b], dy[b], dz[b]}, rsq[b]);
-    --count;
+    set(count, i[b], j[b], k[b], coeff[b], Vec3{dx[b], dy[b], dz[b]}, rsq[b]);
   }
 };
+
+/// Adds lane L's force and torques to the two particles (the force on j is -force_i).
+template <int L>
+SERVODEM_FORCE_INLINE void add_lane(Vec3* __restrict f, Vec3* __restrict torque, std::uint32_t i,
+                                    std::uint32_t j, const Vec3x2& force, const Vec3x2& torque_i,
+                                    const Vec3x2& torque_j) {
+  if constexpr (L == 0) {
+    f[i] += force.lane0();
+    f[j] -= force.lane0();
+    torque[i] += torque_i.lane0();
+    torque[j] += torque_j.lane0();
+  } else {
+    f[i] += force.lane1();
+    f[j] -= force.lane1();
+    torque[i] += torque_i.lane1();
+    torque[j] += torque_j.lane1();
+  }
+}
 
 template <class Law, bool Periodic>
 void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings,
@@ -93,11 +105,12 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
   const contact::ModelSettings local_settings = settings;
 
   TouchingBlock block;
-  // Evaluates the block's contacts two at a time, then adds their forces and torques in the
+  std::size_t pending = 0;  // touching contacts in the block
+  // Evaluates the block's contacts two at a time and adds their forces and torques in the
   // order they were found (the order of the list).
-  auto flush = [&] {
-    block.pad();
-    for (std::size_t b = 0; b < block.count; b += 2) {
+  auto flush = [&](std::size_t count) {
+    block.pad(count);
+    for (std::size_t b = 0; b < count; b += 2) {
       const std::uint32_t i0 = block.i[b], i1 = block.i[b + 1];
       const std::uint32_t j0 = block.j[b], j1 = block.j[b + 1];
       contact::BasicContactGeometry<Pd2> g;
@@ -128,25 +141,11 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
           hs > 0 ? history + static_cast<std::size_t>(block.k[b + 1]) * hs : nullptr};
       contact::BasicContactResult<Pd2> r;
       Law::evaluate(local_settings, pc, g, dt, h, update_history, r);
-      r.force_i.x.store(block.fx + b);
-      r.force_i.y.store(block.fy + b);
-      r.force_i.z.store(block.fz + b);
-      r.torque_i.x.store(block.tix + b);
-      r.torque_i.y.store(block.tiy + b);
-      r.torque_i.z.store(block.tiz + b);
-      r.torque_j.x.store(block.tjx + b);
-      r.torque_j.y.store(block.tjy + b);
-      r.torque_j.z.store(block.tjz + b);
+      // Lane 0 first: list order. Lane 1 of an odd block's last pair is padding.
+      add_lane<0>(f, torque, i0, j0, r.force_i, r.torque_i, r.torque_j);
+      if (b + 1 == count) break;
+      add_lane<1>(f, torque, i1, j1, r.force_i, r.torque_i, r.torque_j);
     }
-    for (std::size_t b = 0; b < block.count; ++b) {
-      const std::uint32_t i = block.i[b], j = block.j[b];
-      const Vec3 force{block.fx[b], block.fy[b], block.fz[b]};
-      f[i] += force;
-      f[j] -= force;
-      torque[i] += Vec3{block.tix[b], block.tiy[b], block.tiz[b]};
-      torque[j] += Vec3{block.tjx[b], block.tjy[b], block.tjz[b]};
-    }
-    block.count = 0;
   };
 
   std::int64_t touching = 0;
@@ -172,12 +171,15 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
         continue;
       }
       ++touching;
-      block.push(static_cast<std::uint32_t>(i), j, k, row + static_cast<std::uint32_t>(type[j] - 1),
-                 d, rsq);
-      if (block.count == TouchingBlock::capacity) flush();
+      block.set(pending++, static_cast<std::uint32_t>(i), j, k,
+                row + static_cast<std::uint32_t>(type[j] - 1), d, rsq);
+      if (pending == TouchingBlock::capacity) {
+        flush(pending);
+        pending = 0;
+      }
     }
   }
-  flush();
+  flush(pending);
   sim.touching_pairs = touching;
 }
 
