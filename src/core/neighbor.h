@@ -102,7 +102,9 @@ inline void CellGrid::window(int d, double c, double reach, int& first, int& cou
   const double b = std::floor((c + reach - lo_[d]) * inv_width_[d]);
   whole = false;
   if (periodic_[d]) {
-    if (!(b - a + 1.0 < n_[d])) {  // also NaN (a corrupt input): scan the whole dimension
+    // Also NaN or a centre far outside the box (a corrupt input, no int for its cell): scan
+    // the whole dimension.
+    if (!(b - a + 1.0 < n_[d]) || !(std::fabs(a) < 1e9)) {
       first = 0;
       count = n_[d];
       whole = true;
