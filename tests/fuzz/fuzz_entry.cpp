@@ -108,12 +108,19 @@ class Sandbox {
       std::abort();
     }
     path_ = name.data();
-    fs::current_path(path_);
+    home_ = fs::current_path();
   }
   ~Sandbox() {
     std::error_code ec;
-    fs::current_path(path_.parent_path(), ec);
+    fs::current_path(home_, ec);
     fs::remove_all(path_, ec);
+  }
+
+  /// Back to the folder the program started in, so that libFuzzer's relative corpus and
+  /// artifact paths keep working between inputs.
+  void leave() {
+    std::error_code ec;
+    fs::current_path(home_, ec);
   }
 
   /// Empties the folder and writes the scene files again.
@@ -134,7 +141,7 @@ class Sandbox {
   }
 
  private:
-  fs::path path_;
+  fs::path path_, home_;
 };
 
 Sandbox& sandbox() {
@@ -280,6 +287,7 @@ bool parses(const std::vector<std::uint8_t>& bytes) {
 void run_script(const std::uint8_t* data, std::size_t size) {
   sandbox().reset();
   run_text("in.fuzz", std::string(reinterpret_cast<const char*>(data), size));
+  sandbox().leave();
 }
 
 void run_restart(const std::uint8_t* data, std::size_t size) {
@@ -287,10 +295,12 @@ void run_restart(const std::uint8_t* data, std::size_t size) {
   std::vector<std::uint8_t> bytes(data, data + size);
   parses(bytes);
   repair_checksums(bytes);
-  if (!parses(bytes)) return;
-  Sandbox::write("fuzz.restart",
-                 std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
-  run_text("in.restart", restart_script());
+  if (parses(bytes)) {
+    Sandbox::write("fuzz.restart",
+                   std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    run_text("in.restart", restart_script());
+  }
+  sandbox().leave();
 }
 
 void write_restart_seeds(const std::string& folder) {
@@ -312,6 +322,7 @@ void write_restart_seeds(const std::string& folder) {
     if (!fs::exists(name)) finding("restart seed not written", name);
     fs::copy_file(name, out / name, fs::copy_options::overwrite_existing);
   }
+  sandbox().leave();
 }
 
 }  // namespace servodem::fuzz
