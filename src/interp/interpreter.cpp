@@ -288,7 +288,19 @@ void Interpreter::cmd_if(Command& c) {
       script::substitute(condition, variables_);
       if (condition.text.find_first_not_of(" \t") == std::string::npos)
         script_error(b.condition->span, "empty condition in if");
-      if (variables_.evaluate_formula(condition) == 0.0) continue;
+      double truth = 0.0;
+      try {
+        truth = variables_.evaluate_formula(condition);
+      } catch (Error& e) {
+        // `if "${mode} == yes"` is a common wish, but LIGGGHTS 3.8 compares numbers only.
+        if (e.message().rfind("unknown thermo keyword", 0) == 0)
+          e.add_note(
+              "if compares numbers, as in LIGGGHTS 3.8 (which has no string comparison): "
+              "give the choice a number, e.g. `variable use_servo equal 1` and "
+              "`if \"${use_servo} == 1\" then ...`");
+        throw;
+      }
+      if (truth == 0.0) continue;
     }
     ++if_depth_;
     try {

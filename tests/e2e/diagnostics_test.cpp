@@ -238,6 +238,15 @@ fix s all mesh/surface/stress/servo file nothere.stl type 1 com 0 0 0.04 ctrlPV 
 fix s all mesh/surface/stress/servo file nothere.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 1 target_val 5 vel_max 0.5
                                          ^~~~~~~~~~~
 )X"},
+    {R"X(variable mode string yes
+if "${mode} == yes" then "print yes"
+)X",
+     2,
+     R"X(in.27:2:16: error: unknown thermo keyword 'yes' in formula
+if "${mode} == yes" then "print yes"
+               ^~~
+note: if compares numbers, as in LIGGGHTS 3.8 (which has no string comparison): give the choice a number, e.g. `variable use_servo equal 1` and `if "${use_servo} == 1" then ...`
+)X"},
 };
 }  // namespace
 
