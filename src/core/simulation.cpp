@@ -11,6 +11,7 @@
 namespace servodem::core {
 
 std::uint32_t GroupTable::bit(const std::string& name) const {
+  if (name.empty()) return 0;  // free bits are named ""
   for (std::size_t k = 0; k < names_.size(); ++k)
     if (names_[k] == name) return 1u << k;
   return 0;
@@ -18,10 +19,21 @@ std::uint32_t GroupTable::bit(const std::string& name) const {
 
 std::uint32_t GroupTable::define(const std::string& name) {
   if (const std::uint32_t b = bit(name)) return b;
+  for (std::size_t k = 1; k < names_.size(); ++k)
+    if (names_[k].empty()) {
+      names_[k] = name;
+      return 1u << k;
+    }
   if (names_.size() >= 32)
     setup_error(fmt::format("too many groups (32 at most) when defining '{}'", name));
   names_.push_back(name);
   return 1u << (names_.size() - 1);
+}
+
+void GroupTable::remove(const std::string& name) {
+  for (std::size_t k = 1; k < names_.size(); ++k)
+    if (names_[k] == name) names_[k].clear();
+  while (names_.size() > 1 && names_.back().empty()) names_.pop_back();
 }
 
 void Simulation::set_timestep(double new_dt) {

@@ -24,8 +24,13 @@ class GroupTable {
   GroupTable() { names_.push_back("all"); }
   /// The bit of a group, or 0 if there is none of that name.
   std::uint32_t bit(const std::string& name) const;
-  /// Finds or creates a group; throws a setup error beyond 32 groups.
+  /// Finds or creates a group (in the first free bit); throws a setup error beyond 32 groups.
   std::uint32_t define(const std::string& name);
+  /// Frees a group's bit (`group ID delete`); the caller clears it from the particles.
+  void remove(const std::string& name);
+  /// Appends the next bit as it was in a restart file ("" for a free bit).
+  void restore_slot(const std::string& name) { names_.push_back(name); }
+  /// Names by bit; "" marks a bit freed by `group delete`.
   const std::vector<std::string>& names() const { return names_; }
 
  private:

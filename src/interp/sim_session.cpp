@@ -539,7 +539,22 @@ void SimulationSession::cmd_group(Command& c) {
   const std::string style = c.args.choice(
       "a group style", {"region", "type", "id", "delete", "subtract", "union", "intersect"});
   if (style == "delete") {
-    c.args.fail(c.args.previous(), "group delete is not supported yet");
+    c.args.expect_end();
+    if (name.text == "all") c.args.fail(name, "the group 'all' cannot be deleted");
+    const std::uint32_t bit = fix::group_bit_or_error(sim_, name, c.args);
+    // As LIGGGHTS: a group that a fix, compute or dump works on stays.
+    const auto in_use = [&](const std::string& what) {
+      c.args.fail(name, fmt::format("group '{}' cannot be deleted: {} uses it", name.text, what));
+    };
+    for (const auto& f : sim_.fixes)
+      if (f->groupbit == bit) in_use(fmt::format("fix {} ({})", f->id, f->style));
+    for (const auto& k : sim_.computes)
+      if (k->groupbit == bit) in_use(fmt::format("compute {} ({})", k->id, k->style));
+    for (const auto& d : dumps_)
+      if (d->settings().groupbit == bit) in_use(fmt::format("dump {}", d->settings().id));
+    for (std::uint32_t& m : sim_.particles.mask) m &= ~bit;
+    sim_.groups.remove(name.text);
+    return;
   }
   if (name.text == "all") c.args.fail(name, "the group 'all' cannot be changed");
   const std::uint32_t bit = sim_.groups.define(name.text);

@@ -737,7 +737,8 @@ RestartMeta restore_meta(core::Simulation& sim, const RestartFile& file) {
   sim.dt_set = m.dt_set;
   sim.ntypes = m.ntypes;
   sim.box = m.box;
-  for (std::size_t k = existing.size(); k < m.groups.size(); ++k) sim.groups.define(m.groups[k]);
+  for (std::size_t k = existing.size(); k < m.groups.size(); ++k)
+    sim.groups.restore_slot(m.groups[k]);  // bit k as in the file (free bits included)
   sim.forces_current = m.forces_current;
   sim.newton_pair = m.newton_pair;
   sim.ghost_velocities = m.ghost_velocities;
@@ -915,7 +916,7 @@ std::string describe_restart(const RestartFile& file) {
   out += fmt::format("atom types     {}\n", m.ntypes);
   out += fmt::format("particles      {}\n", m.meta.particles);
   std::string groups;
-  for (const auto& g : m.groups) groups += (groups.empty() ? "" : " ") + g;
+  for (const auto& g : m.groups) groups += (groups.empty() ? "" : " ") + (g.empty() ? "(free)" : g);
   out += fmt::format("groups         {}\n", groups);
   std::string fixes;
   for (const auto& [id, style] : m.meta.fixes)

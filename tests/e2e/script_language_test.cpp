@@ -94,3 +94,53 @@ TEST_CASE("the same script gives the same digits twice") {
   REQUIRE(ra.exit_code == 0);
   CHECK(e2e::thermo_row_lines(ra.log) == e2e::thermo_row_lines(rb.log));
 }
+
+TEST_CASE("group delete frees the group's bit; a group in use stays") {
+  e2e::TempDir dir;
+  const std::string head = R"(units si
+atom_style granular
+region box block 0 1 0 1 0 1
+create_box 1 box
+create_atoms 1 single 0.5 0.5 0.5
+create_atoms 1 single 0.2 0.5 0.5
+group one id 1
+group two id 2
+group one delete
+)";
+  // 'three' takes the freed bit; the particles of 'one' are no longer in any group but all.
+  dir.write("in.ok", head + R"(group three id 1 2
+group one id 2
+set group one diameter 0.2
+write_restart g.rst
+)");
+  const auto ok = e2e::run(dir, {"-in", "in.ok", "-log", "none", "-echo", "none"});
+  REQUIRE_MESSAGE(ok.exit_code == 0, ok.err);
+  CHECK(ok.out.find("2 atoms in group three") != std::string::npos);
+  CHECK(ok.out.find("1 atoms in group one") != std::string::npos);
+  const auto info = e2e::run(dir, {"restart-info", "g.rst"});
+  CHECK(info.out.find("groups         all three two one") != std::string::npos);
+
+  // Read back: the freed-and-reused bits keep their groups.
+  dir.write("in.read", R"(read_restart g.rst
+group one delete
+group two delete
+write_restart h.rst
+)");
+  const auto rd = e2e::run(dir, {"-in", "in.read", "-log", "none", "-echo", "none"});
+  REQUIRE_MESSAGE(rd.exit_code == 0, rd.err);
+  const auto info2 = e2e::run(dir, {"restart-info", "h.rst"});
+  CHECK(info2.out.find("groups         all three\n") != std::string::npos);
+
+  dir.write("in.used", head + "fix g two gravity 9.81 vector 0 0 -1\ngroup two delete\n");
+  const auto used = e2e::run(dir, {"-in", "in.used", "-log", "none", "-echo", "none"});
+  CHECK(used.exit_code == 2);
+  CHECK(used.err.find("in.used:11:7: error: group 'two' cannot be deleted: fix g (gravity) uses "
+                      "it") != std::string::npos);
+  dir.write("in.all", head + "group all delete\n");
+  CHECK(e2e::run(dir, {"-in", "in.all", "-log", "none"})
+            .err.find("the group 'all' cannot be deleted") != std::string::npos);
+  dir.write("in.typo", head + "group tow delete\n");
+  const auto typo = e2e::run(dir, {"-in", "in.typo", "-log", "none", "-echo", "none"});
+  CHECK(typo.exit_code == 2);
+  CHECK(typo.err.find("did you mean 'two'") != std::string::npos);
+}
