@@ -90,6 +90,53 @@ class SimulationSession::Context : public script::ExpressionContext {
     columns_.clear();
     return sim_.particles.size();
   }
+  double group_value(const script::GroupQuery& q, const SourceSpan& where) override {
+    const std::uint32_t bit = sim_.groups.bit(q.group);
+    if (!bit)
+      script_error(where, fmt::format("unknown group '{}' in {}(){}", q.group, q.function,
+                                      did_you_mean(q.group, sim_.groups.names())));
+    const core::Region* region = nullptr;
+    if (!q.region.empty()) {
+      auto it = sim_.regions.find(q.region);
+      if (it == sim_.regions.end()) {
+        std::vector<std::string> names;
+        for (const auto& [id, r] : sim_.regions) names.push_back(id);
+        script_error(where, fmt::format("unknown region '{}' in {}(){}", q.region, q.function,
+                                        did_you_mean(q.region, names)));
+      }
+      region = it->second.get();
+    }
+    const core::Particles& p = sim_.particles;
+    const int dim = q.detail.empty() ? 0 : q.detail[0] - 'x';
+    const bool lowest = q.detail.size() == 4 && q.detail.compare(1, 3, "min") == 0;
+    // Sums in particle order, as thermo's: the same digits every run.
+    double count = 0, mass = 0, weighted = 0, sum = 0;
+    // An empty group's bound is ±1e20, as LAMMPS' group bounds start.
+    double bound = lowest ? 1e20 : -1e20;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!(p.mask[i] & bit) || (region && !region->inside(p.x[i]))) continue;
+      count += 1;
+      mass += p.mass[i];
+      if (q.function == "xcm") {
+        weighted +=
+            p.mass[i] * (p.x[i][dim] + p.image[i][dim] * sim_.box.length(dim));  // unwrapped
+      } else if (q.function == "vcm") {
+        weighted += p.mass[i] * p.v[i][dim];
+      } else if (q.function == "fcm") {
+        sum += p.f[i][dim];
+      } else if (q.function == "ke") {
+        sum += p.mass[i] * norm2(p.v[i]);
+      } else if (q.function == "bound") {
+        bound = lowest ? std::min(bound, p.x[i][dim]) : std::max(bound, p.x[i][dim]);
+      }
+    }
+    if (q.function == "count") return count;
+    if (q.function == "mass") return mass;
+    if (q.function == "xcm" || q.function == "vcm") return mass > 0 ? weighted / mass : 0.0;
+    if (q.function == "fcm") return sum;
+    if (q.function == "ke") return 0.5 * sum;
+    return bound;
+  }
   double ramp_fraction(const SourceSpan& where) override {
     if (!sim_.running) script_error(where, "ramp() can only be used during a run");
     const double span = static_cast<double>(sim_.ramp_end - sim_.ramp_begin);

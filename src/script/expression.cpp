@@ -42,6 +42,10 @@ int NoSimulationContext::resolve_atom_fix(std::string_view id, int, const Source
   no_simulation(where, fmt::format("fix reference 'f_{}'", id));
 }
 double NoSimulationContext::atom_value(int, std::size_t) { return 0.0; }
+double NoSimulationContext::group_value(const GroupQuery& query, const SourceSpan& where) {
+  script_error(where, fmt::format("'{}()' reads particles: no simulation box yet", query.function));
+}
+
 double NoSimulationContext::ramp_fraction(const SourceSpan& where) {
   script_error(where, "ramp() can only be used during a run");
 }
@@ -106,6 +110,7 @@ enum class NodeKind {
   fix,         // f_ID, f_ID[i]
   atom_by_id,  // x[5]
   variable,    // v_name
+  group,       // count(all), xcm(bed,z), bound(all,zmax,top)
 };
 
 enum class BinOp { add, sub, mul, div, mod, pow, lt, le, gt, ge, eq, ne, land, lor };
@@ -202,6 +207,7 @@ struct Node {
   std::string name;     // keyword, ID, field or variable name
   long long index = 0;  // c_/f_ vector index (0 = scalar) or particle id
   SourceSpan span;
+  GroupQuery group;                       // NodeKind::group
   std::unique_ptr<FormulaRandom> random;  // random()/normal(): created on first use
   // Atom-style binding, refreshed on each evaluate_atoms.
   bool per_atom = false;
@@ -516,8 +522,74 @@ class Parser {
     return add(std::move(n));
   }
 
+  // count(g), mass(g), ke(g), xcm(g,dim), vcm(g,dim), fcm(g,dim), bound(g,xmin…), each with
+  // an optional region: the arguments are names, not formulas.
+  int parse_group_function(const std::string& name, std::size_t begin) {
+    const SourceSpan name_span = span_of(begin, begin + name.size());
+    const bool with_detail = name == "xcm" || name == "vcm" || name == "fcm" || name == "bound";
+    Node n;
+    n.kind = NodeKind::group;
+    n.name = name;
+    n.group.function = name;
+    advance();  // past '('
+    std::vector<std::string> words;
+    while (true) {
+      if (tok_.kind != Tok::name)
+        error_here(fmt::format("expected a {} in '{}(', got '{}'",
+                               words.empty() ? "group name" : "name", name, tok_.text));
+      words.push_back(tok_.text);
+      advance();
+      if (tok_.kind == Tok::comma) {
+        advance();
+        continue;
+      }
+      if (tok_.kind == Tok::rparen) break;
+      if (tok_.kind == Tok::end)
+        script_error(name_span, fmt::format("missing ')' to close '{}('", name));
+      error_here(
+          fmt::format("expected ',' or ')' in the arguments of '{}', got '{}'", name, tok_.text));
+    }
+    const std::size_t close_end = tok_.end;
+    advance();
+    n.span = span_of(begin, close_end);
+    const std::size_t fixed = with_detail ? 2 : 1;
+    if (words.size() < fixed || words.size() > fixed + 1)
+      script_error(n.span,
+                   fmt::format("'{}' takes {}, got {} argument{}", name,
+                               with_detail ? (name == "bound" ? "a group, xmin|xmax|ymin|ymax|zmin|"
+                                                                "zmax and an optional region"
+                                                              : "a group, x|y|z and an optional "
+                                                                "region")
+                                           : "a group and an optional region",
+                               words.size(), words.size() == 1 ? "" : "s"));
+    n.group.group = words[0];
+    if (with_detail) {
+      n.group.detail = words[1];
+      const std::vector<std::string> allowed =
+          name == "bound" ? std::vector<std::string>{"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"}
+                          : std::vector<std::string>{"x", "y", "z"};
+      if (std::find(allowed.begin(), allowed.end(), words[1]) == allowed.end())
+        script_error(n.span, fmt::format("'{}' needs {} as its second argument, got '{}'", name,
+                                         name == "bound" ? "xmin, xmax, ymin, ymax, zmin or zmax"
+                                                         : "x, y or z",
+                                         words[1]));
+    }
+    if (words.size() == fixed + 1) n.group.region = words[fixed];
+    return add(std::move(n));
+  }
+
   int parse_function(const std::string& name, std::size_t begin) {
     const SourceSpan name_span = span_of(begin, begin + name.size());
+    static const char* const group_functions[] = {"count", "mass", "ke",   "xcm",
+                                                  "vcm",   "fcm",  "bound"};
+    for (const char* g : group_functions)
+      if (name == g) return parse_group_function(name, begin);
+    for (const char* g : {"charge", "gyration", "angmom", "torque", "inertia", "omega"})
+      if (name == g)
+        script_error(name_span,
+                     fmt::format("the group function '{}()' is not supported; count, mass, ke, "
+                                 "xcm, vcm, fcm and bound are",
+                                 name));
     const FuncInfo* info = nullptr;
     for (const auto& f : functions)
       if (name == f.name) info = &f;
@@ -616,6 +688,8 @@ class Evaluator {
         return ctx_.atom_value_by_id(n.name, n.index, n.span);
       case NodeKind::variable:
         return vars_.variable_value(n.name, n.span);
+      case NodeKind::group:
+        return ctx_.group_value(n.group, n.span);
     }
     return 0.0;
   }
@@ -875,6 +949,12 @@ void write_node(const Expression::Tree& t, int i, std::string& out) {
       return;
     case NodeKind::variable:
       out += "v_" + n.name;
+      return;
+    case NodeKind::group:
+      out += n.name + "(" + n.group.group;
+      if (!n.group.detail.empty()) out += "," + n.group.detail;
+      if (!n.group.region.empty()) out += "," + n.group.region;
+      out += ")";
       return;
   }
 }

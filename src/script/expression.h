@@ -16,6 +16,15 @@
 
 namespace servodem::script {
 
+/// A group function of a formula: count(g), mass(g), ke(g), xcm(g,dim), vcm(g,dim),
+/// fcm(g,dim), bound(g,xmin|xmax|…), each with an optional region as last argument.
+struct GroupQuery {
+  std::string function;  ///< count, mass, ke, xcm, vcm, fcm or bound
+  std::string group;
+  std::string detail;  ///< x|y|z for xcm/vcm/fcm; xmin … zmax for bound; else ""
+  std::string region;  ///< "" = no region
+};
+
 /// The simulation as formulas see it. The interpreter layer implements it; every method may
 /// throw a servodem::Error (use the span given) when the name is unknown or not available.
 class ExpressionContext {
@@ -46,6 +55,9 @@ class ExpressionContext {
   virtual std::size_t atom_count() = 0;
   /// (step - run start) / (run length) for ramp(); throws between runs.
   virtual double ramp_fraction(const SourceSpan& where) = 0;
+  /// A group function's value (count [-], mass [kg], ke [J], xcm [m], vcm [m/s], fcm [N],
+  /// bound [m]).
+  virtual double group_value(const GroupQuery& query, const SourceSpan& where) = 0;
 };
 
 /// A context without a simulation: every simulation reference is an error at its span.
@@ -62,6 +74,7 @@ class NoSimulationContext : public ExpressionContext {
   double atom_value(int handle, std::size_t index) override;
   std::size_t atom_count() override { return 0; }
   double ramp_fraction(const SourceSpan& where) override;
+  double group_value(const GroupQuery& query, const SourceSpan& where) override;
 };
 
 /// How formulas reach `v_name`; the variable store implements it (and detects cycles).

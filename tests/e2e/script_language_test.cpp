@@ -144,3 +144,43 @@ write_restart h.rst
   CHECK(typo.exit_code == 2);
   CHECK(typo.err.find("did you mean 'two'") != std::string::npos);
 }
+
+TEST_CASE("group functions: count, mass, xcm, bound, ke, with a region; bad arguments named") {
+  e2e::TempDir dir;
+  dir.write("in.gf", R"(units si
+atom_style granular
+region box block 0 1 0 1 0 1
+create_box 1 box
+create_atoms 1 single 0.5 0.5 0.5
+create_atoms 1 single 0.2 0.4 0.7
+set atom 2 diameter 0.2 density 1000
+velocity all set 1 0 0
+region top block 0 1 0 1 0.6 1
+group two id 2
+group none id 3
+variable n equal count(all)
+variable nt equal count(all,top)
+variable m equal mass(two)
+variable zc equal xcm(all,z)
+variable vx equal vcm(two,x)
+variable zmax equal bound(all,zmax)
+variable empty equal bound(none,xmin)
+variable k equal ke(all)
+print "n ${n} nt ${nt} m ${m} zc ${zc} vx ${vx} zmax ${zmax} empty ${empty} ke ${k}"
+)");
+  const auto r = e2e::run(dir, {"-in", "in.gf", "-log", "none", "-echo", "none"});
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  // m2 = 4/3 π 0.1³ 1000; m1 = 4/3 π 0.5³ (create_atoms: diameter 1, density 1).
+  CHECK(r.out.find("n 2 nt 1 m 4.18879020478639 zc 0.677777777777778 vx 1 zmax 0.7 empty 1e+20 "
+                   "ke 2.35619449019235") != std::string::npos);
+  dir.write("in.bad",
+            "region box block 0 1 0 1 0 1\ncreate_box 1 box\n"
+            "variable z equal xcm(al,z)\nprint ${z}\n");
+  const auto bad = e2e::run(dir, {"-in", "in.bad", "-log", "none", "-echo", "none"});
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("unknown group 'al' in xcm(), did you mean 'all'?") != std::string::npos);
+  dir.write("in.gyr", "variable g equal gyration(all)\n");
+  const auto gyr = e2e::run(dir, {"-in", "in.gyr", "-log", "none", "-echo", "none"});
+  CHECK(gyr.err.find("in.gyr:1:18: error: the group function 'gyration()' is not supported") !=
+        std::string::npos);
+}
