@@ -522,6 +522,20 @@ class Parser {
     return add(std::move(n));
   }
 
+  // After an argument of `name(`: true past a ',' (another argument follows), false at the
+  // closing ')', else an error.
+  bool next_argument(const std::string& name, const SourceSpan& name_span) {
+    if (tok_.kind == Tok::comma) {
+      advance();
+      return true;
+    }
+    if (tok_.kind == Tok::rparen) return false;
+    if (tok_.kind == Tok::end)
+      script_error(name_span, fmt::format("missing ')' to close '{}('", name));
+    error_here(
+        fmt::format("expected ',' or ')' in the arguments of '{}', got '{}'", name, tok_.text));
+  }
+
   // count(g), mass(g), ke(g), xcm(g,dim), vcm(g,dim), fcm(g,dim), bound(g,xmin…), each with
   // an optional region: the arguments are names, not formulas.
   int parse_group_function(const std::string& name, std::size_t begin) {
@@ -539,15 +553,7 @@ class Parser {
                                words.empty() ? "group name" : "name", name, tok_.text));
       words.push_back(tok_.text);
       advance();
-      if (tok_.kind == Tok::comma) {
-        advance();
-        continue;
-      }
-      if (tok_.kind == Tok::rparen) break;
-      if (tok_.kind == Tok::end)
-        script_error(name_span, fmt::format("missing ')' to close '{}('", name));
-      error_here(
-          fmt::format("expected ',' or ')' in the arguments of '{}', got '{}'", name, tok_.text));
+      if (!next_argument(name, name_span)) break;
     }
     const std::size_t close_end = tok_.end;
     advance();
@@ -611,15 +617,7 @@ class Parser {
         const int arg = parse_level(0);
         if (count < 3) n.args[static_cast<std::size_t>(count)] = arg;
         ++count;
-        if (tok_.kind == Tok::comma) {
-          advance();
-          continue;
-        }
-        if (tok_.kind == Tok::rparen) break;
-        if (tok_.kind == Tok::end)
-          script_error(name_span, fmt::format("missing ')' to close '{}('", name));
-        error_here(
-            fmt::format("expected ',' or ')' in the arguments of '{}', got '{}'", name, tok_.text));
+        if (!next_argument(name, name_span)) break;
       }
     }
     const std::size_t close_end = tok_.end;
