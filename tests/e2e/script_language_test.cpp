@@ -95,7 +95,7 @@ TEST_CASE("the same script gives the same digits twice") {
   CHECK(e2e::thermo_row_lines(ra.log) == e2e::thermo_row_lines(rb.log));
 }
 
-TEST_CASE("group delete frees the group's bit; a group in use stays") {
+TEST_CASE("group delete frees the group's bit, a group in use stays") {
   e2e::TempDir dir;
   const std::string head = R"(units si
 atom_style granular
@@ -145,7 +145,7 @@ write_restart h.rst
   CHECK(typo.err.find("did you mean 'two'") != std::string::npos);
 }
 
-TEST_CASE("group functions: count, mass, xcm, bound, ke, with a region; bad arguments named") {
+TEST_CASE("group functions: count, mass, xcm, bound, ke, with a region, and bad arguments named") {
   e2e::TempDir dir;
   dir.write("in.gf", R"(units si
 atom_style granular
