@@ -672,8 +672,12 @@ class Evaluator {
         return -eval(n.args[0]);
       case NodeKind::logical_not:
         return eval(n.args[0]) == 0.0 ? 1.0 : 0.0;
-      case NodeKind::binary:
-        return binary(n, eval(n.args[0]), eval(n.args[1]));
+      case NodeKind::binary: {
+        // Left operand first, as LIGGGHTS: function arguments have no order in C++, and
+        // compilers differ (the first error must not depend on the compiler).
+        const double left = eval(n.args[0]);
+        return binary(n, left, eval(n.args[1]));
+      }
       case NodeKind::function:
         return function(n, [&](int k) { return eval(n.args[static_cast<std::size_t>(k)]); });
       case NodeKind::thermo:

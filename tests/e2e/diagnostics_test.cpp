@@ -242,9 +242,10 @@ fix s all mesh/surface/stress/servo file nothere.stl type 1 com 0 0 0.04 ctrlPV 
 if "${mode} == yes" then "print yes"
 )X",
      2,
-     R"X(in.27:2:16: error: unknown thermo keyword 'yes' in formula
+     R"X(in.27:2:5: error: unknown thermo keyword 'yes' in formula
 if "${mode} == yes" then "print yes"
-               ^~~
+    ^~~~~~~
+note: expanded from '${mode}'; variable 'mode' defined at in.27:1:10
 note: if compares numbers, as in LIGGGHTS 3.8 (which has no string comparison): give the choice a number, e.g. `variable use_servo equal 1` and `if "${use_servo} == 1" then ...`
 )X"},
 };
@@ -259,8 +260,10 @@ TEST_CASE("simulation commands report bad input at the word, with what was expec
     const auto r = e2e::run(dir, {"-in", "in.bad", "-log", "none", "-screen", "none"});
     std::string expected = c.message;
     // The cases were written with the script named in.N; the test names it in.bad.
-    const auto colon = expected.find(':');
-    expected = "in.bad" + expected.substr(colon);
+    const std::string written = "in." + std::to_string(index) + ":";
+    for (auto at = expected.find(written); at != std::string::npos;
+         at = expected.find(written, at + 1))
+      expected.replace(at, written.size(), "in.bad:");
     CAPTURE(index);
     CAPTURE(c.script);
     CHECK(r.exit_code == c.exit_code);
