@@ -42,7 +42,7 @@ namespace {
 /// at a time (Pd2 lanes), and each pair's forces are added lane 0 first, so every sum takes
 /// the contacts in list order: the same bits as evaluating and adding each contact in turn.
 struct TouchingBlock {
-  static constexpr std::size_t capacity = 64;  // even; ~3.6 KB, stays in L1
+  static constexpr std::size_t capacity = 64;  // even; 3 KB, stays in L1
   alignas(16) double dx[capacity], dy[capacity], dz[capacity], rsq[capacity];
   std::uint32_t i[capacity], j[capacity], k[capacity], coeff[capacity];
 
