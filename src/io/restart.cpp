@@ -699,8 +699,10 @@ MetaFields read_meta(const RestartFile& file) {
   m.pair_history_size = r.get_i32();
   expect_consumed(r);
   if (m.ntypes < 1) io_error(fmt::format("{}: {} atom types", r.what(), m.ntypes));
-  if (!(m.dt > 0) || m.step < 0 || m.meta.particles < 0 || m.sort_every < 0 ||
-      m.pair_history_size < 0)
+  // The time base (the step dt last changed at) lies in 0..step: time = atime + (step -
+  // atimestep)·dt must not overflow.
+  if (!(m.dt > 0) || m.step < 0 || m.atimestep < 0 || m.atimestep > m.step ||
+      m.meta.particles < 0 || m.sort_every < 0 || m.pair_history_size < 0)
     io_error(fmt::format("{}: impossible values (dt {}, step {}, {} particles)", r.what(), m.dt,
                          m.step, m.meta.particles));
   if (m.groups[0] != "all")

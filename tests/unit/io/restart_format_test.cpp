@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "io/restart.h"
@@ -262,4 +263,18 @@ TEST_CASE("reading missing files and directories, writing to a device or an unwr
   } catch (const Error& e) {
     CHECK(e.message().find("cannot create") != std::string::npos);
   }
+}
+
+TEST_CASE("a time base outside 0..step is a damaged file, not an overflow") {
+  // Found by CI's restart fuzzing: atimestep = -2^63 overflowed step - atimestep.
+  for (const std::int64_t atimestep :
+       {std::numeric_limits<std::int64_t>::min(), std::int64_t{-1}, std::int64_t{1235}}) {
+    Scene s;
+    s.sim.atimestep = atimestep;
+    CAPTURE(atimestep);
+    CHECK(load(image_of(s.sim)).find("impossible values") != std::string::npos);
+  }
+  Scene ok;
+  ok.sim.atimestep = ok.sim.step;
+  CHECK(load(image_of(ok.sim)).empty());
 }
