@@ -109,6 +109,16 @@ class SimulationSession::Context : public script::ExpressionContext {
     const core::Particles& p = sim_.particles;
     const int dim = q.detail.empty() ? 0 : q.detail[0] - 'x';
     const bool lowest = q.detail.size() == 4 && q.detail.compare(1, 3, "min") == 0;
+    // Resolved once, not per particle.
+    enum class Kind { count, mass, xcm, vcm, fcm, ke, bound };
+    const std::string& f = q.function;
+    const Kind kind = f == "count"  ? Kind::count
+                      : f == "mass" ? Kind::mass
+                      : f == "xcm"  ? Kind::xcm
+                      : f == "vcm"  ? Kind::vcm
+                      : f == "fcm"  ? Kind::fcm
+                      : f == "ke"   ? Kind::ke
+                                    : Kind::bound;
     // Sums in particle order, as thermo's: the same digits every run.
     double count = 0, mass = 0, weighted = 0, sum = 0;
     // An empty group's bound is ±1e20, as LAMMPS' group bounds start.
@@ -117,24 +127,42 @@ class SimulationSession::Context : public script::ExpressionContext {
       if (!(p.mask[i] & bit) || (region && !region->inside(p.x[i]))) continue;
       count += 1;
       mass += p.mass[i];
-      if (q.function == "xcm") {
-        weighted +=
-            p.mass[i] * (p.x[i][dim] + p.image[i][dim] * sim_.box.length(dim));  // unwrapped
-      } else if (q.function == "vcm") {
-        weighted += p.mass[i] * p.v[i][dim];
-      } else if (q.function == "fcm") {
-        sum += p.f[i][dim];
-      } else if (q.function == "ke") {
-        sum += p.mass[i] * norm2(p.v[i]);
-      } else if (q.function == "bound") {
-        bound = lowest ? std::min(bound, p.x[i][dim]) : std::max(bound, p.x[i][dim]);
+      switch (kind) {
+        case Kind::xcm:  // unwrapped across periodic boundaries
+          weighted += p.mass[i] * (p.x[i][dim] + p.image[i][dim] * sim_.box.length(dim));
+          break;
+        case Kind::vcm:
+          weighted += p.mass[i] * p.v[i][dim];
+          break;
+        case Kind::fcm:
+          sum += p.f[i][dim];
+          break;
+        case Kind::ke:
+          sum += p.mass[i] * norm2(p.v[i]);
+          break;
+        case Kind::bound:
+          bound = lowest ? std::min(bound, p.x[i][dim]) : std::max(bound, p.x[i][dim]);
+          break;
+        case Kind::count:
+        case Kind::mass:
+          break;
       }
     }
-    if (q.function == "count") return count;
-    if (q.function == "mass") return mass;
-    if (q.function == "xcm" || q.function == "vcm") return mass > 0 ? weighted / mass : 0.0;
-    if (q.function == "fcm") return sum;
-    if (q.function == "ke") return 0.5 * sum;
+    switch (kind) {
+      case Kind::count:
+        return count;
+      case Kind::mass:
+        return mass;
+      case Kind::xcm:
+      case Kind::vcm:
+        return mass > 0 ? weighted / mass : 0.0;
+      case Kind::fcm:
+        return sum;
+      case Kind::ke:
+        return 0.5 * sum;
+      case Kind::bound:
+        break;
+    }
     return bound;
   }
   double ramp_fraction(const SourceSpan& where) override {
