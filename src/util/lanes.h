@@ -63,7 +63,6 @@ inline Pd2 operator/(Pd2 a, Pd2 b) { return Pd2(_mm_div_pd(a.v, b.v)); }
 inline Pd2 operator-(Pd2 a) { return Pd2(_mm_xor_pd(a.v, _mm_set1_pd(-0.0))); }
 inline Mask2 operator<(Pd2 a, Pd2 b) { return {_mm_cmplt_pd(a.v, b.v)}; }
 inline Mask2 operator>(Pd2 a, Pd2 b) { return {_mm_cmpgt_pd(a.v, b.v)}; }
-inline Mask2 operator>=(Pd2 a, Pd2 b) { return {_mm_cmpge_pd(a.v, b.v)}; }
 /// Unordered-or-unequal, as scalar `!=` (true for NaN).
 inline Mask2 operator!=(Pd2 a, Pd2 b) { return {_mm_cmpneq_pd(a.v, b.v)}; }
 inline Mask2 operator&(Mask2 a, Mask2 b) { return {_mm_and_pd(a.m, b.m)}; }
@@ -102,7 +101,6 @@ inline Pd2 operator/(Pd2 a, Pd2 b) { return a /= b; }
 inline Pd2 operator-(Pd2 a) { return {-a.l[0], -a.l[1]}; }
 inline Mask2 operator<(Pd2 a, Pd2 b) { return {{a.l[0] < b.l[0], a.l[1] < b.l[1]}}; }
 inline Mask2 operator>(Pd2 a, Pd2 b) { return {{a.l[0] > b.l[0], a.l[1] > b.l[1]}}; }
-inline Mask2 operator>=(Pd2 a, Pd2 b) { return {{a.l[0] >= b.l[0], a.l[1] >= b.l[1]}}; }
 inline Mask2 operator!=(Pd2 a, Pd2 b) { return {{a.l[0] != b.l[0], a.l[1] != b.l[1]}}; }
 inline Mask2 operator&(Mask2 a, Mask2 b) { return {{a.b[0] && b.b[0], a.b[1] && b.b[1]}}; }
 inline bool any(Mask2 a) { return a.b[0] || a.b[1]; }
