@@ -43,8 +43,9 @@ if(SERVODEM_FUZZ)
   target_compile_options(servodem_warnings INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
-# One library per layer, lowest first; a layer links only the layers below it, so a wrong
-# include fails to build.
+# One library per layer, lowest first; a layer links exactly the layers its files include. All
+# layers share src/ as include path, so a wrong include of a header-only file would still build:
+# the ctest `layering` (tests/layering/check_layers.cmake) checks includes against link lists.
 function(servodem_layer name)
   cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

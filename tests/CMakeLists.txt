@@ -24,6 +24,15 @@ servodem_unit_tests(fix_mesh DEPS servodem_fix)
 servodem_unit_tests(io DEPS servodem_io)
 servodem_unit_tests(interp DEPS servodem_interp)
 
+# Layering (issue 15): every layer compiles with the whole src/ on its include path, so an
+# upward include of a header-only file would build; this check reads the includes and the link
+# lists instead. Its self-test plants bad includes in a copy of src/ and expects failures.
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/src
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
+add_test(NAME layering_selftest COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/src
+         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering_selftest
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers_selftest.cmake)
+
 add_subdirectory(bench)
 
 # End-to-end tests: the real binary on scripts (tests/e2e/*.cpp).

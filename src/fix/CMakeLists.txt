@@ -1,1 +1,1 @@
-servodem_layer(fix DEPS servodem_pair servodem_compute servodem_mesh servodem_script)
+servodem_layer(fix DEPS servodem_pair servodem_mesh servodem_contact servodem_core servodem_script servodem_util)

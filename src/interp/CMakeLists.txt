@@ -1,1 +1,1 @@
-servodem_layer(interp DEPS servodem_fix servodem_io servodem_script)
+servodem_layer(interp DEPS servodem_fix servodem_io servodem_pair servodem_compute servodem_core servodem_script servodem_util)

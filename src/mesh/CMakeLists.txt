@@ -1,1 +1,1 @@
-servodem_layer(mesh DEPS servodem_core Eigen3::Eigen assimp::assimp)
+servodem_layer(mesh DEPS servodem_util Eigen3::Eigen assimp::assimp)

@@ -1,1 +1,1 @@
-servodem_layer(pair DEPS servodem_core servodem_contact servodem_script)
+servodem_layer(pair DEPS servodem_contact servodem_core servodem_script servodem_util)
