@@ -126,7 +126,7 @@ class Expression {
   /// Canonical fully parenthesised form, e.g. "((2^3)^2)": for tests and grammar examples.
   std::string to_string() const;
 
-  struct Tree;  // defined in expression.cpp
+  struct Tree;  // defined in expression_tree.h
 
  private:
   std::unique_ptr<Tree> tree_;
