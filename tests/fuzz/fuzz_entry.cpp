@@ -209,7 +209,7 @@ void store_crc(std::vector<std::uint8_t>& b, std::size_t at, std::size_t from, s
   std::memcpy(b.data() + at, &crc, 4);
 }
 
-// Walks the framing of io/restart.h as far as it is intact and rewrites every checksum.
+// Walks the framing of io/restart_file.h as far as it is intact and rewrites every checksum.
 void repair_checksums(std::vector<std::uint8_t>& b) {
   constexpr std::size_t header = 20, fixed = 28, trailer = 20;
   constexpr std::uint32_t section_magic = 0x54434553;
