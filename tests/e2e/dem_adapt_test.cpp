@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "dem_bed_support.h"
 #include "e2e_support.h"
+#include "scenes.h"
 
 TEST_CASE("fix adapt grows particles from an atom-style variable") {
   e2e::TempDir dir;
@@ -17,13 +17,8 @@ region domain block 0 0.02 0 0.02 0 0.02 units box
 create_box 1 domain
 neighbor 0.0005 bin
 neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1e-5
+)" + scenes::contact_block() +
+                           R"(timestep 1e-5
 create_atoms 1 single 0.0082 0.01 0.01
 create_atoms 1 single 0.0118 0.01 0.01
 set atom 1 diameter 0.002 density 2500
@@ -44,7 +39,7 @@ write_data out.data
   }
   INFO(r.out, r.err);
   REQUIRE(r.exit_code == 0);
-  const auto f = dem_test::parse_data(dir.read("out.data"));
+  const auto f = scenes::parse_data(dir.read("out.data"));
   REQUIRE(f.atoms.size() == 2);
   for (const auto& s : f.atoms) CHECK(s.d == doctest::Approx(0.004));
   // Grown to 4 mm at 3.6 mm apart they overlap and push each other apart.

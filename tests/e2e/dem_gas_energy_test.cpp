@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <random>
 
-#include "dem_bed_support.h"
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
@@ -68,11 +68,8 @@ units si
 read_data gas.data
 neighbor 0.0005 bin
 neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 1.0
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.0
-pair_style gran model hertz tangential no_history
+)" + scenes::materials({.restitution = "1.0", .friction = "0.0"}) +
+                  R"(pair_style gran model hertz tangential no_history
 pair_coeff * *
 fix integr all nve/sphere
 thermo_style custom step atoms ke
@@ -88,10 +85,10 @@ timestep )";
 }
 
 // Kinetic (translational + rotational) plus Hertz elastic energy of a data file [J].
-double total_energy(const dem_test::DataFile& f) {
+double total_energy(const scenes::DataFile& f) {
   double e = 0;
   for (const auto& s : f.atoms) {
-    const double m = dem_test::sphere_mass(s), r = 0.5 * s.d;
+    const double m = scenes::sphere_mass(s), r = 0.5 * s.d;
     e += 0.5 * m * (s.v[0] * s.v[0] + s.v[1] * s.v[1] + s.v[2] * s.v[2]);
     e += 0.5 * 0.4 * m * r * r * (s.w[0] * s.w[0] + s.w[1] * s.w[1] + s.w[2] * s.w[2]);
   }
@@ -125,12 +122,12 @@ TEST_CASE("elastic frictionless gas conserves energy at dt = 2 % of the Rayleigh
   const auto r = e2e::run(dir, {"-in", "in.gas"});
   INFO(r.out, r.err);
   REQUIRE(r.exit_code == 0);
-  const double e0 = total_energy(dem_test::parse_data(dir.read("gas0.data")));
+  const double e0 = total_energy(scenes::parse_data(dir.read("gas0.data")));
   REQUIRE(e0 > 0);
   double worst = 0;
   for (int k = 1; k <= 4; ++k) {
     const double e =
-        total_energy(dem_test::parse_data(dir.read("gas" + std::to_string(k) + ".data")));
+        total_energy(scenes::parse_data(dir.read("gas" + std::to_string(k) + ".data")));
     const double rel = std::abs(e - e0) / e0;
     MESSAGE("after ", k * per_segment, " steps: |dE|/E = ", rel);
     worst = std::max(worst, rel);

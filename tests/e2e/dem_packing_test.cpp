@@ -8,8 +8,8 @@
 #include <cmath>
 #include <vector>
 
-#include "dem_bed_support.h"
 #include "e2e_support.h"
+#include "scenes.h"
 
 TEST_CASE("settled monodisperse bed: bulk packing fraction in 0.56-0.64") {
   e2e::TempDir dir;
@@ -22,13 +22,8 @@ region domain block 0 0.05 0 0.05 0 0.16 units box
 create_box 1 domain
 neighbor 0.001 bin
 neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 2.e-5
+)" + scenes::contact_block() +
+                          R"(timestep 2.e-5
 fix grav all gravity 9.81 vector 0.0 0.0 -1.0
 fix zw all wall/gran model hertz tangential history primitive type 1 zplane 0.0
 fix pts all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.002
@@ -49,14 +44,14 @@ write_data bed.data
   const auto blocks = e2e::thermo_blocks(r.log);
   REQUIRE(blocks.size() == 1);
   const double ke_end = blocks[0].rows.back()[2];
-  const auto f = dem_test::parse_data(dir.read("bed.data"));
+  const auto f = scenes::parse_data(dir.read("bed.data"));
   REQUIRE(f.atoms.size() == 2000);
   const double d = 0.004;
   std::vector<double> z;
   double m_total = 0;
   for (const auto& s : f.atoms) {
     z.push_back(s.x[2]);
-    m_total += dem_test::sphere_mass(s);
+    m_total += scenes::sphere_mass(s);
   }
   std::sort(z.begin(), z.end());
   // Settled: kinetic energy far below the potential energy of one diameter of height.

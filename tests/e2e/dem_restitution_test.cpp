@@ -9,6 +9,7 @@
 #include <string>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
@@ -33,10 +34,7 @@ double measure(const std::string& model, double e, bool wall) {
       "atom_style granular\natom_modify map array\nboundary f f f\nunits si\n"
       "region box block -0.05 0.05 -0.05 0.05 -0.05 0.05 units box\ncreate_box 1 box\n"
       "neighbor 0.001 bin\nneigh_modify delay 0\n";
-  s += "fix m1 all property/global youngsModulus peratomtype 5.e6\n";
-  s += "fix m2 all property/global poissonsRatio peratomtype 0.45\n";
-  s += "fix m3 all property/global coefficientRestitution peratomtypepair 1 " + num(e) + "\n";
-  s += "fix m4 all property/global coefficientFriction peratomtypepair 1 0.0\n";
+  s += scenes::materials({.restitution = num(e), .friction = "0.0"});
   s += "fix m5 all property/global characteristicVelocity scalar " + num(2 * speed) + "\n";
   s += "pair_style gran model " + model + " tangential no_history\npair_coeff * *\n";
   if (wall) {

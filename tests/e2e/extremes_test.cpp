@@ -9,6 +9,7 @@
 #include <string>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
@@ -52,11 +53,8 @@ std::string bed_script(const Bed& b) {
              num((j - 0.5 * (b.per_side - 1)) * a) + " " + num(r * 1.05 + k * a) + "\n";
   s += "set group all diameter " + num(2 * r) + " density 2500 vz " + num(-b.drop_speed) + "\n";
   s += "neighbor " + num(0.5 * r) + " bin\nneigh_modify delay 0\n";
-  s += "fix m1 all property/global youngsModulus peratomtype " + num(b.young) + "\n";
-  s += "fix m2 all property/global poissonsRatio peratomtype 0.45\n";
-  s += "fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5\n";
-  s += "fix m4 all property/global coefficientFriction peratomtypepair 1 0.5\n";
-  s += "pair_style gran model hertz tangential history" + flags + "\npair_coeff * *\n";
+  s += scenes::materials({.young = num(b.young), .restitution = "0.5"});
+  s += scenes::hertz_history_pair(flags);
   s += "timestep " + num(dt) + "\nfix grav all gravity 9.81 vector 0.0 0.0 -1.0\n";
   s += "fix zw all wall/gran model hertz tangential history" + flags +
        " primitive type 1 zplane 0.0\n";
@@ -102,24 +100,6 @@ void check_clean_end(const e2e::RunResult& r, const std::string& what) {
   check_finite(r);
 }
 
-const char* plate = R"(solid plate
-facet normal 0 0 1
-outer loop
-vertex -0.019 -0.019 0.029
-vertex 0.019 -0.019 0.029
-vertex 0.019 0.019 0.029
-endloop
-endfacet
-facet normal 0 0 1
-outer loop
-vertex -0.019 -0.019 0.029
-vertex 0.019 0.019 0.029
-vertex -0.019 0.019 0.029
-endloop
-endfacet
-endsolid plate
-)";
-
 /// 4×4×3 spheres (d 9 mm) settled on a floor for 2000 steps, then `servo` and its wall.
 std::string servo_scene(const std::string& servo, int steps) {
   std::string s =
@@ -131,27 +111,9 @@ std::string servo_scene(const std::string& servo, int steps) {
       for (int k = 0; k < 3; ++k)
         s += "create_atoms 1 single " + num(-0.015 + i * 0.01) + " " + num(-0.015 + j * 0.01) +
              " " + num(0.0045 + k * 0.009) + "\n";
-  s += R"(set group all diameter 0.009 density 2500
-neighbor 0.002 bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 2.e-5
-fix grav all gravity 9.81 vector 0.0 0.0 -1.0
-fix zw all wall/gran model hertz tangential history primitive type 1 zplane 0.0
-fix xw1 all wall/gran model hertz tangential history primitive type 1 xplane -0.02
-fix xw2 all wall/gran model hertz tangential history primitive type 1 xplane 0.02
-fix yw1 all wall/gran model hertz tangential history primitive type 1 yplane -0.02
-fix yw2 all wall/gran model hertz tangential history primitive type 1 yplane 0.02
-fix integr all nve/sphere
-run 2000
-)";
+  s += scenes::servo_bed_settle();
   s += servo + "\n";
-  s += "fix servowall all wall/gran model hertz tangential history mesh n_meshes 1 meshes servo\n";
+  s += scenes::servo_wall;
   s += "thermo_style custom step ke f_servo[3] f_servo[9]\nthermo_modify format float %.10g\n";
   s += "thermo 100\nrun " + std::to_string(steps) + "\n";
   return s;
@@ -248,7 +210,7 @@ TEST_CASE("extremes: a servo target 1000x what the bed carries, and a servo with
   };
   for (const Case& c : cases) {
     e2e::TempDir dir;
-    dir.write("plate.stl", plate);
+    dir.write("plate.stl", scenes::servo_bed_plate_stl);
     const auto r = run_script(dir, servo_scene(c.servo, 8000));
     INFO(c.what, "\n", r.out, r.err);
     check_clean_end(r, c.what);
@@ -292,17 +254,14 @@ TEST_CASE("extremes: two spheres created at the same centre stop with a clear me
 // pushes it out along the face normal (it used to divide 0 by 0 and print -nan).
 TEST_CASE("extremes: a sphere centred on a mesh face gives no NaN") {
   e2e::TempDir dir;
-  dir.write("plate.stl", plate);
+  dir.write("plate.stl", scenes::servo_bed_plate_stl);
   const std::string s =
       "units si\natom_style granular\natom_modify map array\nboundary f f f\n"
       "region box block -0.02 0.02 -0.02 0.02 0 0.06 units box\ncreate_box 1 box\n"
       "create_atoms 1 single 0.003 0.004 0.029\nset group all diameter 0.009 density 2500\n"
-      "neighbor 0.002 bin\nneigh_modify delay 0\n"
-      "fix m1 all property/global youngsModulus peratomtype 5.e6\n"
-      "fix m2 all property/global poissonsRatio peratomtype 0.45\n"
-      "fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4\n"
-      "fix m4 all property/global coefficientFriction peratomtypepair 1 0.5\n"
-      "pair_style gran model hertz tangential history\npair_coeff * *\ntimestep 2.e-5\n"
+      "neighbor 0.002 bin\nneigh_modify delay 0\n" +
+      scenes::contact_block() +
+      "timestep 2.e-5\n"
       "fix integr all nve/sphere\n"
       "fix lid all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 ctrlPV force "
       "axis 0 0 1 target_val -1.5 vel_max 0.2 kp 0.3\n"

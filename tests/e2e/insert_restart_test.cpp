@@ -8,37 +8,15 @@
 #include <string>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
-const char* face_stl = R"(solid face
-  facet normal 0 0 1
-    outer loop
-      vertex 0 0 0.08
-      vertex 0.05 0 0.08
-      vertex 0.05 0.05 0.08
-    endloop
-  endfacet
-  facet normal 0 0 1
-    outer loop
-      vertex 0 0 0.08
-      vertex 0.05 0.05 0.08
-      vertex 0 0.05 0.08
-    endloop
-  endfacet
-endsolid face
-)";
-
 // Defined in both processes (LIGGGHTS redefines fixes after read_restart).
-const char* physics = R"(neighbor 0.001 bin
+const std::string physics = R"(neighbor 0.001 bin
 neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1e-5
+)" + scenes::contact_block() +
+                            R"(timestep 1e-5
 fix grav all gravity 9.81 vector 0 0 -1
 fix zw all wall/gran model hertz tangential history primitive type 1 zplane 0.0
 fix face all mesh/surface/planar file face.stl type 1
@@ -75,7 +53,7 @@ std::map<long long, std::string> rows_by_step(const std::string& log) {
 
 TEST_CASE("insert/stream continues exactly through write_restart and read_restart") {
   e2e::TempDir dir;
-  dir.write("face.stl", face_stl);
+  dir.write("face.stl", scenes::insertion_face_stl);
   dir.write("in.full", std::string(head) + physics + "run 600\n");
   dir.write("in.first", std::string(head) + physics + "run 300\nwrite_restart state.rst\n");
   dir.write("in.second",

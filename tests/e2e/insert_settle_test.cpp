@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
@@ -73,13 +74,8 @@ boundary f f f
 units si
 region domain block 0 0.01 0 0.01 0 0.01 units box
 create_box 1 domain
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1e-5
+)" + scenes::contact_block() +
+                           R"(timestep 1e-5
 fix pts all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.001
 fix pdd all particledistribution/discrete 32452843 1 pts 1.0
 fix ins all insert/pack seed 32452867 distributiontemplate pdd maxattempt 20 insert_every once &

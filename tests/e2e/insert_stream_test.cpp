@@ -6,30 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "dem_bed_support.h"
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
-const char* face_stl = R"(solid face
-  facet normal 0 0 1
-    outer loop
-      vertex 0 0 0.08
-      vertex 0.05 0 0.08
-      vertex 0.05 0.05 0.08
-    endloop
-  endfacet
-  facet normal 0 0 1
-    outer loop
-      vertex 0 0 0.08
-      vertex 0.05 0.05 0.08
-      vertex 0 0.05 0.08
-    endloop
-  endfacet
-endsolid face
-)";
-
-const char* stream_script = R"(atom_style granular
+const std::string stream_script = R"(atom_style granular
 atom_modify map array
 boundary f f f
 units si
@@ -37,13 +19,7 @@ region domain block 0 0.05 0 0.05 0 0.1 units box
 create_box 1 domain
 neighbor 0.001 bin
 neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1e-5
+)" + scenes::contact_block() + R"(timestep 1e-5
 fix face all mesh/surface/planar file face.stl type 1
 fix pts all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.001
 fix pdd all particledistribution/discrete 32452843 1 pts 1.0
@@ -63,7 +39,7 @@ TEST_CASE("insert/stream inserts rate x period x dt particles per insertion up t
   std::vector<std::string> rows[2];
   for (int k = 0; k < 2; ++k) {
     e2e::TempDir dir;
-    dir.write("face.stl", face_stl);
+    dir.write("face.stl", scenes::insertion_face_stl);
     dir.write("in.stream", stream_script);
     const auto r = e2e::run(dir, {"-in", "in.stream"});
     INFO(r.out, r.err);
@@ -79,7 +55,7 @@ TEST_CASE("insert/stream inserts rate x period x dt particles per insertion up t
       CHECK(row[1] == expected);
     }
     CHECK(b.rows.back()[1] == 200);
-    const auto f = dem_test::parse_data(dir.read("out.data"));
+    const auto f = scenes::parse_data(dir.read("out.data"));
     REQUIRE(f.atoms.size() == 200);
     rows[k] = e2e::thermo_row_lines(r.log);
   }
@@ -88,14 +64,14 @@ TEST_CASE("insert/stream inserts rate x period x dt particles per insertion up t
 
 TEST_CASE("insert/stream places new particles behind the face with the stream velocity") {
   e2e::TempDir dir;
-  dir.write("face.stl", face_stl);
+  dir.write("face.stl", scenes::insertion_face_stl);
   std::string script = stream_script;
   script.replace(script.find("run 1000"), 8, "run 1");
   dir.write("in.stream", script);
   const auto r = e2e::run(dir, {"-in", "in.stream"});
   INFO(r.out, r.err);
   REQUIRE(r.exit_code == 0);
-  const auto f = dem_test::parse_data(dir.read("out.data"));
+  const auto f = scenes::parse_data(dir.read("out.data"));
   REQUIRE(f.atoms.size() == 20);
   for (const auto& s : f.atoms) {
     CHECK(s.x[2] >= 0.08 - 1e-5);  // moved at most one step of 1 m/s towards the face
@@ -106,7 +82,7 @@ TEST_CASE("insert/stream places new particles behind the face with the stream ve
 
 TEST_CASE("insert/stream needs a velocity through the face") {
   e2e::TempDir dir;
-  dir.write("face.stl", face_stl);
+  dir.write("face.stl", scenes::insertion_face_stl);
   std::string script = stream_script;
   script.replace(script.find("vel constant 0 0 -1"), 19, "vel constant 1 0 0");
   dir.write("in.stream", script);

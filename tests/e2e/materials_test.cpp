@@ -2,22 +2,15 @@
 #include <doctest/doctest.h>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 std::string script(const std::string& youngs, const std::string& settings) {
   return "units si\natom_style granular\nboundary f f f\nregion box block -1 1 -1 1 -1 1 units "
          "box\n"
-         "create_box 1 box\ncreate_atoms 1 single 0 0 0\nset atom 1 diameter 0.01 density 2500\n"
-         "fix m1 all property/global youngsModulus peratomtype " +
-         youngs +
-         "\n"
-         "fix m2 all property/global poissonsRatio peratomtype 0.3\n"
-         "fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5\n"
-         "fix m4 all property/global coefficientFriction peratomtypepair 1 0.5\n"
-         "pair_style gran model hertz tangential history" +
-         settings +
-         "\npair_coeff * *\n"
-         "fix integ all nve/sphere\ntimestep 1e-5\nrun 10\n";
+         "create_box 1 box\ncreate_atoms 1 single 0 0 0\nset atom 1 diameter 0.01 density 2500\n" +
+         scenes::materials({.young = youngs, .poisson = "0.3", .restitution = "0.5"}) +
+         scenes::hertz_history_pair(settings) + "fix integ all nve/sphere\ntimestep 1e-5\nrun 10\n";
 }
 }  // namespace
 

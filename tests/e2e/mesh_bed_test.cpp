@@ -5,11 +5,11 @@
 // about its reference point.
 #include <doctest/doctest.h>
 
-#include "mesh_scene.h"
+#include "scenes.h"
 
 namespace {
 
-using mesh_scene::num;
+using scenes::num;
 
 // 5 × 5 × 8 spheres of radius 1.8–2.0 mm on a jittered lattice (deterministic jitter).
 std::string bed_data(double half) {
@@ -48,12 +48,12 @@ TEST_CASE(
   // weight's moment about a point 3 cm away), so a point 20 cm away keeps it below 0.5 %.
   // mesh_flat_test checks the torque of single contacts exactly.
   const double rx = 0.2, ry = -0.15;
-  mesh_scene::Grid g;
+  scenes::Grid g;
   g.nx = g.ny = 6;
   g.x0 = g.y0 = -half;
   g.x1 = g.y1 = half;
   e2e::TempDir dir;
-  dir.write("floor.stl", mesh_scene::stl(g.triangles()));
+  dir.write("floor.stl", scenes::stl(g.triangles()));
   dir.write("bed.data", bed_data(half));
   const std::string model = "model hertz tangential history";
   std::string s = R"(units si
@@ -64,7 +64,7 @@ newton off
 read_data bed.data
 )";
   // type 1: particles and floor; type 2: the side walls, frictionless against type 1
-  s += mesh_scene::materials(2, "0.5 0.0 0.0 0.0");
+  s += scenes::materials(2, "0.5 0.0 0.0 0.0");
   s += "pair_style gran " + model +
        "\npair_coeff * *\ntimestep 2e-5\nneighbor 0.001 bin\nneigh_modify delay 0\n";
   s += "fix grav all gravity 9.81 vector 0 0 -1\n";
@@ -87,7 +87,7 @@ run 30000
   dir.write("in.bed", s);
   const auto res = e2e::run(dir, {"-in", "in.bed"});
   REQUIRE_MESSAGE(res.exit_code == 0, res.err);
-  const auto b = mesh_scene::single_block(res);
+  const auto b = scenes::single_block(res);
   REQUIRE(!b.rows.empty());
   const auto last = [&](const std::string& c) {
     const int k = b.column(c);

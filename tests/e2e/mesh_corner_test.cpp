@@ -4,16 +4,16 @@
 // particles (overlapping freely under `pair_style none`) follow the same path.
 #include <doctest/doctest.h>
 
-#include "mesh_scene.h"
+#include "scenes.h"
 
 namespace {
 
-using mesh_scene::num;
-using mesh_scene::P;
-using mesh_scene::Tri;
+using scenes::num;
+using scenes::P;
+using scenes::Tri;
 
 std::vector<Tri> floor_tris() {
-  mesh_scene::Grid g;
+  scenes::Grid g;
   g.nx = g.ny = 4;
   g.x0 = 0;
   g.x1 = 0.02;
@@ -37,11 +37,11 @@ std::vector<Tri> side_tris() {
 TEST_CASE("a particle in a concave corner feels both walls, for two meshes and for a folded mesh") {
   const double r = 0.002;
   e2e::TempDir dir;
-  dir.write("floor.stl", mesh_scene::stl(floor_tris()));
-  dir.write("side.stl", mesh_scene::stl(side_tris()));
+  dir.write("floor.stl", scenes::stl(floor_tris()));
+  dir.write("side.stl", scenes::stl(side_tris()));
   std::vector<Tri> folded = floor_tris();
   for (const Tri& t : side_tris()) folded.push_back(t);
-  dir.write("folded.stl", mesh_scene::stl(folded));
+  dir.write("folded.stl", scenes::stl(folded));
   std::string s = R"(units si
 atom_style granular
 atom_modify map array
@@ -53,7 +53,7 @@ create_box 1 box
   for (int k = 0; k < 3; ++k) s += "create_atoms 1 single " + num(r) + " 0.001 " + num(r) + "\n";
   s += "set type 1 diameter " + num(2 * r) + " density 2500\n";
   s += "group two id 1\ngroup fold id 2\ngroup prim id 3\n";
-  s += mesh_scene::materials(1, "0.5");
+  s += scenes::materials(1, "0.5");
   s += R"(pair_style none
 timestep 1e-5
 neighbor 0.001 bin
@@ -78,7 +78,7 @@ fix integ all nve/sphere
   dir.write("in.corner", s);
   const auto res = e2e::run(dir, {"-in", "in.corner"});
   REQUIRE_MESSAGE(res.exit_code == 0, res.err);
-  const auto b = mesh_scene::single_block(res);
+  const auto b = scenes::single_block(res);
   REQUIRE(b.rows.size() == 121);
   const auto last = [&](const std::string& c) {
     return b.rows.back()[static_cast<std::size_t>(b.column(c))];
@@ -102,12 +102,10 @@ fix integ all nve/sphere
   // the same path for all three, to round-off, over the whole run
   for (const char* f : {"x", "y", "z", "fx", "fz"}) {
     CAPTURE(f);
-    const auto p3 = mesh_scene::column(b, std::string("v_") + f + "3");
-    const double scale = mesh_scene::max_abs(p3);
-    CHECK(mesh_scene::max_diff(mesh_scene::column(b, std::string("v_") + f + "1"), p3) <=
-          1e-12 * scale);
-    CHECK(mesh_scene::max_diff(mesh_scene::column(b, std::string("v_") + f + "2"), p3) <=
-          1e-12 * scale);
+    const auto p3 = scenes::column(b, std::string("v_") + f + "3");
+    const double scale = scenes::max_abs(p3);
+    CHECK(scenes::max_diff(scenes::column(b, std::string("v_") + f + "1"), p3) <= 1e-12 * scale);
+    CHECK(scenes::max_diff(scenes::column(b, std::string("v_") + f + "2"), p3) <= 1e-12 * scale);
   }
   MESSAGE("corner: f_floor[3] = " << last("f_floor[3]") << ", f_side[1] = " << last("f_side[1]")
                                   << ", f_fold = (" << last("f_fold[1]") << ", "

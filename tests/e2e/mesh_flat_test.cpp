@@ -5,11 +5,11 @@
 // `pair_style none` lets the twins overlap, so both see exactly the same motion.
 #include <doctest/doctest.h>
 
-#include "mesh_scene.h"
+#include "scenes.h"
 
 namespace {
 
-using mesh_scene::num;
+using scenes::num;
 
 struct Twin {
   double x, y, vx, vy;
@@ -43,7 +43,7 @@ create_box 1 box
     plane_ids += " " + std::to_string(k + n);
   }
   s += "group onmesh id" + mesh_ids + "\ngroup onplane id" + plane_ids + "\n";
-  s += mesh_scene::materials(1, "0.5");
+  s += scenes::materials(1, "0.5");
   s += "pair_style none\n";
   s += "timestep 1e-5\nneighbor 0.001 bin\nneigh_modify delay 0\n";
   s += "fix grav all gravity 9.81 vector 0 0 -1\n";
@@ -64,8 +64,8 @@ create_box 1 box
   return s;
 }
 
-mesh_scene::Grid floor_grid() {
-  mesh_scene::Grid g;
+scenes::Grid floor_grid() {
+  scenes::Grid g;
   g.nx = g.ny = 8;
   g.x0 = g.y0 = -0.04;
   g.x1 = g.y1 = 0.04;
@@ -75,10 +75,10 @@ mesh_scene::Grid floor_grid() {
 // Compares every field of particle k (mesh) with its twin k+n (plane); returns the largest
 // difference relative to the field's scale over the run.
 double worst_relative(const e2e::ThermoBlock& b, int k, int n, const char* field) {
-  const auto a = mesh_scene::column(b, std::string("v_") + field + std::to_string(k));
-  const auto t = mesh_scene::column(b, std::string("v_") + field + std::to_string(k + n));
-  const double scale = std::max(mesh_scene::max_abs(t), 1e-300);
-  return mesh_scene::max_diff(a, t) / scale;
+  const auto a = scenes::column(b, std::string("v_") + field + std::to_string(k));
+  const auto t = scenes::column(b, std::string("v_") + field + std::to_string(k + n));
+  const double scale = std::max(scenes::max_abs(t), 1e-300);
+  return scenes::max_diff(a, t) / scale;
 }
 
 }  // namespace
@@ -86,14 +86,14 @@ double worst_relative(const e2e::ThermoBlock& b, int k, int n, const char* field
 TEST_CASE(
     "a particle resting on a face, edge or corner of a flat mesh feels the primitive plane's "
     "force") {
-  const mesh_scene::Grid g = floor_grid();
-  const auto mid = [](const mesh_scene::P& a, const mesh_scene::P& b) {
-    return mesh_scene::P{0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0};
+  const scenes::Grid g = floor_grid();
+  const auto mid = [](const scenes::P& a, const scenes::P& b) {
+    return scenes::P{0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0};
   };
-  const mesh_scene::P edge = mid(g.vertex(6, 4), g.vertex(6, 5));  // axis-aligned shared edge
-  const mesh_scene::P diag = mid(g.vertex(1, 1), g.vertex(2, 2));  // diagonal shared edge
-  const mesh_scene::P corner8 = g.vertex(2, 6);                    // 8 triangles meet here
-  const mesh_scene::P corner4 = g.vertex(5, 2);                    // 4 triangles meet here
+  const scenes::P edge = mid(g.vertex(6, 4), g.vertex(6, 5));  // axis-aligned shared edge
+  const scenes::P diag = mid(g.vertex(1, 1), g.vertex(2, 2));  // diagonal shared edge
+  const scenes::P corner8 = g.vertex(2, 6);                    // 8 triangles meet here
+  const scenes::P corner4 = g.vertex(5, 2);                    // 4 triangles meet here
   const std::vector<Twin> ps{{0.0063, 0.0021, 0, 0},
                              {edge.x, edge.y, 0, 0},
                              {diag.x, diag.y, 0, 0},
@@ -101,11 +101,11 @@ TEST_CASE(
                              {corner4.x, corner4.y, 0, 0}};
   const int n = static_cast<int>(ps.size());
   e2e::TempDir dir;
-  dir.write("floor.stl", mesh_scene::stl(g.triangles()));
+  dir.write("floor.stl", scenes::stl(g.triangles()));
   dir.write("in.rest", flat_script(ps, 4000, 20, true));
   const auto r = e2e::run(dir, {"-in", "in.rest"});
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-  const auto b = mesh_scene::single_block(r);
+  const auto b = scenes::single_block(r);
   REQUIRE(b.rows.size() == 201);
   const double r0 = 0.002, m = 2500 * 4.0 / 3.0 * M_PI * r0 * r0 * r0;
   double worst_z = 0, worst_fz = 0;
@@ -122,7 +122,7 @@ TEST_CASE(
     CHECK(r0 - z_end < 2e-5);
   }
   // The mesh's total force is the sum of the twins' wall forces (fz + m g), counted once each.
-  const auto floor_z = mesh_scene::column(b, "f_floor[3]");
+  const auto floor_z = scenes::column(b, "f_floor[3]");
   double worst = 0;
   for (std::size_t row = 0; row < b.rows.size(); ++row) {
     double sum = 0;
@@ -159,21 +159,21 @@ TEST_CASE(
 }
 
 TEST_CASE("a particle rolling across triangle edges and corners feels no jump in force") {
-  const mesh_scene::Grid g = floor_grid();
-  const mesh_scene::P line = g.vertex(3, 0);
+  const scenes::Grid g = floor_grid();
+  const scenes::P line = g.vertex(3, 0);
   // 1: diagonal path over faces, axis-aligned and diagonal edges and corners;
   // 2: straight along a grid line, i.e. on shared edges, through corners;
   // 3: along a diagonal line of the chessboard, through the 8-triangle corners.
-  const mesh_scene::P d0 = g.vertex(1, 1);
+  const scenes::P d0 = g.vertex(1, 1);
   const std::vector<Twin> ps{
       {-0.035, -0.031, 0.35, 0.22}, {line.x, -0.035, 0, 0.4}, {d0.x, d0.y, 0.3, 0.3}};
   const int n = static_cast<int>(ps.size());
   e2e::TempDir dir;
-  dir.write("floor.stl", mesh_scene::stl(g.triangles()));
+  dir.write("floor.stl", scenes::stl(g.triangles()));
   dir.write("in.roll", flat_script(ps, 12000, 10, true));
   const auto r = e2e::run(dir, {"-in", "in.roll"});
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-  const auto b = mesh_scene::single_block(r);
+  const auto b = scenes::single_block(r);
   REQUIRE(b.rows.size() == 1201);
   double worst = 0;
   for (int k = 1; k <= n; ++k) {
@@ -184,8 +184,8 @@ TEST_CASE("a particle rolling across triangle edges and corners feels no jump in
       CHECK(worst_relative(b, k, n, f) <= 1e-12);
     }
     // it crossed several edges: travelled more than two cells
-    const auto x = mesh_scene::column(b, "v_x" + std::to_string(k));
-    const auto y = mesh_scene::column(b, "v_y" + std::to_string(k));
+    const auto x = scenes::column(b, "v_x" + std::to_string(k));
+    const auto y = scenes::column(b, "v_y" + std::to_string(k));
     CHECK(std::hypot(x.back() - x.front(), y.back() - y.front()) > 0.02);
   }
   MESSAGE("flat mesh vs plane, rolling: worst relative difference over all fields " << worst);

@@ -5,11 +5,11 @@
 // each seeing only its own wall through the mesh fix groups.
 #include <doctest/doctest.h>
 
-#include "mesh_scene.h"
+#include "scenes.h"
 
 namespace {
 
-using mesh_scene::num;
+using scenes::num;
 
 std::string header(double box) {
   return R"(units si
@@ -24,11 +24,11 @@ create_box 1 box
 }
 
 std::string floor_stl() {
-  mesh_scene::Grid g;
+  scenes::Grid g;
   g.nx = g.ny = 8;
   g.x0 = g.y0 = -0.04;
   g.x1 = g.y1 = 0.04;
-  return mesh_scene::stl(g.triangles());
+  return scenes::stl(g.triangles());
 }
 
 std::string columns_for(int n, std::string& vars) {
@@ -44,9 +44,9 @@ std::string columns_for(int n, std::string& vars) {
 }
 
 double worst_relative(const e2e::ThermoBlock& b, int i, int j, const char* field) {
-  const auto a = mesh_scene::column(b, std::string("v_") + field + std::to_string(i));
-  const auto t = mesh_scene::column(b, std::string("v_") + field + std::to_string(j));
-  return mesh_scene::max_diff(a, t) / std::max(mesh_scene::max_abs(t), 1e-300);
+  const auto a = scenes::column(b, std::string("v_") + field + std::to_string(i));
+  const auto t = scenes::column(b, std::string("v_") + field + std::to_string(j));
+  return scenes::max_diff(a, t) / std::max(scenes::max_abs(t), 1e-300);
 }
 
 }  // namespace
@@ -64,7 +64,7 @@ TEST_CASE("move/mesh linear, superposed movers, lift and rotate move particles a
   s += "set type 1 diameter " + num(2 * r) + " density 2500\n";
   for (int k = 1; k <= 6; ++k)
     s += "group g" + std::to_string(k) + " id " + std::to_string(k) + "\n";
-  s += mesh_scene::materials(1, "0.5");
+  s += scenes::materials(1, "0.5");
   s += "pair_style none\ntimestep 1e-5\nneighbor 0.001 bin\nneigh_modify delay 0\n";
   s += "fix grav all gravity 9.81 vector 0 0 -1\n";
   s += "fix slide g1 mesh/surface/stress file floor.stl type 1\n";
@@ -93,7 +93,7 @@ TEST_CASE("move/mesh linear, superposed movers, lift and rotate move particles a
   dir.write("in.move", s);
   const auto res = e2e::run(dir, {"-in", "in.move"});
   REQUIRE_MESSAGE(res.exit_code == 0, res.err);
-  const auto b = mesh_scene::single_block(res);
+  const auto b = scenes::single_block(res);
   REQUIRE(b.rows.size() == 121);
   double worst_shear = 0, worst_twice = 0, worst_turn = 0;
   for (const char* f :
@@ -134,10 +134,10 @@ TEST_CASE("mesh/surface scale, move and rotate apply in the order written") {
   const double r = 0.002;
   // A unit square in the plane y = 0 (x, z in [0, 1] x [-0.5, 0.5]): after 'rotate axis 1 0 0
   // angle 90' it lies in z = 0 with y in [-0.5, 0.5].
-  std::vector<mesh_scene::Tri> sq{{{{0, 0, -0.5}, {1, 0, -0.5}, {1, 0, 0.5}}},
-                                  {{{0, 0, -0.5}, {1, 0, 0.5}, {0, 0, 0.5}}}};
+  std::vector<scenes::Tri> sq{{{{0, 0, -0.5}, {1, 0, -0.5}, {1, 0, 0.5}}},
+                              {{{0, 0, -0.5}, {1, 0, 0.5}, {0, 0, 0.5}}}};
   e2e::TempDir dir;
-  dir.write("square.stl", mesh_scene::stl(sq));
+  dir.write("square.stl", scenes::stl(sq));
   std::string s = header(0.05);
   // 1: rotate, scale 0.02, move up 0.01 → plane z = 0.01 over x in [0, 0.02], y in [-0.01, 0.01]
   // 2: rotate, move up 0.5, scale 0.02 → plane z = 0.01 as well (the move is scaled)
@@ -148,7 +148,7 @@ TEST_CASE("mesh/surface scale, move and rotate apply in the order written") {
   s += "set type 1 diameter " + num(2 * r) + " density 2500\n";
   for (int k = 1; k <= 3; ++k)
     s += "group g" + std::to_string(k) + " id " + std::to_string(k) + "\n";
-  s += mesh_scene::materials(1, "0.5");
+  s += scenes::materials(1, "0.5");
   s += R"(pair_style none
 timestep 1e-5
 neighbor 0.001 bin
@@ -170,7 +170,7 @@ run 10000
   dir.write("in.place", s);
   const auto res = e2e::run(dir, {"-in", "in.place"});
   REQUIRE_MESSAGE(res.exit_code == 0, res.err);
-  const auto b = mesh_scene::single_block(res);
+  const auto b = scenes::single_block(res);
   REQUIRE(!b.rows.empty());
   const auto last = [&](const std::string& c) {
     return b.rows.back()[static_cast<std::size_t>(b.column(c))];
@@ -189,7 +189,7 @@ run 10000
 TEST_CASE("move/mesh errors name the word or the fix") {
   e2e::TempDir dir;
   dir.write("floor.stl", floor_stl());
-  const std::string base = header(0.05) + mesh_scene::materials(1, "0.5") +
+  const std::string base = header(0.05) + scenes::materials(1, "0.5") +
                            "fix floor all mesh/surface file floor.stl type 1\n"
                            "fix belt all mesh/surface file floor.stl type 1 surface_vel 1 0 0\n";
   struct Case {
@@ -223,7 +223,7 @@ TEST_CASE("move/mesh cannot be combined with a servo wall on the same mesh") {
   e2e::TempDir dir;
   dir.write("floor.stl", floor_stl());
   const std::string s =
-      header(0.05) + mesh_scene::materials(1, "0.5") + R"(create_atoms 1 single 0 0 0.01
+      header(0.05) + scenes::materials(1, "0.5") + R"(create_atoms 1 single 0 0 0.01
 set atom 1 diameter 0.004 density 2500
 pair_style gran model hertz tangential history
 pair_coeff * *

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
@@ -30,7 +31,7 @@ std::vector<double> numbers(const std::string& line) {
 }
 
 // A cylinder of falling spheres in a shrink-wrapped box, materials as in LIGGGHTS' examples.
-const char* falling_bed = R"(atom_style granular
+const std::string falling_bed = R"(atom_style granular
 atom_modify map array
 boundary m m m
 newton off
@@ -40,13 +41,8 @@ region box block -0.05 0.05 -0.05 0.05 0. 0.15 units box
 create_box 1 box
 neighbor 0.002 bin
 neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.95
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.05
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 0.00001
+)" + scenes::contact_block({.restitution = "0.95", .friction = "0.05"}) +
+                                R"(timestep 0.00001
 fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
 fix floor all wall/gran model hertz tangential history primitive type 1 zplane 0.0
 fix side all wall/gran model hertz tangential history primitive type 1 zcylinder 0.05 0. 0.
@@ -83,13 +79,8 @@ boundary f f f
 units si
 region box block -0.5 0.5 -0.5 0.5 -0.5 1.0 units box
 create_box 1 box
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 0.0001
+)" + scenes::contact_block({.restitution = "0.5"}) +
+                     R"(timestep 0.0001
 fix t1 all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.005
 fix d1 all particledistribution/discrete 15485867 1 t1 1.0
 fix face all mesh/surface file face.stl type 1

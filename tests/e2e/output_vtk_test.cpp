@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
@@ -66,7 +67,7 @@ endfacet
 endsolid plate
 )";
 
-const char* scene = R"(atom_style granular
+const std::string scene = R"(atom_style granular
 atom_modify map array
 boundary f f f
 units si
@@ -74,13 +75,8 @@ region box block -0.05 0.05 -0.05 0.05 0. 0.15 units box
 create_box 1 box
 neighbor 0.002 bin
 neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 0.00001
+)" + scenes::contact_block({.restitution = "0.5"}) +
+                          R"(timestep 0.00001
 fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
 fix plate all mesh/surface file plate.stl type 1
 fix floor all wall/gran model hertz tangential history mesh n_meshes 1 meshes plate

@@ -5,11 +5,11 @@
 // written by write_restart, by `restart N` (two names in turn) and inside `run … every`.
 #include <doctest/doctest.h>
 
-#include "restart_scene.h"
+#include "scenes.h"
 
 namespace {
 
-using restart_scene::rows_by_step;
+using scenes::rows_by_step;
 
 // Every row of `continued` must equal the reference row of the same step; returns the count.
 int compare_rows(const std::string& reference_log, const std::string& continued_log,
@@ -32,14 +32,14 @@ int compare_rows(const std::string& reference_log, const std::string& continued_
 
 void continuation(const std::string& servo_extra) {
   e2e::TempDir dir;
-  if (!restart_scene::copy_scene(dir)) {
+  if (!scenes::copy_scene(dir)) {
     MESSAGE("shared/ not found: restart scene test skipped");
     return;
   }
-  const std::string physics = restart_scene::physics(servo_extra);
-  dir.write("in.full", restart_scene::head(physics) + "run 600\n");
-  dir.write("in.first", restart_scene::head(physics) + "run 300\nwrite_restart state.*\n");
-  dir.write("in.second", restart_scene::tail("state.300", physics) + "run 300\n");
+  const std::string physics = scenes::physics(servo_extra);
+  dir.write("in.full", scenes::head(physics) + "run 600\n");
+  dir.write("in.first", scenes::head(physics) + "run 300\nwrite_restart state.*\n");
+  dir.write("in.second", scenes::tail("state.300", physics) + "run 300\n");
   const auto full = e2e::run(dir, {"-in", "in.full"});
   REQUIRE_MESSAGE(full.exit_code == 0, full.err);
   const auto first = e2e::run(dir, {"-in", "in.first", "-log", "log.first"});
@@ -77,9 +77,9 @@ TEST_CASE("restart: a servo saturated at the restart (kp 5, ki 1) resumes withou
 
 TEST_CASE("restart: files from `restart N FILE1 FILE2` and from `run … every` continue exactly") {
   e2e::TempDir dir;
-  if (!restart_scene::copy_scene(dir)) return;
-  const std::string physics = restart_scene::physics();
-  dir.write("in.toggle", restart_scene::head(physics) + "restart 150 a.rst b.rst\nrun 600\n");
+  if (!scenes::copy_scene(dir)) return;
+  const std::string physics = scenes::physics();
+  dir.write("in.toggle", scenes::head(physics) + "restart 150 a.rst b.rst\nrun 600\n");
   const auto toggle = e2e::run(dir, {"-in", "in.toggle", "-log", "log.toggle"});
   REQUIRE_MESSAGE(toggle.exit_code == 0, toggle.err);
   // Written at 150 (a), 300 (b), 450 (a), 600 (b).
@@ -88,17 +88,17 @@ TEST_CASE("restart: files from `restart N FILE1 FILE2` and from `run … every` 
   CHECK(info_a.out.find("step           450\n") != std::string::npos);
   const auto info_b = e2e::run(dir, {"restart-info", "b.rst"});
   CHECK(info_b.out.find("step           600\n") != std::string::npos);
-  dir.write("in.from_a", restart_scene::tail("a.rst", physics) + "run 150\n");
+  dir.write("in.from_a", scenes::tail("a.rst", physics) + "run 150\n");
   const auto from_a = e2e::run(dir, {"-in", "in.from_a", "-log", "log.from_a"});
   REQUIRE_MESSAGE(from_a.exit_code == 0, from_a.err);
   CHECK(compare_rows(dir.read("log.toggle"), dir.read("log.from_a"), 450) == 16);
 
-  dir.write("in.every", restart_scene::head(physics) + "run 600 every 200 \"write_restart e.*\"\n");
+  dir.write("in.every", scenes::head(physics) + "run 600 every 200 \"write_restart e.*\"\n");
   const auto every = e2e::run(dir, {"-in", "in.every", "-log", "log.every"});
   REQUIRE_MESSAGE(every.exit_code == 0, every.err);
   CHECK(dir.exists("e.200"));
   CHECK(dir.exists("e.400"));
-  dir.write("in.from_e", restart_scene::tail("e.*", physics) + "run 200\n");  // the newest: e.400
+  dir.write("in.from_e", scenes::tail("e.*", physics) + "run 200\n");  // the newest: e.400
   const auto from_e = e2e::run(dir, {"-in", "in.from_e", "-log", "log.from_e"});
   REQUIRE_MESSAGE(from_e.exit_code == 0, from_e.err);
   CHECK(compare_rows(dir.read("log.every"), dir.read("log.from_e"), 400) == 21);
@@ -109,9 +109,8 @@ TEST_CASE("restart: files from `restart N FILE1 FILE2` and from `run … every` 
 TEST_CASE(
     "restart: restart-info describes a file and restart2data exports a data file read_data takes") {
   e2e::TempDir dir;
-  if (!restart_scene::copy_scene(dir)) return;
-  dir.write("in.first",
-            restart_scene::head(restart_scene::physics()) + "run 100\nwrite_restart s.rst\n");
+  if (!scenes::copy_scene(dir)) return;
+  dir.write("in.first", scenes::head(scenes::physics()) + "run 100\nwrite_restart s.rst\n");
   REQUIRE(e2e::run(dir, {"-in", "in.first"}).exit_code == 0);
   const auto info = e2e::run(dir, {"restart-info", "s.rst"});
   REQUIRE_MESSAGE(info.exit_code == 0, info.err);

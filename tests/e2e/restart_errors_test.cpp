@@ -7,7 +7,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "restart_scene.h"
+#include "scenes.h"
 
 namespace {
 
@@ -16,21 +16,20 @@ struct Fixture {
   bool ok = false;
   std::string good;  ///< bytes of a valid restart at step 50
   Fixture() {
-    ok = restart_scene::copy_scene(dir);
+    ok = scenes::copy_scene(dir);
     if (!ok) return;
-    dir.write("in.first",
-              restart_scene::head(restart_scene::physics()) + "run 50\nwrite_restart good.rst\n");
+    dir.write("in.first", scenes::head(scenes::physics()) + "run 50\nwrite_restart good.rst\n");
     const auto r = e2e::run(dir, {"-in", "in.first"});
     REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-    good = restart_scene::bytes_of(dir.path() / "good.rst");
+    good = scenes::bytes_of(dir.path() / "good.rst");
   }
   void write_bytes(const std::string& name, const std::string& bytes) const {
     std::ofstream(dir.path() / name, std::ios::binary) << bytes;
   }
   /// read_restart FILE with the physics; returns the result.
   e2e::RunResult read(const std::string& file,
-                      const std::string& physics = restart_scene::physics()) const {
-    dir.write("in.read", restart_scene::tail(file, physics) + "run 10\n");
+                      const std::string& physics = scenes::physics()) const {
+    dir.write("in.read", scenes::tail(file, physics) + "run 10\n");
     return e2e::run(dir, {"-in", "in.read"});
   }
 };
@@ -80,7 +79,7 @@ TEST_CASE(
   {
     std::string b = fx.good;
     b[8] = 9;  // format version 9, with a header checksum that fits
-    const std::uint32_t crc = restart_scene::crc32c(b.substr(0, 20));
+    const std::uint32_t crc = scenes::crc32c(b.substr(0, 20));
     std::memcpy(b.data() + 20, &crc, 4);
     fx.write_bytes("newer.rst", b);
     expect("newer.rst", "format version 9 is newer than this servodem reads (up to 1)");
@@ -125,18 +124,18 @@ TEST_CASE("restart errors: a full disk and an unwritable folder leave the previo
   Fixture fx;
   if (!fx.ok) return;
   // /dev/full: writes fail with ENOSPC; the device is written in place, never renamed over.
-  fx.dir.write("in.full", restart_scene::tail("good.rst", restart_scene::physics()) +
-                              "run 20\nwrite_restart /dev/full\n");
+  fx.dir.write("in.full",
+               scenes::tail("good.rst", scenes::physics()) + "run 20\nwrite_restart /dev/full\n");
   const auto full = e2e::run(fx.dir, {"-in", "in.full"});
   CHECK(full.exit_code == 5);
   CHECK(full.err.find("cannot write restart file '/dev/full': No space left on device") !=
         std::string::npos);
   CHECK(std::filesystem::is_character_file("/dev/full"));
-  CHECK(restart_scene::rows_by_step(full.log).count(70) == 1);  // the run's output is complete
+  CHECK(scenes::rows_by_step(full.log).count(70) == 1);  // the run's output is complete
 
   // A real file system that fills up: a file size limit makes the write fail (EFBIG) half way.
-  fx.dir.write("in.limit", restart_scene::tail("good.rst", restart_scene::physics()) +
-                               "run 20\nwrite_restart good.rst\n");
+  fx.dir.write("in.limit",
+               scenes::tail("good.rst", scenes::physics()) + "run 20\nwrite_restart good.rst\n");
   const std::string cmd = "cd '" + fx.dir.path().string() +
                           "' && sh -c \"trap '' XFSZ; ulimit -f 256; exec '" + e2e::binary() +
                           "' -in in.limit -log log.limit\" > out.limit 2> err.limit";
@@ -145,22 +144,22 @@ TEST_CASE("restart errors: a full disk and an unwritable folder leave the previo
   CHECK(fx.dir.read("err.limit").find("cannot write restart file 'good.rst': File too large") !=
         std::string::npos);
   CHECK(fx.dir.read("err.limit").find("'good.rst' was left as it was") != std::string::npos);
-  CHECK(restart_scene::bytes_of(fx.dir.path() / "good.rst") == fx.good);
+  CHECK(scenes::bytes_of(fx.dir.path() / "good.rst") == fx.good);
   CHECK_FALSE(fx.dir.exists("good.rst.tmp"));
-  CHECK(restart_scene::rows_by_step(fx.dir.read("log.limit")).count(70) == 1);
+  CHECK(scenes::rows_by_step(fx.dir.read("log.limit")).count(70) == 1);
 
   // A folder that cannot hold files: a path through a regular file (root ignores chmod).
-  fx.dir.write("in.nodir", restart_scene::tail("good.rst", restart_scene::physics()) +
-                               "restart 10 bed.data/r.*\nrun 20\n");
+  fx.dir.write("in.nodir",
+               scenes::tail("good.rst", scenes::physics()) + "restart 10 bed.data/r.*\nrun 20\n");
   const auto nodir = e2e::run(fx.dir, {"-in", "in.nodir"});
   // Found at the restart command, before the run, at the file name.
   CHECK(nodir.exit_code == 5);
   CHECK(nodir.err.find("cannot write restart file 'bed.data/r.*': 'bed.data' is not a folder") !=
         std::string::npos);
   CHECK(nodir.err.find("in.nodir:") != std::string::npos);
-  CHECK(restart_scene::rows_by_step(nodir.log).count(60) == 0);  // no step was run
+  CHECK(scenes::rows_by_step(nodir.log).count(60) == 0);  // no step was run
   // A folder that does not exist yet is created, as for dumps.
-  fx.dir.write("in.newdir", restart_scene::tail("good.rst", restart_scene::physics()) +
+  fx.dir.write("in.newdir", scenes::tail("good.rst", scenes::physics()) +
                                 "restart 10 post/restart/r.*\nrun 20\n");
   const auto newdir = e2e::run(fx.dir, {"-in", "in.newdir"});
   CHECK(newdir.exit_code == 0);
@@ -170,8 +169,7 @@ TEST_CASE("restart errors: a full disk and an unwritable folder leave the previo
     std::filesystem::create_directory(fx.dir.path() / "ro");
     std::filesystem::permissions(fx.dir.path() / "ro", std::filesystem::perms::owner_read |
                                                            std::filesystem::perms::owner_exec);
-    fx.dir.write("in.ro", restart_scene::tail("good.rst", restart_scene::physics()) +
-                              "write_restart ro/x.rst\n");
+    fx.dir.write("in.ro", scenes::tail("good.rst", scenes::physics()) + "write_restart ro/x.rst\n");
     const auto ro = e2e::run(fx.dir, {"-in", "in.ro"});
     CHECK(ro.exit_code == 5);
     CHECK(ro.err.find("Permission denied") != std::string::npos);
@@ -183,7 +181,7 @@ TEST_CASE("restart errors: redefinitions that do not fit the stored state") {
   Fixture fx;
   if (!fx.ok) return;
   // The servo redefined with another style.
-  auto r = fx.read("good.rst", restart_scene::physics("", "mesh/surface/stress"));
+  auto r = fx.read("good.rst", scenes::physics("", "mesh/surface/stress"));
   CHECK(r.exit_code == 3);
   CHECK_MESSAGE(
       r.err.find(
@@ -222,7 +220,7 @@ endloop
 endfacet
 endsolid plate
 )");
-  r = fx.read("good.rst", restart_scene::physics("", "mesh/surface/stress/servo", "plate4.stl"));
+  r = fx.read("good.rst", scenes::physics("", "mesh/surface/stress/servo", "plate4.stl"));
   CHECK(r.exit_code == 3);
   CHECK_MESSAGE(
       r.err.find(
@@ -230,7 +228,7 @@ endsolid plate
           std::string::npos,
       r.err);
   // Sections nobody claims: warnings naming the fixes, and the run goes on.
-  std::string physics = restart_scene::physics();
+  std::string physics = scenes::physics();
   physics.erase(physics.find("fix servo all"),
                 physics.find("thermo_style") - physics.find("fix servo all"));
   physics.erase(physics.find("fix zw1"), physics.find("fix integr") - physics.find("fix zw1"));

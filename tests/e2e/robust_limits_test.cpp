@@ -7,6 +7,7 @@
 #include <string>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
@@ -95,13 +96,7 @@ atom_modify map array
 boundary f f f
 units si
 )";
-  const std::string physics = R"(fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1e-5
+  const std::string physics = scenes::contact_block() + R"(timestep 1e-5
 fix integr all nve/sphere
 thermo_style custom step atoms ke
 thermo_modify format float %.17g

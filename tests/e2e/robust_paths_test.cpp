@@ -9,6 +9,7 @@
 #include <string>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
@@ -23,7 +24,7 @@ const char* plate_stl = R"(solid plate
 endsolid plate
 )";
 
-const char* script = R"X(units si
+const std::string script = R"X(units si
 atom_style granular
 atom_modify map array
 boundary f f f
@@ -32,13 +33,8 @@ create_box 1 box
 create_atoms 1 single 0.0 0.0 0.01
 create_atoms 1 single 0.005 0.0 0.02
 set group all diameter 0.004 density 2500
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1e-5
+)X" + scenes::contact_block() +
+                           R"X(timestep 1e-5
 fix grav all gravity 9.81 vector 0 0 -1
 fix zw all wall/gran model hertz tangential history primitive type 1 zplane 0.0
 fix lid all mesh/surface file plate.stl type 1

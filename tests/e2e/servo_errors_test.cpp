@@ -5,12 +5,13 @@
 #include <doctest/doctest.h>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
 // One sphere under a plate (tests/data/mesh_plate.stl, at z = 0.029 m) in a fixed box; each
 // case appends its servo lines.
-const char* const scene = R"X(units si
+const std::string scene = R"X(units si
 atom_style granular
 boundary f f f
 region box block -0.02 0.02 -0.02 0.02 0 0.06 units box
@@ -18,13 +19,8 @@ create_box 1 box
 create_atoms 1 single 0 0 0.005
 set group all diameter 0.009 density 2500
 neighbor 0.002 bin
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 2.e-5
+)X" + scenes::contact_block() +
+                          R"X(timestep 2.e-5
 fix integr all nve/sphere
 )X";
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
@@ -34,50 +35,15 @@ next j
 jump SELF lj
 next i
 jump SELF li
-set group all diameter 0.009 density 2500
-neighbor 0.002 bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 2.e-5
-fix grav all gravity 9.81 vector 0.0 0.0 -1.0
-fix zw all wall/gran model hertz tangential history primitive type 1 zplane 0.0
-fix xw1 all wall/gran model hertz tangential history primitive type 1 xplane -0.02
-fix xw2 all wall/gran model hertz tangential history primitive type 1 xplane 0.02
-fix yw1 all wall/gran model hertz tangential history primitive type 1 yplane -0.02
-fix yw2 all wall/gran model hertz tangential history primitive type 1 yplane 0.02
-fix integr all nve/sphere
-run 2000
 )";
+  s += scenes::servo_bed_settle();
   s += servo + "\n";
-  s += "fix servowall all wall/gran model hertz tangential history mesh n_meshes 1 meshes servo\n";
+  s += scenes::servo_wall;
   s += "thermo_style custom step f_servo[3] f_servo[9] f_servo[13]\n";
   s += "thermo_modify format float %.10g\nthermo 10\n";
   s += after.empty() ? ("run " + steps + "\n") : after;
   return s;
 }
-
-const char* plate = R"(solid plate
-facet normal 0 0 1
-outer loop
-vertex -0.019 -0.019 0.029
-vertex 0.019 -0.019 0.029
-vertex 0.019 0.019 0.029
-endloop
-endfacet
-facet normal 0 0 1
-outer loop
-vertex -0.019 -0.019 0.029
-vertex 0.019 0.019 0.029
-vertex -0.019 0.019 0.029
-endloop
-endfacet
-endsolid plate
-)";
 
 e2e::ThermoBlock last_block(const e2e::RunResult& r) {
   auto blocks = e2e::thermo_blocks(r.log);
@@ -91,7 +57,7 @@ TEST_CASE("servo: a positive target with ki > 0 does not reverse after saturatio
   // axis 0 0 -1 with target +2: the wall moves down towards the bed. LIGGGHTS' anti-windup
   // uses the signed set point here and reverses at nearly vel_max after the first clamp.
   e2e::TempDir dir;
-  dir.write("plate.stl", plate);
+  dir.write("plate.stl", scenes::servo_bed_plate_stl);
   dir.write("in.s", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 "
                           "0.029 ctrlPV force "
                           "axis 0 0 -1 target_val 2 vel_max 0.2 kp 5 ki 50",
@@ -112,7 +78,7 @@ TEST_CASE("servo: a positive target with ki > 0 does not reverse after saturatio
 
 TEST_CASE("servo: stop holds the wall still with zero velocity, a new target settles") {
   e2e::TempDir dir;
-  dir.write("plate.stl", plate);
+  dir.write("plate.stl", scenes::servo_bed_plate_stl);
   const std::string stages = R"(run 4000
 fix_modify servo integrate stop
 run 500
@@ -141,7 +107,7 @@ run 8000
 TEST_CASE("servo: vel_max just under skin/(2 dt) runs, at the bound it is a setup error") {
   // skin 0.002 m, dt 2e-5 s: the bound is 50 m/s.
   e2e::TempDir dir;
-  dir.write("plate.stl", plate);
+  dir.write("plate.stl", scenes::servo_bed_plate_stl);
   dir.write("in.ok", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 "
                            "0.029 ctrlPV force "
                            "axis 0 0 1 target_val -1 vel_max 49.99 kp 0.001",
@@ -162,7 +128,7 @@ TEST_CASE("servo: vel_max just under skin/(2 dt) runs, at the bound it is a setu
 
 TEST_CASE("servo: a gain 1000x too high oscillates within vel_max and never gives NaN") {
   e2e::TempDir dir;
-  dir.write("plate.stl", plate);
+  dir.write("plate.stl", scenes::servo_bed_plate_stl);
   dir.write("in.s", scene("fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 "
                           "0.029 ctrlPV force "
                           "axis 0 0 1 target_val -1.5 vel_max 0.2 kp 500",

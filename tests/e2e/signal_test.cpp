@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "e2e_support.h"
-#include "restart_scene.h"
+#include "scenes.h"
 
 namespace {
 
@@ -88,7 +88,7 @@ long long stopped_step(const std::string& text) {
 
 /// The servo_plate bed with restart files every 100 steps and a run far longer than any test.
 std::string long_run(const std::string& restart_line = "restart 100 rs.*\n") {
-  return restart_scene::head(restart_scene::physics()) + restart_line + "run 100000000\n";
+  return scenes::head(scenes::physics()) + restart_line + "run 100000000\n";
 }
 
 void check_stopped_run(const e2e::TempDir& dir, const std::string& signal_name,
@@ -111,7 +111,7 @@ void check_stopped_run(const e2e::TempDir& dir, const std::string& signal_name,
   CHECK(log.rfind("Total wall time: ") != std::string::npos);
   CHECK(log.substr(log.size() - 1) == "\n");
   // The thermo rows up to the stop are all there, and the last one is the stop step's.
-  const auto rows = restart_scene::rows_by_step(log);
+  const auto rows = scenes::rows_by_step(log);
   REQUIRE(!rows.empty());
   CHECK(rows.rbegin()->first == step);
   CHECK(rows.size() == static_cast<std::size_t>(step / 10 + 1 + (step % 10 != 0 ? 1 : 0)));
@@ -127,7 +127,7 @@ void check_stopped_run(const e2e::TempDir& dir, const std::string& signal_name,
 
 TEST_CASE("SIGINT stops a run after a complete step with a final restart file (exit 6)") {
   e2e::TempDir dir;
-  if (!restart_scene::copy_scene(dir)) return;
+  if (!scenes::copy_scene(dir)) return;
   dir.write("in.long", long_run());
   Child child(dir, {"-in", "in.long"});
   REQUIRE(wait_until([&] { return dir.exists("rs.300"); }));
@@ -138,11 +138,10 @@ TEST_CASE("SIGINT stops a run after a complete step with a final restart file (e
 
   // The state continues: read_restart, the fixes again, a few more steps.
   const long long step = stopped_step(dir.read("err.txt"));
-  dir.write("in.more", restart_scene::tail("rs." + std::to_string(step), restart_scene::physics()) +
-                           "run 20\n");
+  dir.write("in.more", scenes::tail("rs." + std::to_string(step), scenes::physics()) + "run 20\n");
   const e2e::RunResult more = e2e::run(dir, {"-in", "in.more", "-log", "log.more"});
   CHECK(more.exit_code == 0);
-  const auto rows = restart_scene::rows_by_step(dir.read("log.more"));
+  const auto rows = scenes::rows_by_step(dir.read("log.more"));
   REQUIRE(!rows.empty());
   CHECK(rows.begin()->first == step);
   CHECK(rows.rbegin()->first == step + 20);
@@ -150,7 +149,7 @@ TEST_CASE("SIGINT stops a run after a complete step with a final restart file (e
 
 TEST_CASE("SIGTERM stops a run the same way") {
   e2e::TempDir dir;
-  if (!restart_scene::copy_scene(dir)) return;
+  if (!scenes::copy_scene(dir)) return;
   dir.write("in.long", long_run());
   Child child(dir, {"-in", "in.long"});
   REQUIRE(wait_until([&] { return dir.exists("rs.400"); }));
@@ -161,7 +160,7 @@ TEST_CASE("SIGTERM stops a run the same way") {
 
 TEST_CASE("-timeout stops a run as SIGTERM does, with its own message") {
   e2e::TempDir dir;
-  if (!restart_scene::copy_scene(dir)) return;
+  if (!scenes::copy_scene(dir)) return;
   dir.write("in.long", long_run());
   Child child(dir, {"-in", "in.long", "-timeout", "3"});
   CHECK(child.wait() == 6);
@@ -170,11 +169,11 @@ TEST_CASE("-timeout stops a run as SIGTERM does, with its own message") {
 
 TEST_CASE("no restart command: no restart file, still exit 6 and a complete log") {
   e2e::TempDir dir;
-  if (!restart_scene::copy_scene(dir)) return;
+  if (!scenes::copy_scene(dir)) return;
   dir.write("in.long", long_run("thermo_modify flush yes\n"));
   Child child(dir, {"-in", "in.long"});
-  REQUIRE(wait_until(
-      [&] { return restart_scene::rows_by_step(dir.read("log.servodem")).count(200) == 1; }));
+  REQUIRE(
+      wait_until([&] { return scenes::rows_by_step(dir.read("log.servodem")).count(200) == 1; }));
   child.signal(SIGINT);
   CHECK(child.wait() == 6);
   const std::string err = dir.read("err.txt");
@@ -188,7 +187,7 @@ TEST_CASE("no restart command: no restart file, still exit 6 and a complete log"
 
 TEST_CASE("a second SIGINT while stopping exits at once with 130") {
   e2e::TempDir dir;
-  if (!restart_scene::copy_scene(dir)) return;
+  if (!scenes::copy_scene(dir)) return;
   // The final restart goes to a named pipe nobody reads: opening it blocks, so the process is
   // reliably still stopping when the second SIGINT comes.
   REQUIRE(mkfifo((dir.path() / "rs.fifo").c_str(), 0600) == 0);
