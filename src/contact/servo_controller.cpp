@@ -1,5 +1,6 @@
 #include "contact/servo_controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace servodem::contact {
@@ -46,6 +47,24 @@ double ServoController::update_auto(double pv, double set_point, double v_min_in
   state.saturated = std::fabs(u) > cap;
   if (state.saturated) u = u > 0.0 ? cap : -cap;
   state.error = e_n;
+  state.output = u;
+  return u;
+}
+
+double ServoController::update_adaptive(double pv, double set_point, double stiffness,
+                                        double damping, double velocity, double out_max,
+                                        double dt) {
+  const double e = set_point - pv;
+  const double k_dt = stiffness * dt;
+  double u = 0.0;
+  if (k_dt + damping > 0)
+    u = (damping * velocity - adaptive_fraction * e) / (k_dt + damping);
+  else
+    u = -out_max * std::clamp(e / std::abs(set_point), -1.0, 1.0);
+  u = std::clamp(u, -out_max, out_max);
+  state.error = e;
+  state.pv_prev = pv;
+  state.has_pv_prev = true;
   state.output = u;
   return u;
 }

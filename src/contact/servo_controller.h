@@ -24,6 +24,8 @@ struct ServoControllerState {
 };
 
 /// Output u is a velocity along the axis [m/s] (torque mode: an angular velocity [rad/s]).
+/// The controller is the one owner of its gains and its state: the fix reads them from here,
+/// `fix_modify … ctrlParam` sets them here, and a restart stores and restores `state`.
 class ServoController {
  public:
   ServoController() = default;
@@ -38,6 +40,20 @@ class ServoController {
   /// rad/s], used while particles_in_reach; out_max otherwise. dt [s] (kept for pv_prev).
   double update_auto(double pv, double set_point, double v_min_in_contact, double out_max,
                      bool particles_in_reach, double dt);
+
+  /// `mode adaptive` (servodem's own): a deadbeat-style step from the measured bed. It picks u
+  /// so that the next step's force closes `adaptive_fraction` of the error, from the model
+  /// pv' ≈ pv − K·u·dt − γ·(u − velocity): u = (γ·velocity − fraction·e)/(K·dt + γ), e = s − pv.
+  /// Without contacts (K·dt + γ = 0) it cruises at u = −out_max·clamp(e/|s|, −1, 1). |u| is
+  /// clamped to out_max. pv, set_point as in update_pid; stiffness K [N/m] (torque mode
+  /// [N m/rad]); damping γ [kg/s] (torque mode [kg m²/(s rad)]); velocity: the wall's current
+  /// velocity [m/s or rad/s] (0 after `integrate stop`); out_max [m/s or rad/s]; dt [s].
+  /// Keeps the integral and the saturation flag; stores e, pv_prev and u.
+  double update_adaptive(double pv, double set_point, double stiffness, double damping,
+                         double velocity, double out_max, double dt);
+
+  /// The share of the error that one adaptive step closes [-].
+  static constexpr double adaptive_fraction = 0.3;
 
   /// Clears the integral (after `fix_modify … target_val` or `ctrlParam`).
   void reset_integral() { state.integral = 0.0; }

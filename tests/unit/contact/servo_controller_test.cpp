@@ -142,3 +142,59 @@ TEST_CASE("auto mode gain schedule") {
   CHECK(c.update_auto(-25.0, -10.0, v_min, 0.5, true, 1e-3) == -2.0);  // over-compressed
   CHECK(c.state.pv_prev == -25.0);
 }
+
+TEST_CASE("adaptive mode closes 30 % of the error per step on a spring bed") {
+  // Plant: pv = -K x (no damping). u = -0.3 e/(K dt), so the next error is 0.7 e.
+  const double target = 10.0, k_bed = 1e4, vmax = 1.0, dt = 1e-3;
+  ServoController c;
+  double x = -1e-3, pv = -k_bed * x;  // the bed pushes the wall away: e = -10 - 10 = -20
+  double e = -target - pv;
+  for (int step = 0; step < 30; ++step) {
+    const double u = c.update_adaptive(pv, -target, k_bed, 0.0, 0.0, vmax, dt);
+    CHECK(c.state.error == e);
+    CHECK(u == doctest::Approx(-0.3 * e / (k_bed * dt)));
+    CHECK(std::fabs(u) <= vmax);
+    x += u * dt;
+    pv = -k_bed * x;
+    const double next = -target - pv;
+    CHECK(next == doctest::Approx(0.7 * e));
+    e = next;
+  }
+  CHECK(-pv == doctest::Approx(target).epsilon(1e-4));
+}
+
+TEST_CASE("adaptive mode: the damping term, the clamp, free flight and what it stores") {
+  const double s = -10.0, vmax = 0.5, dt = 1e-3;
+  SUBCASE("u = (gamma velocity - 0.3 e)/(K dt + gamma)") {
+    ServoController c;
+    // e = s - pv = -10 - (-8) = -2; K dt = 20, gamma = 5, velocity 0.2.
+    const double u = c.update_adaptive(-8.0, s, 2e4, 5.0, 0.2, vmax, dt);
+    CHECK(u == doctest::Approx((5.0 * 0.2 + 0.3 * 2.0) / 25.0));
+    CHECK(c.state.output == u);
+    CHECK(c.state.error == -2.0);
+    CHECK(c.state.pv_prev == -8.0);
+    CHECK(c.state.has_pv_prev);
+  }
+  SUBCASE("the step is clamped to out_max") {
+    ServoController c;
+    CHECK(c.update_adaptive(-1000.0, s, 10.0, 0.0, 0.0, vmax, dt) == -vmax);
+    CHECK(c.update_adaptive(1000.0, s, 10.0, 0.0, 0.0, vmax, dt) == vmax);
+  }
+  SUBCASE("without contacts it cruises at out_max times the clamped relative error") {
+    ServoController c;
+    CHECK(c.update_adaptive(0.0, s, 0.0, 0.0, 0.3, vmax, dt) == doctest::Approx(0.5));
+    CHECK(c.update_adaptive(-5.0, s, 0.0, 0.0, 0.3, vmax, dt) == doctest::Approx(0.25));
+    CHECK(c.update_adaptive(-30.0, s, 0.0, 0.0, 0.3, vmax, dt) == -vmax);
+    CHECK(c.update_adaptive(0.0, 10.0, 0.0, 0.0, 0.3, vmax, dt) == doctest::Approx(-0.5));
+  }
+  SUBCASE("the integral and the saturation flag are left alone") {
+    ServoController c(ServoGains{1.0, 1.0, 0.0});
+    c.update_pid(0.0, s, vmax, dt);  // saturates, winds the integral back
+    const ServoControllerState before = c.state;
+    REQUIRE(before.saturated);
+    c.update_adaptive(-9.0, s, 1e4, 1.0, 0.0, vmax, dt);
+    CHECK(c.state.integral == before.integral);
+    CHECK(c.state.saturated == before.saturated);
+    CHECK(c.gains.kp == 1.0);
+  }
+}
