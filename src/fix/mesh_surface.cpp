@@ -225,15 +225,17 @@ MeshSurface::MeshSurface(FixArgs& a, MeshParams mesh_params, StressParams stress
 }
 
 void MeshSurface::init(core::Simulation& sim) {
-  // Movers recount themselves in their init; a mesh whose movers were all unfixed stops, and
-  // keeps no stale wall velocity.
-  if (movers > 0 && count_mesh_movers(sim, id) == 0) {
-    movers = 0;
-    mesh_.zero_velocities();
-  }
+  // A mesh whose movers were all unfixed stops, and keeps no stale wall velocity.
+  const bool moved = moving();
+  count_movers(sim);
+  if (moved && !moving()) mesh_.zero_velocities();
   if (used_by_wall.empty() && !used_as_insertion_face)
     sim.console.warning(fmt::format(
         "fix {}: the mesh is not used by any fix wall/gran, so nothing touches it", id));
+}
+
+void MeshSurface::count_movers(const core::Simulation& sim) {
+  movers_ = (moves_itself() ? 1 : 0) + count_mesh_movers(sim, id);
 }
 
 void MeshSurface::clear_accumulators() {

@@ -131,14 +131,19 @@ class MeshSurface : public core::Fix {
 
   /// Set by the wall fix at each rebuild: particle–triangle candidates in the neighbour list.
   std::int64_t candidate_count = 0;
-  /// The wall/gran fix using this mesh (checked at run start), and how many fixes move it.
+  /// The wall/gran fix using this mesh (checked at run start).
   std::string used_by_wall;
   /// Whether an insert/stream uses the mesh as its insertion face (then no wall is expected).
   bool used_as_insertion_face = false;
-  int movers = 0;
+  /// Counts the fixes that move this mesh: itself if it moves itself (a servo), plus each
+  /// `move/mesh` on it. The one place that counts; the mesh calls it in its run-start init,
+  /// which comes before every mesh build of the run.
+  void count_movers(const core::Simulation& sim);
+  /// The fixes that moved this mesh at the last count_movers.
+  int mover_count() const { return movers_; }
   /// Whether the geometry moves during a run (a servo or move/mesh); moving meshes use the
   /// full skin in the candidate test and count their motion toward the rebuild trigger.
-  bool moving() const { return movers > 0; }
+  bool moving() const { return movers_ > 0; }
   /// Moving meshes, after each move: stops the run when a triangle's centroid has crossed a
   /// fixed boundary of the box (LIGGGHTS stops too: such elements would be lost). The message
   /// names the step, the triangle (1-based) and the boundary; `consequence` is appended.
@@ -149,6 +154,9 @@ class MeshSurface : public core::Fix {
   void record_build() { nodes_at_build_.assign(mesh_.nodes().begin(), mesh_.nodes().end()); }
 
  protected:
+  /// Whether this fix moves its own mesh (the servo wall does).
+  virtual bool moves_itself() const { return false; }
+
   MeshParams params_;
   StressParams stress_;
   mesh::TriMesh mesh_;
@@ -160,6 +168,9 @@ class MeshSurface : public core::Fix {
   int contacts_ = 0;
   int in_reach_ = 0;
   std::vector<Vec3> nodes_at_build_;
+
+ private:
+  int movers_ = 0;
 };
 
 /// Reads, transforms and heals the mesh file of `p`; warnings go to the console.

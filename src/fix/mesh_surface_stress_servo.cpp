@@ -108,7 +108,6 @@ MeshSurfaceStressServo::MeshSurfaceStressServo(FixArgs& a, MeshParams mesh_param
   state_.centre = servo_.com;
   state_.centre_origin = servo_.com;
   reference_point_ = servo_.com;  // torque is always taken about the wall centre
-  movers = 1;
   if (!servo_.axis[0].is_variable() && !servo_.axis[1].is_variable() &&
       !servo_.axis[2].is_variable()) {
     axis_ = Vec3{servo_.axis[0].value, servo_.axis[1].value, servo_.axis[2].value};
@@ -147,6 +146,7 @@ double MeshSurfaceStressServo::evaluate_target(core::Simulation& sim) const {
 
 void MeshSurfaceStressServo::init(core::Simulation& sim) {
   const std::string name = fmt::format("fix {} mesh/surface/stress/servo", id);
+  count_movers(sim);
   if (used_by_wall.empty())
     setup_error(
         fmt::format(
@@ -154,7 +154,7 @@ void MeshSurfaceStressServo::init(core::Simulation& sim) {
             "n_meshes 1 meshes {}'",
             name, id),
         defined_at);
-  if (movers > 1)
+  if (mover_count() > 1)
     setup_error(fmt::format("{}: another fix (move/mesh) also moves this mesh; the servo does not "
                             "allow superposition "
                             "with moving mesh fixes",

@@ -74,6 +74,9 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   const ServoParams& servo_params() const { return servo_; }
   Vec3 axis() const { return axis_; }
 
+ protected:
+  bool moves_itself() const override { return true; }
+
  private:
   Vec3 evaluate_axis(core::Simulation& sim) const;
   double evaluate_target(core::Simulation& sim) const;

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fix/mesh_surface_stress_servo.h"
 #include "util/error.h"
 
 namespace servodem::fix {
@@ -119,9 +118,6 @@ MoveMeshParams parse_move_mesh(FixArgs& a) {
 MoveMesh::MoveMesh(FixArgs& a, MoveMeshParams params)
     : core::Fix(a.id, "move/mesh", a.groupbit), sim_(a.sim), params_(std::move(params)) {
   defined_at = a.defined_at;
-  // Register at once, so a servo on this mesh sees the superposition in its own init; each
-  // run start recounts (see init and MeshSurface::init).
-  if (MeshSurface* ms = find_mesh()) ++ms->movers;
 }
 
 MeshSurface* MoveMesh::find_mesh() const {
@@ -152,8 +148,7 @@ void MoveMesh::init(core::Simulation& sim) {
     }
   first_ = first == this;
   last_ = last == this;
-  const int base = dynamic_cast<MeshSurfaceStressServo*>(mesh_) ? 1 : 0;
-  mesh_->movers = base + count_mesh_movers(sim, params_.mesh_id);
+  // The mesh counts its movers in its own init (MeshSurface::count_movers).
 }
 
 void MoveMesh::initial_integrate(core::Simulation& sim) {

@@ -76,7 +76,8 @@ class MoveMesh : public core::Fix {
   double time_ = 0;
 };
 
-/// Number of move/mesh fixes in `sim` that move the mesh fix with id `mesh_id`.
+/// Number of move/mesh fixes in `sim` that move the mesh fix with id `mesh_id` (see
+/// MeshSurface::count_movers, which adds a mesh that moves itself).
 int count_mesh_movers(const core::Simulation& sim, const std::string& mesh_id);
 
 std::unique_ptr<core::Fix> make_move_mesh(FixArgs& a);
