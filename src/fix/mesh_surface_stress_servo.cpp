@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <cmath>
+#include <string_view>
 
 #include "util/error.h"
 #include "util/strings.h"
@@ -14,67 +15,95 @@ const std::vector<std::string>& servo_keyword_names() {
   return names;
 }
 
-bool parse_servo_keyword(script::ArgReader& args, ServoParams& p) {
-  if (args.done()) return false;
+namespace {
+
+// A gain (kp, ki or kd) as the next word; `what` names it in the "expected …" error. Checked
+// as it is read, so the caret points at the negative one.
+double read_gain(script::ArgReader& args, std::string_view name, std::string_view what) {
+  const double k = args.number(what);
+  if (k < 0) args.fail(args.previous(), fmt::format("'{}' must be >= 0, got {}", name, k));
+  return k;
+}
+
+// PID mode needs a gain that is not zero; `where` is the last gain written.
+void check_gains(ServoMode mode, const contact::ServoGains& g, const SourceSpan& where) {
+  if (mode == ServoMode::pid && g.kp == 0 && g.ki == 0 && g.kd == 0)
+    script_error(where, "kp, ki and kd are all zero: the wall would never move");
+}
+
+// Consumes the setting `keyword` at the reader (the word there may carry fix_modify's
+// `servo/` prefix) and its values into `s`, with the checks of servo.md "Errors"; false if
+// `keyword` names no setting. The fix line and fix_modify both read settings here.
+bool parse_servo_setting(script::ArgReader& args, std::string_view keyword, ServoSettings& s) {
   const script::Word& w = args.peek();
-  const std::string word = w.text;
-  if (word == "com") {
+  if (keyword == "com") {
     args.next("com");
-    p.com_span = w.span;
-    p.com = args.vec3("a com coordinate");
-    p.has_com = true;
-  } else if (word == "ctrlPV") {
+    s.com_span = w.span;
+    s.com = args.vec3("a com coordinate");
+    s.has_com = true;
+  } else if (keyword == "ctrlPV") {
     args.next("ctrlPV");
-    p.quantity = args.choice("the controlled quantity", {"force", "torque"}) == "torque"
+    s.quantity = args.choice("the controlled quantity", {"force", "torque"}) == "torque"
                      ? ServoQuantity::torque
                      : ServoQuantity::force;
-    p.has_ctrl = true;
-  } else if (word == "axis") {
+    s.has_ctrl = true;
+  } else if (keyword == "axis") {
     args.next("axis");
-    p.axis_span = w.span;
-    for (auto& c : p.axis) c = args.number_or_variable("an axis component (a number or v_name)");
-    p.has_axis = true;
-  } else if (word == "target_val") {
+    s.axis_span = w.span;
+    for (auto& c : s.axis) c = args.number_or_variable("an axis component (a number or v_name)");
+    s.has_axis = true;
+  } else if (keyword == "target_val") {
     args.next("target_val");
-    p.target = args.number_or_variable("a target value (a number or v_name)");
-    p.target_span = p.target.span;
-    if (!p.target.is_variable() && p.target.value == 0.0)
+    s.target = args.number_or_variable("a target value (a number or v_name)");
+    s.target_span = s.target.span;
+    if (!s.target.is_variable() && s.target.value == 0.0)
       args.fail(args.previous(), "'target_val' (desired force/torque) has to be != 0.0");
-    p.has_target = true;
-  } else if (word == "vel_max") {
+    s.has_target = true;
+  } else if (keyword == "vel_max") {
     args.next("vel_max");
-    p.vel_max = args.number("a maximum wall speed");
-    p.vel_max_span = args.previous().span;
-    if (!(p.vel_max > 0)) args.fail(args.previous(), "vel_max > 0 required");
-    p.has_vel_max = true;
-  } else if (word == "kp" || word == "ki" || word == "kd") {
-    args.next(word);
-    const double k = args.number("a number");
-    if (k < 0) args.fail(args.previous(), fmt::format("'{}' must be >= 0, got {}", word, k));
-    (word == "kp" ? p.gains.kp : (word == "ki" ? p.gains.ki : p.gains.kd)) = k;
-    p.gain_span = args.previous().span;
-  } else if (word == "mode") {
+    s.vel_max = args.number("a maximum wall speed");
+    s.vel_max_span = args.previous().span;
+    if (!(s.vel_max > 0)) args.fail(args.previous(), "vel_max > 0 required");
+    s.has_vel_max = true;
+  } else if (keyword == "mode") {
     args.next("mode");
-    p.mode_span = w.span;
+    s.mode_span = w.span;
     // `adaptive` is servodem's own; LIGGGHTS knows only `auto`.
-    p.mode = args.choice("a servo mode", {"auto", "adaptive"}) == "auto" ? ServoMode::automatic
+    s.mode = args.choice("a servo mode", {"auto", "adaptive"}) == "auto" ? ServoMode::automatic
                                                                          : ServoMode::adaptive;
-  } else if (word == "ratio") {
+  } else if (keyword == "ratio") {
     args.next("ratio");
-    p.ratio = args.number("a ratio");
-    p.ratio_span = args.previous().span;
-    if (!(p.ratio > 0)) args.fail(args.previous(), "'ratio' must be > 0");
-    p.has_ratio = true;
-  } else if (word == "dim") {
-    args.fail(w,
-              "the servo keyword 'dim' was replaced by 'axis' in LIGGGHTS 3.0; write 'axis x y z'");
+    s.ratio = args.number("a ratio");
+    s.ratio_span = args.previous().span;
+    if (!(s.ratio > 0)) args.fail(args.previous(), "'ratio' must be > 0");
+    s.has_ratio = true;
   } else {
     return false;
   }
   return true;
 }
 
-void check_servo_params(const FixArgs& a, const ServoParams& p) {
+}  // namespace
+
+bool parse_servo_keyword(script::ArgReader& args, ServoParams& p) {
+  if (args.done()) return false;
+  const script::Word& w = args.peek();
+  const std::string word = w.text;
+  if (word == "kp" || word == "ki" || word == "kd") {
+    args.next(word);
+    (word == "kp" ? p.gains.kp : (word == "ki" ? p.gains.ki : p.gains.kd)) =
+        read_gain(args, word, "a number");
+    p.gain_span = args.previous().span;
+    return true;
+  }
+  if (word == "dim")
+    args.fail(w,
+              "the servo keyword 'dim' was replaced by 'axis' in LIGGGHTS 3.0; write 'axis x y z'");
+  return parse_servo_setting(args, word, p.settings);
+}
+
+void check_servo_params(const FixArgs& a, const ServoParams& params) {
+  const ServoSettings& p = params.settings;
   const auto missing = [&](const char* what, const char* example) {
     a.args.fail(a.style, fmt::format("fix {} mesh/surface/stress/servo: missing '{}' ({})", a.id,
                                      what, example));
@@ -95,23 +124,21 @@ void check_servo_params(const FixArgs& a, const ServoParams& p) {
     script_error(
         p.mode_span,
         "'mode auto' needs 'ratio R' (the in-contact step as a fraction of the smallest radius)");
-  if (p.mode == ServoMode::pid && p.gains.kp == 0 && p.gains.ki == 0 && p.gains.kd == 0)
-    script_error(p.gain_span.valid() ? p.gain_span : a.style.span,
-                 "kp, ki and kd are all zero: the wall would never move");
+  check_gains(p.mode, params.gains, params.gain_span.valid() ? params.gain_span : a.style.span);
 }
 
 MeshSurfaceStressServo::MeshSurfaceStressServo(FixArgs& a, MeshParams mesh_params,
                                                StressParams stress_params, ServoParams servo)
     : MeshSurface(a, std::move(mesh_params), stress_params, "mesh/surface/stress/servo"),
-      servo_(std::move(servo)) {
-  controller_.gains = servo_.gains;
+      servo_(std::move(servo.settings)),
+      controller_(servo.gains) {
   state_.centre = servo_.com;
   state_.centre_origin = servo_.com;
   reference_point_ = servo_.com;  // torque is always taken about the wall centre
   if (!servo_.axis[0].is_variable() && !servo_.axis[1].is_variable() &&
       !servo_.axis[2].is_variable()) {
-    axis_ = Vec3{servo_.axis[0].value, servo_.axis[1].value, servo_.axis[2].value};
-    axis_ /= norm(axis_);
+    state_.axis = Vec3{servo_.axis[0].value, servo_.axis[1].value, servo_.axis[2].value};
+    state_.axis /= norm(state_.axis);
   }
   if (params_.verbose && !params_.transforms.empty())
     a.sim.console.warning(
@@ -168,13 +195,14 @@ void MeshSurfaceStressServo::init(core::Simulation& sim) {
   };
   check_variable(servo_.target);
   for (const auto& c : servo_.axis) check_variable(c);
-  axis_ = evaluate_axis(sim);
+  state_.axis = evaluate_axis(sim);
   // Largest distance of a node from the axis line through the centre [m].
   // From the original nodes and centre: the same at every run start, wherever the wall is.
   r_max_ = 0;
   for (int t = 0; t < mesh_.size(); ++t)
     for (int k = 0; k < 3; ++k)
-      r_max_ = std::max(r_max_, norm(cross(axis_, mesh_.node_orig(t, k) - state_.centre_origin)));
+      r_max_ =
+          std::max(r_max_, norm(cross(state_.axis, mesh_.node_orig(t, k) - state_.centre_origin)));
   const double skin = sim.neighbor.settings.skin;
   const double bound = skin / (2.0 * sim.dt);
   if (servo_.quantity == ServoQuantity::torque && r_max_ == 0.0)
@@ -189,7 +217,7 @@ void MeshSurfaceStressServo::init(core::Simulation& sim) {
   out_max_ = servo_.quantity == ServoQuantity::torque ? servo_.vel_max / r_max_ : servo_.vel_max;
   set_motion_projection(servo_.quantity == ServoQuantity::force ? MotionProjection::translation
                                                                 : MotionProjection::rotation,
-                        axis_, state_.centre);
+                        state_.axis, state_.centre);
   // Smallest radius in the fix group; particles may not exist yet (insertion later).
   double r_min = 0;
   bool any = false;
@@ -238,25 +266,25 @@ void MeshSurfaceStressServo::set_node_velocities() {
   mesh_.zero_velocities();
   if (!state_.integrating || state_.velocity == 0.0) return;
   if (servo_.quantity == ServoQuantity::force)
-    mesh_.add_rigid_velocity(state_.velocity * axis_, Vec3{}, state_.centre);
+    mesh_.add_rigid_velocity(state_.velocity * state_.axis, Vec3{}, state_.centre);
   else
-    mesh_.add_rigid_velocity(Vec3{}, state_.velocity * axis_, state_.centre);
+    mesh_.add_rigid_velocity(Vec3{}, state_.velocity * state_.axis, state_.centre);
 }
 
 void MeshSurfaceStressServo::initial_integrate(core::Simulation& sim) {
   if (!state_.integrating) return;
   if (servo_.quantity == ServoQuantity::force) {
-    state_.centre += sim.dt * state_.velocity * axis_;
+    state_.centre += sim.dt * state_.velocity * state_.axis;
     // Place the nodes from their origin by the total displacement: no round-off creep.
     mesh_.place_translated(state_.centre - state_.centre_origin);
   } else {
     state_.angle += sim.dt * state_.velocity;
-    mesh_.place_rotated(axis_, state_.centre, state_.angle);
+    mesh_.place_rotated(state_.axis, state_.centre, state_.angle);
   }
   reference_point_ = state_.centre;
   set_motion_projection(servo_.quantity == ServoQuantity::force ? MotionProjection::translation
                                                                 : MotionProjection::rotation,
-                        axis_, state_.centre);
+                        state_.axis, state_.centre);
   // A wall driven out of the box has passed through the bed: the target was out of reach.
   check_inside_box(sim, [this, &sim] { return out_of_box_consequence(sim); });
 }
@@ -274,7 +302,7 @@ std::string MeshSurfaceStressServo::out_of_box_consequence(core::Simulation& sim
       "pushed through the wall or out of the box: {} lost so far); lower the target or stop the "
       "wall at a position",
       evaluate_target(sim), servo_.quantity == ServoQuantity::force ? "force [N]" : "torque [N m]",
-      last_pv_, sim.lost_particles);
+      state_.last_pv, sim.lost_particles);
 }
 
 void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
@@ -286,7 +314,7 @@ void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
   const Vec3 axis_now =
       (servo_.axis[0].is_variable() || servo_.axis[1].is_variable() || servo_.axis[2].is_variable())
           ? evaluate_axis(sim)
-          : axis_;
+          : state_.axis;
   const double set_point = -evaluate_target(sim);
   const double pv =
       dot(servo_.quantity == ServoQuantity::force ? total_force_ : total_torque_, axis_now);
@@ -302,40 +330,24 @@ void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
       // the neighbour list: the list's build step must not change the wall's motion.
       u = controller_.update_auto(pv, set_point, v_min_, out_max_, in_reach_count() > 0, sim.dt);
       break;
-    case ServoMode::adaptive: {
-      // Deadbeat-style gain from the measured contact stiffness K and damping γ: choose u so
-      // that the next step's force closes a fraction of the error, pv' ≈ pv − K·u·dt − γ·(u −
-      // u_old).
-      constexpr double fraction = 0.3;
-      const double e = set_point - pv;
-      const double k_dt = stiffness_sum() * sim.dt;
-      const double gamma = damping_sum();
-      if (k_dt + gamma > 0)
-        u = (gamma * state_.velocity - fraction * e) / (k_dt + gamma);
-      else
-        u = -out_max_ * std::clamp(e / std::abs(set_point), -1.0, 1.0);
-      u = std::clamp(u, -out_max_, out_max_);
-      controller_.state.error = e;
-      controller_.state.pv_prev = pv;
-      controller_.state.has_pv_prev = true;
-      controller_.state.output = u;
+    case ServoMode::adaptive:
+      u = controller_.update_adaptive(pv, set_point, stiffness_sum(), damping_sum(),
+                                      state_.velocity, out_max_, sim.dt);
       break;
-    }
   }
-  axis_ = axis_now;
-  state_.controller = controller_.state;
+  state_.axis = axis_now;
   watch_chatter(sim);
   state_.velocity = u;
-  last_pv_ = pv;
+  state_.last_pv = pv;
   set_node_velocities();
 }
 
 void MeshSurfaceStressServo::watch_chatter(core::Simulation& sim) {
   const double u = controller_.state.output;
   const bool reversal = u * state_.velocity < 0 && std::abs(u) >= 0.99 * out_max_;
-  reversal_run_ = reversal ? reversal_run_ + 1 : 0;
-  if (reversal_run_ >= 20 && !chatter_warned_) {
-    chatter_warned_ = true;
+  state_.reversal_run = reversal ? state_.reversal_run + 1 : 0;
+  if (state_.reversal_run >= 20 && !state_.chatter_warned) {
+    state_.chatter_warned = true;
     sim.console.deferred_warning(fmt::format(
         "fix {}: the servo wall reverses at ±vel_max on every step since step {} (chatter): the "
         "force alternates and "
@@ -343,26 +355,40 @@ void MeshSurfaceStressServo::watch_chatter(core::Simulation& sim) {
         "kp·vel_max (a "
         "stable range is kp·vel_max·K·dt/|target| < 1, here K ~ {:.3g} {}) or use 'mode "
         "adaptive'",
-        id, sim.step - reversal_run_, controller_.gains.kp, controller_.gains.ki,
+        id, sim.step - state_.reversal_run, controller_.gains.kp, controller_.gains.ki,
         controller_.gains.kd, servo_.vel_max, stiffness_sum(),
         servo_.quantity == ServoQuantity::torque ? "N m/rad" : "N/m"));
   }
 }
 
 double MeshSurfaceStressServo::vector(core::Simulation& sim, int i) {
-  if (i < 6) return MeshSurface::vector(sim, i);
-  if (i < 9) return state_.centre[i - 6];
-  if (i < 12) return state_.centre[i - 9];
-  switch (i) {
-    case 12:
+  using C = ServoColumn;
+  switch (static_cast<C>(i)) {
+    case C::force_x:
+    case C::force_y:
+    case C::force_z:
+    case C::torque_x:
+    case C::torque_y:
+    case C::torque_z:
+      return MeshSurface::vector(sim, i);  // the reference point is the wall centre
+    case C::centre_x:
+    case C::centre_y:
+    case C::centre_z:
+      return state_.centre[i - static_cast<int>(C::centre_x)];
+    case C::centre_again_x:
+    case C::centre_again_y:
+    case C::centre_again_z:
+      return state_.centre[i - static_cast<int>(C::centre_again_x)];
+    case C::velocity:
       return state_.velocity;
-    case 13:
+    case C::angle:
       return state_.angle;
-    case 14:
+    case C::error:
       return controller_.state.error;
-    default:
-      return state_.integrating ? 1.0 : 0.0;
+    case C::integrating:
+      break;
   }
+  return state_.integrating ? 1.0 : 0.0;
 }
 
 std::vector<std::string> MeshSurfaceStressServo::modify_option_names() const {
@@ -380,38 +406,21 @@ bool MeshSurfaceStressServo::modify_option(script::ArgReader& args) {
       state_.velocity = 0;
       set_node_velocities();  // a wall that does not move does not damp as if it did
     }
-  } else if (option == "target_val") {
-    args.next("target_val");
-    auto t = args.number_or_variable("a target value (a number or v_name)");
-    if (!t.is_variable() && t.value == 0.0)
-      args.fail(args.previous(), "'target_val' (desired force/torque) has to be != 0.0");
-    servo_.target = t;
-    controller_.reset_integral();
   } else if (option == "ctrlParam") {
     args.next("ctrlParam");
     contact::ServoGains g;
-    // Each gain is checked as it is read, so the caret points at the negative one.
-    for (auto [gain, name] : {std::pair{&g.kp, "kp"}, {&g.ki, "ki"}, {&g.kd, "kd"}}) {
-      *gain = args.number(name);
-      if (*gain < 0)
-        args.fail(args.previous(), fmt::format("'{}' must be >= 0, got {}", name, *gain));
-    }
-    if (servo_.mode == ServoMode::pid && g.kp == 0 && g.ki == 0 && g.kd == 0)
-      args.fail(args.previous(), "kp, ki and kd are all zero: the wall would never move");
+    g.kp = read_gain(args, "kp", "kp");
+    g.ki = read_gain(args, "ki", "ki");
+    g.kd = read_gain(args, "kd", "kd");
+    check_gains(servo_.mode, g, args.previous().span);
     controller_.gains = g;
-    servo_.gains = g;
     controller_.reset_integral();
-  } else if (option == "vel_max") {
-    args.next("vel_max");
-    const double v = args.number("a maximum wall speed");
-    if (!(v > 0)) args.fail(args.previous(), "vel_max > 0 required");
-    servo_.vel_max = v;
-    servo_.vel_max_span = args.previous().span;
-  } else if (option == "ratio") {
-    args.next("ratio");
-    const double r = args.number("a ratio");
-    if (!(r > 0)) args.fail(args.previous(), "'ratio' must be > 0");
-    servo_.ratio = r;
+  } else if (option == "target_val" || option == "vel_max" || option == "ratio") {
+    // The fix line's reader and checks; the settings change only once the value passed them.
+    ServoSettings changed = servo_;
+    parse_servo_setting(args, option, changed);
+    servo_ = std::move(changed);
+    if (option == "target_val") controller_.reset_integral();
   } else {
     return false;
   }
@@ -430,7 +439,7 @@ void MeshSurfaceStressServo::write_restart(core::StateWriter& out) const {
   out.put_double(state_.velocity);
   out.put_double(state_.angle);
   out.put_bool(state_.integrating);
-  out.put_vec3(axis_);
+  out.put_vec3(state_.axis);
   const auto& c = controller_.state;
   out.put_double(c.integral);
   out.put_double(c.pv_prev);
@@ -445,9 +454,9 @@ void MeshSurfaceStressServo::write_restart(core::StateWriter& out) const {
   out.put_i32(contacts_);
   out.put_i64(candidate_count);
   out.put_vec3s(triangle_force_);
-  out.put_double(last_pv_);
-  out.put_i32(reversal_run_);
-  out.put_bool(chatter_warned_);
+  out.put_double(state_.last_pv);
+  out.put_i32(state_.reversal_run);
+  out.put_bool(state_.chatter_warned);
 }
 
 void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
@@ -477,7 +486,7 @@ void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
   state_.velocity = in.get_double();
   state_.angle = in.get_double();
   state_.integrating = in.get_bool();
-  axis_ = in.get_vec3();
+  state_.axis = in.get_vec3();
   auto& c = controller_.state;
   c.integral = in.get_double();
   c.pv_prev = in.get_double();
@@ -491,22 +500,21 @@ void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
   damping_sum_ = in.get_double();
   contacts_ = in.get_i32();
   candidate_count = in.get_i64();
-  state_.controller = c;
   if (!sane3(state_.centre) || !sane3(state_.centre_origin) || !sane(state_.velocity) ||
-      !sane(state_.angle) || !sane3(axis_) || !(norm(axis_) > 0) || !sane(c.integral) ||
+      !sane(state_.angle) || !sane3(state_.axis) || !(norm(state_.axis) > 0) || !sane(c.integral) ||
       !sane(c.pv_prev) || !sane(c.output) || !sane(c.error) || !sane3(total_force_) ||
       !sane3(total_torque_) || !sane(stiffness_sum_) || !sane(damping_sum_))
     io_error(fmt::format("{}: fix {} holds a non-finite or impossible servo state", in.what(), id));
   if (servo_.quantity == ServoQuantity::force)
     mesh_.place_translated(state_.centre - state_.centre_origin);
   else
-    mesh_.place_rotated(axis_, state_.centre, state_.angle);
+    mesh_.place_rotated(state_.axis, state_.centre, state_.angle);
   reference_point_ = state_.centre;
   std::vector<Vec3> forces = in.get_vec3s();
   if (forces.size() == triangle_force_.size()) triangle_force_ = std::move(forces);
-  last_pv_ = in.get_double();
-  reversal_run_ = in.get_i32();
-  chatter_warned_ = in.get_bool();
+  state_.last_pv = in.get_double();
+  state_.reversal_run = in.get_i32();
+  state_.chatter_warned = in.get_bool();
 }
 
 std::unique_ptr<core::Fix> make_mesh_surface_stress_servo(FixArgs& a) {

@@ -5,6 +5,8 @@
 // Normative description: shared/spec/servo.md.
 
 #include <array>
+#include <cstdint>
+#include <vector>
 
 #include "contact/servo_controller.h"
 #include "fix/mesh_surface.h"
@@ -14,7 +16,9 @@ namespace servodem::fix {
 enum class ServoQuantity { force, torque };
 enum class ServoMode { pid, automatic, adaptive };
 
-struct ServoParams {
+/// The servo settings the fix keeps from its line; `fix_modify` may change target_val, vel_max
+/// and ratio (through the same reader). The gains are not here: the controller owns them.
+struct ServoSettings {
   bool has_com = false;
   Vec3 com;  ///< wall centre [m]
   bool has_ctrl = false;
@@ -25,11 +29,17 @@ struct ServoParams {
   script::NumberOrVariable target;  ///< [N] or [N m]
   bool has_vel_max = false;
   double vel_max = 0;  ///< [m/s]
-  contact::ServoGains gains;
   ServoMode mode = ServoMode::pid;
   bool has_ratio = false;
   double ratio = 0;  ///< auto mode: in-contact speed ratio·r_min/dt [-]
-  SourceSpan com_span, axis_span, target_span, vel_max_span, gain_span, ratio_span, mode_span;
+  SourceSpan com_span, axis_span, target_span, vel_max_span, ratio_span, mode_span;
+};
+
+/// The servo part of the fix line: the settings, and the gains the controller starts with.
+struct ServoParams {
+  ServoSettings settings;
+  contact::ServoGains gains;
+  SourceSpan gain_span;  ///< the last gain written
 };
 
 /// Consumes one servo keyword; false if the next word is not one.
@@ -38,15 +48,39 @@ const std::vector<std::string>& servo_keyword_names();
 /// The checks that the fix line alone shows (servo.md "Errors").
 void check_servo_params(const FixArgs& a, const ServoParams& p);
 
-/// The dynamic state a restart must carry (servo.md "Restart").
+/// The servo's own dynamic state (servo.md "Restart"); the controller keeps its own state.
 struct ServoState {
   Vec3 centre;          ///< current wall centre [m]
   Vec3 centre_origin;   ///< wall centre at run start [m]
   double velocity = 0;  ///< u along the axis [m/s] (torque mode: ω [rad/s])
   double angle = 0;     ///< total rotation since run start [rad]
   bool integrating = true;
-  contact::ServoControllerState controller;
+  Vec3 axis{0, 0, 1};             ///< unit axis of the last controller update [-]
+  double last_pv = 0;             ///< pv of the last update [N] (torque mode [N m])
+  std::int32_t reversal_run = 0;  ///< consecutive steps reversing at ±out_max (chatter)
+  bool chatter_warned = false;
 };
+
+/// The fix's global vector f_ID[1..16], here 0-based (servo.md "Output"; servodem-script(7)).
+enum class ServoColumn : int {
+  force_x,  ///< force on the mesh [N]
+  force_y,
+  force_z,
+  torque_x,  ///< torque about the wall centre [N m]
+  torque_y,
+  torque_z,
+  centre_x,  ///< wall centre [m]
+  centre_y,
+  centre_z,
+  centre_again_x,  ///< the wall centre again: LIGGGHTS 3.8 numbers its vector so [m]
+  centre_again_y,
+  centre_again_z,
+  velocity,     ///< wall velocity along the axis [m/s] (torque mode [rad/s])
+  angle,        ///< rotation angle since run start [rad]
+  error,        ///< control error: PID and adaptive e [N] (torque [N m]), auto e/|s| [-]
+  integrating,  ///< 1 while integrating, else 0
+};
+inline constexpr int servo_column_count = static_cast<int>(ServoColumn::integrating) + 1;
 
 class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
  public:
@@ -60,7 +94,7 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   void setup(core::Simulation& sim) override;
   void initial_integrate(core::Simulation& sim) override;
   void final_integrate(core::Simulation& sim) override;
-  int vector_size() const override { return 16; }
+  int vector_size() const override { return servo_column_count; }
   double vector(core::Simulation& sim, int i) override;
 
   bool modify_option(script::ArgReader& args) override;
@@ -71,8 +105,8 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   void read_restart(core::StateReader& in, int version) override;
 
   const ServoState& state() const { return state_; }
-  const ServoParams& servo_params() const { return servo_; }
-  Vec3 axis() const { return axis_; }
+  const ServoSettings& settings() const { return servo_; }
+  const contact::ServoController& controller() const { return controller_; }
 
  protected:
   bool moves_itself() const override { return true; }
@@ -86,16 +120,12 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   /// The end of the message when the wall leaves the box: why, and what to change.
   std::string out_of_box_consequence(core::Simulation& sim) const;
 
-  ServoParams servo_;
+  ServoSettings servo_;
   ServoState state_;
-  contact::ServoController controller_;
-  Vec3 axis_{0, 0, 1};
-  double out_max_ = 0;  ///< clamp [m/s] or [rad/s]
-  double v_min_ = 0;    ///< auto: in-contact clamp [m/s] or [rad/s]
-  double r_max_ = 0;    ///< farthest node from the axis [m]
-  double last_pv_ = 0;
-  int reversal_run_ = 0;
-  bool chatter_warned_ = false;
+  contact::ServoController controller_;  // the gains and the controller state
+  double out_max_ = 0;                   ///< clamp [m/s] or [rad/s]
+  double v_min_ = 0;                     ///< auto: in-contact clamp [m/s] or [rad/s]
+  double r_max_ = 0;                     ///< farthest node from the axis [m]
 };
 
 std::unique_ptr<core::Fix> make_mesh_surface_stress_servo(FixArgs& a);
