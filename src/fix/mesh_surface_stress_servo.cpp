@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <cmath>
 #include <string_view>
+#include <type_traits>
 
 #include "util/error.h"
 #include "util/strings.h"
@@ -427,94 +428,151 @@ bool MeshSurfaceStressServo::modify_option(script::ArgReader& args) {
   return true;
 }
 
+namespace {
+
+// The servo section's fields in file order: the one list that write and read both walk.
+template <class Io, class Section>
+void servo_section_fields(Io&& io, Section& s) {
+  io(s.triangles);
+  io(s.nodes_orig);
+  io(s.servo.centre);
+  io(s.servo.centre_origin);
+  io(s.servo.velocity);
+  io(s.servo.angle);
+  io(s.servo.integrating);
+  io(s.servo.axis);
+  io(s.controller.integral);
+  io(s.controller.pv_prev);
+  io(s.controller.has_pv_prev);
+  io(s.controller.output);
+  io(s.controller.error);
+  io(s.controller.saturated);
+  io(s.total_force);
+  io(s.total_torque);
+  io(s.stiffness_sum);
+  io(s.damping_sum);
+  io(s.contacts);
+  io(s.candidates);
+  io(s.triangle_forces);
+  io(s.servo.last_pv);
+  io(s.servo.reversal_run);
+  io(s.servo.chatter_warned);
+}
+
+template <class T>
+inline constexpr bool no_encoding = false;
+
+}  // namespace
+
+void write_servo_section(core::StateWriter& out, const ServoSection& s) {
+  servo_section_fields(
+      [&out](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, bool>)
+          out.put_bool(v);
+        else if constexpr (std::is_same_v<T, std::int32_t>)
+          out.put_i32(v);
+        else if constexpr (std::is_same_v<T, std::int64_t>)
+          out.put_i64(v);
+        else if constexpr (std::is_same_v<T, double>)
+          out.put_double(v);
+        else if constexpr (std::is_same_v<T, Vec3>)
+          out.put_vec3(v);
+        else if constexpr (std::is_same_v<T, std::vector<Vec3>>)
+          out.put_vec3s(v);
+        else
+          static_assert(no_encoding<T>, "a servo section field of a type with no encoding");
+      },
+      s);
+}
+
+ServoSection read_servo_section(core::StateReader& in) {
+  ServoSection s;
+  servo_section_fields(
+      [&in](auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, bool>)
+          v = in.get_bool();
+        else if constexpr (std::is_same_v<T, std::int32_t>)
+          v = in.get_i32();
+        else if constexpr (std::is_same_v<T, std::int64_t>)
+          v = in.get_i64();
+        else if constexpr (std::is_same_v<T, double>)
+          v = in.get_double();
+        else if constexpr (std::is_same_v<T, Vec3>)
+          v = in.get_vec3();
+        else if constexpr (std::is_same_v<T, std::vector<Vec3>>)
+          v = in.get_vec3s();
+        else
+          static_assert(no_encoding<T>, "a servo section field of a type with no encoding");
+      },
+      s);
+  return s;
+}
+
 void MeshSurfaceStressServo::write_restart(core::StateWriter& out) const {
-  out.put_i32(mesh_.size());
-  std::vector<Vec3> orig;
-  orig.reserve(static_cast<std::size_t>(mesh_.size()) * 3);
+  ServoSection s;
+  s.triangles = mesh_.size();
+  s.nodes_orig.reserve(static_cast<std::size_t>(mesh_.size()) * 3);
   for (int t = 0; t < mesh_.size(); ++t)
-    for (int k = 0; k < 3; ++k) orig.push_back(mesh_.node_orig(t, k));
-  out.put_vec3s(orig);
-  out.put_vec3(state_.centre);
-  out.put_vec3(state_.centre_origin);
-  out.put_double(state_.velocity);
-  out.put_double(state_.angle);
-  out.put_bool(state_.integrating);
-  out.put_vec3(state_.axis);
-  const auto& c = controller_.state;
-  out.put_double(c.integral);
-  out.put_double(c.pv_prev);
-  out.put_bool(c.has_pv_prev);
-  out.put_double(c.output);
-  out.put_double(c.error);
-  out.put_bool(c.saturated);
-  out.put_vec3(total_force_);
-  out.put_vec3(total_torque_);
-  out.put_double(stiffness_sum_);
-  out.put_double(damping_sum_);
-  out.put_i32(contacts_);
-  out.put_i64(candidate_count);
-  out.put_vec3s(triangle_force_);
-  out.put_double(state_.last_pv);
-  out.put_i32(state_.reversal_run);
-  out.put_bool(state_.chatter_warned);
+    for (int k = 0; k < 3; ++k) s.nodes_orig.push_back(mesh_.node_orig(t, k));
+  s.servo = state_;
+  s.controller = controller_.state;
+  s.total_force = total_force_;
+  s.total_torque = total_torque_;
+  s.stiffness_sum = stiffness_sum_;
+  s.damping_sum = damping_sum_;
+  s.contacts = contacts_;
+  s.candidates = candidate_count;
+  s.triangle_forces = triangle_force_;
+  write_servo_section(out, s);
 }
 
 void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
   if (version != 1)
     io_error(fmt::format("{}: servo section version {} is newer than this servodem reads (1)",
                          in.what(), version));
-  const int n = in.get_i32();
-  if (n != mesh_.size())
+  ServoSection s = read_servo_section(in);
+  if (s.triangles != mesh_.size())
     setup_error(
         fmt::format("fix {}: the restart file holds a mesh of {} triangle(s) but '{}' has {}", id,
-                    n, params_.file, mesh_.size()),
+                    s.triangles, params_.file, mesh_.size()),
         defined_at);
-  std::vector<Vec3> orig = in.get_vec3s();
-  if (orig.size() != static_cast<std::size_t>(n) * 3)
+  if (s.nodes_orig.size() != static_cast<std::size_t>(s.triangles) * 3)
     io_error(fmt::format("{}: mesh node count mismatch", in.what()));
   // A damaged file must not reach the mesh topology (which bins nodes by position) or the
   // controller with NaN, infinity or absurd coordinates [m].
   const auto sane = [](double value) { return std::isfinite(value) && std::abs(value) < 1e15; };
   const auto sane3 = [&](const Vec3& a) { return sane(a.x) && sane(a.y) && sane(a.z); };
-  for (const Vec3& node : orig)
+  for (const Vec3& node : s.nodes_orig)
     if (!sane3(node))
       io_error(fmt::format("{}: fix {} holds a non-finite or impossible mesh node ({}, {}, {})",
                            in.what(), id, node.x, node.y, node.z));
-  mesh_ = mesh::TriMesh(std::move(orig), mesh_.precision(), mesh_.curvature_cos());
-  state_.centre = in.get_vec3();
-  state_.centre_origin = in.get_vec3();
-  state_.velocity = in.get_double();
-  state_.angle = in.get_double();
-  state_.integrating = in.get_bool();
-  state_.axis = in.get_vec3();
-  auto& c = controller_.state;
-  c.integral = in.get_double();
-  c.pv_prev = in.get_double();
-  c.has_pv_prev = in.get_bool();
-  c.output = in.get_double();
-  c.error = in.get_double();
-  c.saturated = in.get_bool();
-  total_force_ = in.get_vec3();
-  total_torque_ = in.get_vec3();
-  stiffness_sum_ = in.get_double();
-  damping_sum_ = in.get_double();
-  contacts_ = in.get_i32();
-  candidate_count = in.get_i64();
-  if (!sane3(state_.centre) || !sane3(state_.centre_origin) || !sane(state_.velocity) ||
-      !sane(state_.angle) || !sane3(state_.axis) || !(norm(state_.axis) > 0) || !sane(c.integral) ||
-      !sane(c.pv_prev) || !sane(c.output) || !sane(c.error) || !sane3(total_force_) ||
-      !sane3(total_torque_) || !sane(stiffness_sum_) || !sane(damping_sum_))
+  mesh::TriMesh restored(std::move(s.nodes_orig), mesh_.precision(), mesh_.curvature_cos());
+  const ServoState& st = s.servo;
+  const contact::ServoControllerState& c = s.controller;
+  if (!sane3(st.centre) || !sane3(st.centre_origin) || !sane(st.velocity) || !sane(st.angle) ||
+      !sane3(st.axis) || !(norm(st.axis) > 0) || !sane(c.integral) || !sane(c.pv_prev) ||
+      !sane(c.output) || !sane(c.error) || !sane3(s.total_force) || !sane3(s.total_torque) ||
+      !sane(s.stiffness_sum) || !sane(s.damping_sum))
     io_error(fmt::format("{}: fix {} holds a non-finite or impossible servo state", in.what(), id));
+  // Every check passed: only now does the fix take the state.
+  mesh_ = std::move(restored);
+  state_ = st;
+  controller_.state = c;
+  total_force_ = s.total_force;
+  total_torque_ = s.total_torque;
+  stiffness_sum_ = s.stiffness_sum;
+  damping_sum_ = s.damping_sum;
+  contacts_ = s.contacts;
+  candidate_count = s.candidates;
   if (servo_.quantity == ServoQuantity::force)
     mesh_.place_translated(state_.centre - state_.centre_origin);
   else
     mesh_.place_rotated(state_.axis, state_.centre, state_.angle);
   reference_point_ = state_.centre;
-  std::vector<Vec3> forces = in.get_vec3s();
-  if (forces.size() == triangle_force_.size()) triangle_force_ = std::move(forces);
-  state_.last_pv = in.get_double();
-  state_.reversal_run = in.get_i32();
-  state_.chatter_warned = in.get_bool();
+  if (s.triangle_forces.size() == triangle_force_.size())
+    triangle_force_ = std::move(s.triangle_forces);
 }
 
 std::unique_ptr<core::Fix> make_mesh_surface_stress_servo(FixArgs& a) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "contact/servo_controller.h"
+#include "core/state_io.h"
 #include "fix/mesh_surface.h"
 
 namespace servodem::fix {
@@ -60,6 +61,27 @@ struct ServoState {
   std::int32_t reversal_run = 0;  ///< consecutive steps reversing at ±out_max (chatter)
   bool chatter_warned = false;
 };
+
+/// The servo's restart section (version 1), field for field. write_servo_section and
+/// read_servo_section walk one list of its fields, so both directions keep the same bytes in
+/// the same order.
+struct ServoSection {
+  std::int32_t triangles = 0;
+  std::vector<Vec3> nodes_orig;  ///< run-start nodes, 3 per triangle [m]
+  ServoState servo;
+  contact::ServoControllerState controller;
+  Vec3 total_force;          ///< force on the mesh in the last force pass [N]
+  Vec3 total_torque;         ///< torque about the wall centre [N m]
+  double stiffness_sum = 0;  ///< [N/m] (torque mode [N m/rad])
+  double damping_sum = 0;    ///< [kg/s] (torque mode [kg m²/(s rad)])
+  std::int32_t contacts = 0;
+  std::int64_t candidates = 0;        ///< particle–triangle candidates at the last build
+  std::vector<Vec3> triangle_forces;  ///< force on each triangle [N]
+};
+
+void write_servo_section(core::StateWriter& out, const ServoSection& s);
+/// Reads the fields only (a short payload is an io error); the fix checks the values.
+ServoSection read_servo_section(core::StateReader& in);
 
 /// The fix's global vector f_ID[1..16], here 0-based (servo.md "Output"; servodem-script(7)).
 enum class ServoColumn : int {
