@@ -70,15 +70,16 @@ struct ServoSection {
   std::vector<Vec3> nodes_orig;  ///< run-start nodes, 3 per triangle [m]
   ServoState servo;
   contact::ServoControllerState controller;
-  Vec3 total_force;          ///< force on the mesh in the last force pass [N]
-  Vec3 total_torque;         ///< torque about the wall centre [N m]
-  double stiffness_sum = 0;  ///< [N/m] (torque mode [N m/rad])
-  double damping_sum = 0;    ///< [kg/s] (torque mode [kg m²/(s rad)])
-  std::int32_t contacts = 0;
+  Vec3 total_force;                   ///< force on the mesh in the last force pass [N]
+  Vec3 total_torque;                  ///< torque about the wall centre [N m]
+  double stiffness_sum = 0;           ///< [N/m] (torque mode [N m/rad])
+  double damping_sum = 0;             ///< [kg/s] (torque mode [kg m²/(s rad)])
+  std::int32_t contacts = 0;          ///< particle–triangle contacts in the last force pass
   std::int64_t candidates = 0;        ///< particle–triangle candidates at the last build
   std::vector<Vec3> triangle_forces;  ///< force on each triangle [N]
 };
 
+/// Appends the section's fields in file order.
 void write_servo_section(core::StateWriter& out, const ServoSection& s);
 /// Reads the fields only (a short payload is an io error); the fix checks the values.
 ServoSection read_servo_section(core::StateReader& in);
@@ -94,7 +95,7 @@ enum class ServoColumn : int {
   centre_x,  ///< wall centre [m]
   centre_y,
   centre_z,
-  centre_again_x,  ///< the wall centre again: LIGGGHTS 3.8 numbers its vector so [m]
+  centre_again_x,  ///< the wall centre again, as LIGGGHTS 3.8 numbers its vector [m]
   centre_again_y,
   centre_again_z,
   velocity,     ///< wall velocity along the axis [m/s] (torque mode [rad/s])
@@ -103,6 +104,7 @@ enum class ServoColumn : int {
   integrating,  ///< 1 while integrating, else 0
 };
 inline constexpr int servo_column_count = static_cast<int>(ServoColumn::integrating) + 1;
+static_assert(servo_column_count == 16, "servodem-script(7) documents f_ID[1..16]");
 
 class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
  public:
