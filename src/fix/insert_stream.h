@@ -17,65 +17,50 @@
 #include <vector>
 
 #include "fix/fix_args.h"
-#include "fix/insert_pack.h"
+#include "fix/insertion.h"
 
 namespace servodem::fix {
 
 class MeshSurface;
 
-struct InsertStreamParams {
-  std::int64_t seed = 0;
-  std::string distribution_id;
-  SourceSpan distribution_span;
+/// The shared keywords (`every` 0 = from extrude_length, at init), the face and the feed.
+struct InsertStreamParams : InsertionParams {
   std::string face_id;
   SourceSpan face_span;
   double extrude_length = 0;  ///< depth of the insertion prism along the face normal [m]
-  bool by_mass = false;       ///< total and rate given as mass (mass, massrate)
-  double total = -1;          ///< particles [-] or mass [kg]; < 0: not given
-  double rate = -1;           ///< particles/s or kg/s; < 0: not given
-  std::int64_t every = 0;     ///< insertion period [steps]; 0 = from extrude_length (at init)
-  std::int64_t start = -1;    ///< first insertion step; -1 = next step
-  bool overlapcheck = true;
-  bool all_in = false;  ///< keep particles inside the prism depth (r ≤ s ≤ L − r)
-  int maxattempt = 50;
-  Vec3 velocity;  ///< [m/s]
-  Vec3 omega;     ///< [rad/s]
-  bool verbose = false;
+  FeedRate feed;              ///< total and rate
 };
 
 InsertStreamParams parse_insert_stream(FixArgs& a);
 
-class InsertStream : public core::Fix {
+/// Samples the prism behind the face, area-weighted; inserts every period what the rate owes.
+class InsertStream : public Insertion {
  public:
   InsertStream(std::string fix_id, std::uint32_t group_bit, InsertStreamParams p,
                std::int64_t step_now);
-  unsigned stages() const override { return core::stage_pre_exchange; }
-  void init(core::Simulation& sim) override;
-  bool pre_exchange(core::Simulation& sim) override;
-  /// [0] particles inserted so far, [1] their mass [kg].
-  int vector_size() const override { return 2; }
-  double vector(core::Simulation&, int i) override {
-    return i == 0 ? static_cast<double>(progress_.inserted) : progress_.mass_inserted;
-  }
-  bool has_restart_state() const override { return true; }
-  void write_restart(core::StateWriter& out) const override;
-  void read_restart(core::StateReader& in, int version) override;
-  /// One insertion now; returns the number of particles added.
-  std::int64_t insert(core::Simulation& sim);
-  std::int64_t inserted() const { return progress_.inserted; }
 
  private:
+  void init_style(core::Simulation& sim) override;
+  std::int64_t period() const override { return every_; }
+  std::int64_t due(core::Simulation& sim) override {
+    return feed_.due(sim.dt, every_, dist_->mean_mass(), progress_);
+  }
+  void sampling_bounds(Vec3& lo, Vec3& hi) const override;
+  bool prepare(const DistributionEntry& e) override;
+  bool sample(core::Simulation& sim, const DistributionEntry& e, Vec3& x) override;
+  std::string shortfall_advice(double mass_added, double mass_wanted) const override;
+  void write_style_state(core::StateWriter& out) const override { feed_.write(out); }
+  void read_style_state(core::StateReader& in) override { feed_.read(in, id); }
+
   InsertStreamParams params_;
-  ParticleDistributionDiscrete* dist_ = nullptr;
+  FeedRate feed_;  // the feed with its carry (params_.feed as given)
   // The face: triangle corners, cumulative areas for area-weighted sampling, the unit normal
   // pointing along the velocity, and the sweep direction per unit normal depth.
   std::vector<Vec3> corners_;
   std::vector<double> cumulative_area_;
   Vec3 normal_, sweep_;
-  RandomPark rng_;
-  InsertionProgress progress_;
-  double carry_ = 0;        // fraction of a particle (or mass) owed from earlier insertions
-  std::int64_t every_ = 0;  // insertion period [steps], fixed at the first init
+  double s_lo_ = 0, s_hi_ = 0;  // depth range of the current template's centres [m]
+  std::int64_t every_ = 0;      // insertion period [steps], fixed at the first init
 };
 
 std::unique_ptr<core::Fix> make_insert_stream(FixArgs& a);

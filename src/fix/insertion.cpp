@@ -1,0 +1,429 @@
+#include "fix/insertion.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "util/error.h"
+#include "util/strings.h"
+
+namespace servodem::fix {
+
+// ---- the overlap grid ---------------------------------------------------------------------
+
+void OverlapGrid::reset(const core::Box& box, Vec3 lo, Vec3 hi, double min_cell,
+                        std::size_t expected) {
+  for (int d = 0; d < 3; ++d) {
+    wrap_[d] = box.defined && box.periodic(d);
+    if (wrap_[d]) {
+      lo[d] = box.lo[d];
+      hi[d] = box.hi[d];
+    }
+  }
+  lo_ = lo;
+  len_ = hi - lo;
+  const double max_cells = 8.0 * static_cast<double>(expected) + 1000.0;
+  double cell = std::max(min_cell, 1e-300);
+  for (;;) {
+    double total = 1;
+    for (int d = 0; d < 3; ++d)
+      total *= std::max(1.0, std::floor(std::max(len_[d], 1e-300) / cell));
+    if (total <= max_cells) break;
+    cell *= std::cbrt(total / max_cells) * 1.0001;
+  }
+  for (int d = 0; d < 3; ++d) {
+    const double len = std::max(len_[d], 1e-300);
+    n_[d] = static_cast<int>(std::max(1.0, std::floor(len / cell)));
+    inv_[d] = n_[d] / len;
+  }
+  head_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2], -1);
+  next_.clear();
+  x_.clear();
+  r_.clear();
+  next_.reserve(expected);
+  x_.reserve(expected);
+  r_.reserve(expected);
+}
+
+int OverlapGrid::cell_coord(int d, double x) const {
+  double t = (x - lo_[d]) * inv_[d];
+  if (wrap_[d]) {
+    t -= n_[d] * std::floor(t / n_[d]);
+    const int c = static_cast<int>(t);
+    return c >= n_[d] ? n_[d] - 1 : c;
+  }
+  return t <= 0.0 ? 0 : (t >= n_[d] ? n_[d] - 1 : static_cast<int>(t));
+}
+
+void OverlapGrid::add(const Vec3& x, double r) {
+  const int c = (cell_coord(2, x.z) * n_[1] + cell_coord(1, x.y)) * n_[0] + cell_coord(0, x.x);
+  next_.push_back(head_[static_cast<std::size_t>(c)]);
+  head_[static_cast<std::size_t>(c)] = static_cast<std::int32_t>(r_.size());
+  x_.push_back(x);
+  r_.push_back(r);
+}
+
+bool OverlapGrid::overlaps(const Vec3& x, double r) const {
+  int lists[3][3], counts[3];
+  for (int d = 0; d < 3; ++d) {
+    const int c = cell_coord(d, x[d]);
+    counts[d] = 0;
+    for (int o = -1; o <= 1; ++o) {
+      int j = c + o;
+      if (j < 0 || j >= n_[d]) {
+        if (!wrap_[d]) continue;
+        j = (j + n_[d]) % n_[d];
+      }
+      bool seen = false;
+      for (int k = 0; k < counts[d]; ++k) seen = seen || lists[d][k] == j;
+      if (!seen) lists[d][counts[d]++] = j;
+    }
+  }
+  const bool any_wrap = wrap_[0] || wrap_[1] || wrap_[2];
+  for (int c = 0; c < counts[2]; ++c)
+    for (int b = 0; b < counts[1]; ++b)
+      for (int a = 0; a < counts[0]; ++a) {
+        const int cell = (lists[2][c] * n_[1] + lists[1][b]) * n_[0] + lists[0][a];
+        for (std::int32_t k = head_[static_cast<std::size_t>(cell)]; k >= 0;
+             k = next_[static_cast<std::size_t>(k)]) {
+          Vec3 d = x - x_[static_cast<std::size_t>(k)];
+          if (any_wrap)
+            for (int e = 0; e < 3; ++e) {
+              if (!wrap_[e]) continue;
+              if (d[e] > 0.5 * len_[e])
+                d[e] -= len_[e];
+              else if (d[e] < -0.5 * len_[e])
+                d[e] += len_[e];
+            }
+          const double reach = r + r_[static_cast<std::size_t>(k)];
+          if (norm2(d) < reach * reach) return true;
+        }
+      }
+  return false;
+}
+
+// ---- shared by the insertion fixes --------------------------------------------------------
+
+Vec3 wrap_into_box(const core::Box& box, Vec3 x) {
+  for (int d = 0; d < 3; ++d) {
+    if (!box.periodic(d)) continue;
+    const double len = box.length(d);
+    x[d] -= len * std::floor((x[d] - box.lo[d]) / len);
+    if (x[d] >= box.hi[d]) x[d] = box.lo[d];
+  }
+  return x;
+}
+
+std::size_t add_inserted_particle(core::Simulation& sim, const DistributionEntry& e, const Vec3& x,
+                                  std::uint32_t groupbit, const Vec3& v, const Vec3& omega) {
+  core::Particles& p = sim.particles;
+  const std::size_t i = p.add(p.max_id() + 1, e.type, x, e.radius, e.density);
+  p.mask[i] = 1u | groupbit;
+  p.v[i] = v;
+  p.omega[i] = omega;
+  return i;
+}
+
+// ---- the shared keywords -------------------------------------------------------------------
+
+bool InsertionKeywords::parse(const std::string& kw, InsertionParams& p) {
+  script::ArgReader& args = a_.args;
+  if (kw == "seed") {
+    p.seed = args.integer("a seed (a prime > 10000)");
+    if (const std::string e = seed_error(p.seed); !e.empty()) args.fail(args.previous(), e);
+    have_seed_ = true;
+  } else if (kw == "distributiontemplate") {
+    const script::Word& w = args.next("a particledistribution fix ID");
+    if (!dynamic_cast<ParticleDistributionDiscrete*>(a_.sim.find_fix(w.text))) {
+      std::vector<std::string> names;
+      for (const auto& f : a_.sim.fixes)
+        if (dynamic_cast<ParticleDistributionDiscrete*>(f.get())) names.push_back(f->id);
+      args.fail(w, fmt::format("could not find particle distribution '{}'{}", w.text,
+                               did_you_mean(w.text, names)));
+    }
+    p.distribution_id = w.text;
+    p.distribution_span = w.span;
+    have_dist_ = true;
+  } else if (kw == "vel" || kw == "omega") {
+    args.choice(fmt::format("a {} style", kw), {"constant"});
+    (kw == "vel" ? p.velocity : p.omega) =
+        args.vec3(kw == "vel" ? "a velocity component" : "an angular velocity component");
+  } else if (kw == "insert_every") {
+    if (every_once_ && args.accept("once")) {
+      p.every = 0;
+    } else {
+      const long long n =
+          args.integer(every_once_ ? "'once' or a number of steps" : "a number of steps");
+      // LIGGGHTS holds it in an int; a larger period would overflow the step arithmetic.
+      if (n < 1 || n > 2147483647)
+        args.fail(args.previous(), fmt::format("insert_every must be {}1..2147483647, got {}",
+                                               every_once_ ? "'once' or " : "", n));
+      p.every = n;
+    }
+  } else if (kw == "start") {
+    p.start = args.integer("a time step");
+    if (p.start <= a_.sim.step)
+      args.fail(args.previous(),
+                fmt::format("start ({}) may not be earlier than the next step ({})", p.start,
+                            a_.sim.step + 1));
+  } else if (kw == "overlapcheck") {
+    p.overlapcheck = args.yes_no();
+  } else if (kw == "all_in") {
+    p.all_in = args.yes_no();
+  } else if (kw == "maxattempt") {
+    const long long n = args.integer("a number of attempts");
+    if (n < 1) args.fail(args.previous(), fmt::format("maxattempt must be >= 1, got {}", n));
+    p.maxattempt = static_cast<int>(std::min(n, 1000000000LL));
+  } else if (kw == "verbose") {
+    p.verbose = args.yes_no();
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void InsertionKeywords::require(bool have, const char* what) const {
+  if (!have) a_.args.fail(a_.args.command(), fmt::format("{}: missing '{}'", style_, what));
+}
+
+void InsertionKeywords::require_shared() const {
+  require(have_seed_, "seed");
+  require(have_dist_, "distributiontemplate");
+}
+
+// ---- progress and feed rate -----------------------------------------------------------------
+
+void InsertionProgress::write(core::StateWriter& out) const {
+  out.put_i64(next_step);
+  out.put_bool(finished);
+  out.put_i64(inserted);
+  out.put_double(mass_inserted);
+  out.put_u64(per_template.size());
+  for (std::int64_t c : per_template) out.put_i64(c);
+}
+
+void InsertionProgress::read(core::StateReader& in) {
+  next_step = in.get_i64();
+  finished = in.get_bool();
+  inserted = in.get_i64();
+  mass_inserted = in.get_double();
+  per_template.resize(in.get_count(8));
+  for (std::int64_t& c : per_template) c = in.get_i64();
+  // Steps and counts far beyond any run (2^62) would overflow the step arithmetic: a damaged
+  // file, not a state a run can reach.
+  constexpr std::int64_t limit = std::int64_t{1} << 62;
+  bool ok = next_step >= 0 && next_step <= limit && inserted >= 0 && inserted <= limit &&
+            std::isfinite(mass_inserted) && mass_inserted >= 0.0;
+  for (const std::int64_t c : per_template) ok = ok && c >= 0 && c <= limit;
+  if (!ok)
+    io_error(
+        fmt::format("{}: an insertion's progress is impossible (next step {}, {} inserted, "
+                    "{} kg)",
+                    in.what(), next_step, inserted, mass_inserted));
+}
+
+bool FeedRate::parse(script::ArgReader& args, const std::string& kw) {
+  if (kw == "nparticles" || kw == "mass") {
+    if (total >= 0) args.fail(args.previous(), "give only one of nparticles and mass");
+    total = kw == "nparticles" ? static_cast<double>(args.integer("a number of particles"))
+                               : args.number("a mass");
+    if (total < 0) args.fail(args.previous(), fmt::format("{} must be >= 0", kw));
+    if ((kw == "mass") != by_mass && rate >= 0)
+      args.fail(args.previous(), "use nparticles with particlerate and mass with massrate");
+    by_mass = kw == "mass";
+  } else if (kw == "particlerate" || kw == "massrate") {
+    if (rate >= 0) args.fail(args.previous(), "give only one of particlerate and massrate");
+    rate = args.number(kw == "particlerate" ? "a rate in particles/s" : "a rate in kg/s");
+    if (rate <= 0) args.fail(args.previous(), fmt::format("{} must be > 0", kw));
+    if ((kw == "massrate") != by_mass && total >= 0)
+      args.fail(args.previous(), "use nparticles with particlerate and mass with massrate");
+    by_mass = kw == "massrate";
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void FeedRate::require(const InsertionKeywords& keywords) const {
+  keywords.require(total >= 0, "nparticles' or 'mass");
+  keywords.require(rate > 0, "particlerate' or 'massrate");
+}
+
+std::int64_t FeedRate::due(double dt, std::int64_t every, double mean_mass,
+                           InsertionProgress& progress) {
+  const double amount = rate * static_cast<double>(every) * dt + carry;
+  const double unit = by_mass ? mean_mass : 1.0;
+  std::int64_t wanted = static_cast<std::int64_t>(std::floor(amount / unit));
+  carry = amount - static_cast<double>(wanted) * unit;
+  const double done = by_mass ? progress.mass_inserted : static_cast<double>(progress.inserted);
+  const std::int64_t left = static_cast<std::int64_t>(std::ceil((total - done) / unit - 1e-9));
+  if (wanted >= left) {
+    wanted = std::max<std::int64_t>(0, left);
+    progress.finished = true;
+  }
+  return wanted;
+}
+
+void FeedRate::write(core::StateWriter& out) const { out.put_double(carry); }
+
+void FeedRate::read(core::StateReader& in, const std::string& fix_id) {
+  carry = in.get_double();
+  // The carried fraction of one particle (or of its mass) is in [0, 1 particle or 1 mean
+  // mass): anything else is a damaged file.
+  if (!(carry >= 0.0 && carry < 1e12))
+    io_error(
+        fmt::format("{}: fix {} holds an impossible insertion carry {}", in.what(), fix_id, carry));
+}
+
+// ---- region sampling --------------------------------------------------------------------------
+
+void RegionSampler::init(const core::Simulation& sim, const std::string& region_id,
+                         const SourceSpan& span, const std::string& me) {
+  auto it = sim.regions.find(region_id);
+  if (it == sim.regions.end())
+    setup_error(fmt::format("{}: region '{}' no longer exists", me, region_id), span);
+  region_ = it->second.get();
+  Vec3 lo, hi;
+  if (!region_->bounding_box(lo, hi))
+    setup_error(
+        fmt::format("{}: region '{}' must be bounded (not side out or infinite)", me, region_id),
+        span);
+}
+
+bool RegionSampler::prepare(double r, bool all_in) {
+  bounds(slo_, shi_);
+  if (all_in) {
+    slo_ += Vec3{r, r, r};
+    shi_ -= Vec3{r, r, r};
+  }
+  return slo_.x <= shi_.x && slo_.y <= shi_.y && slo_.z <= shi_.z;
+}
+
+bool RegionSampler::sample(RandomPark& rng, const core::Box& box, double r, bool all_in,
+                           Vec3& x) const {
+  x = wrap_into_box(box, rng.point_in(slo_, shi_));
+  return all_in ? region_->contains_sphere(x, r) : region_->inside(x);
+}
+
+// ---- the insertion base -----------------------------------------------------------------------
+
+Insertion::Insertion(std::string fix_id, std::string style, std::uint32_t group_bit,
+                     const InsertionParams& shared, std::int64_t step_now)
+    : core::Fix(std::move(fix_id), std::move(style), group_bit),
+      shared_(shared),
+      rng_(shared_.seed),
+      progress_{shared_.start >= 0 ? shared_.start : step_now + 1, false, 0, 0.0, {}} {}
+
+std::string Insertion::me() const { return fmt::format("fix {} {}", id, style); }
+
+void Insertion::init(core::Simulation& sim) {
+  dist_ = dynamic_cast<ParticleDistributionDiscrete*>(sim.find_fix(shared_.distribution_id));
+  if (!dist_)
+    setup_error(fmt::format("{}: particle distribution '{}' no longer exists", me(),
+                            shared_.distribution_id),
+                shared_.distribution_span);
+  dist_->check_types(sim, me());
+  init_style(sim);
+  // A schedule left behind by reset_timestep catches up with the current step.
+  if (!progress_.finished && progress_.next_step <= sim.step) {
+    const std::int64_t every = period();
+    if (every > 0)
+      progress_.next_step += ((sim.step - progress_.next_step) / every + 1) * every;
+    else
+      progress_.next_step = sim.step + 1;
+  }
+}
+
+bool Insertion::pre_exchange(core::Simulation& sim) {
+  if (progress_.finished || sim.step != progress_.next_step) return false;
+  const std::int64_t every = period();
+  if (every > 0)
+    progress_.next_step += every;
+  else
+    progress_.finished = true;
+  return insert(sim) > 0;
+}
+
+std::int64_t Insertion::insert(core::Simulation& sim) {
+  const std::int64_t wanted = due(sim);
+  if (wanted <= 0) return 0;
+  const std::vector<std::int64_t> counts = dist_->split(wanted, progress_.per_template);
+  core::Particles& p = sim.particles;
+
+  // A local grid of the particles near the sampled volume: its memory goes when the
+  // insertion is done.
+  OverlapGrid grid;
+  if (shared_.overlapcheck) {
+    const double r_new = dist_->max_radius();
+    double r_old = 0;
+    for (double r : p.radius) r_old = std::max(r_old, r);
+    const double margin = r_new + r_old;
+    Vec3 lo, hi;
+    sampling_bounds(lo, hi);
+    lo -= Vec3{margin, margin, margin};
+    hi += Vec3{margin, margin, margin};
+    const auto near = [&](std::size_t i) {
+      bool in = true;
+      for (int d = 0; d < 3 && in; ++d)
+        in = sim.box.periodic(d) ||
+             (p.x[i][d] >= lo[d] - p.radius[i] && p.x[i][d] <= hi[d] + p.radius[i]);
+      return in;
+    };
+    std::size_t nearby = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) nearby += near(i);
+    grid.reset(sim.box, lo, hi, r_new + std::max(r_old, r_new),
+               nearby + static_cast<std::size_t>(wanted));
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (near(i)) grid.add(p.x[i], p.radius[i]);
+  }
+
+  std::int64_t added = 0;
+  double mass_added = 0;
+  const auto& entries = dist_->entries();
+  for (std::size_t t = 0; t < entries.size(); ++t) {
+    const DistributionEntry& e = entries[t];
+    const bool room = prepare(e);
+    for (std::int64_t k = 0; k < counts[t] && room; ++k) {
+      for (int attempt = 0; attempt < shared_.maxattempt; ++attempt) {
+        Vec3 x;
+        if (!sample(sim, e, x)) continue;
+        if (shared_.overlapcheck && grid.overlaps(x, e.radius)) continue;
+        if (shared_.overlapcheck) grid.add(x, e.radius);
+        add_inserted_particle(sim, e, x, groupbit, shared_.velocity, shared_.omega);
+        ++added;
+        mass_added += e.mass;
+        break;
+      }
+    }
+  }
+  progress_.inserted += added;
+  progress_.mass_inserted += mass_added;
+  if (added < wanted) {
+    double mass_wanted = 0;
+    for (std::size_t t = 0; t < entries.size(); ++t)
+      mass_wanted += static_cast<double>(counts[t]) * entries[t].mass;
+    sim.warn(fmt::format(
+        "Particle insertion: Less insertions than requested ({} at step {}: {} of {} particles "
+        "inserted{})",
+        me(), sim.step, added, wanted, shortfall_advice(mass_added, mass_wanted)));
+  }
+  if (shared_.verbose)
+    sim.console.to_both(fmt::format("{}: inserted {} particles ({:.6g} kg) at step {}\n", me(),
+                                    added, mass_added, sim.step));
+  return added;
+}
+
+void Insertion::write_restart(core::StateWriter& out) const {
+  rng_.write(out);
+  progress_.write(out);
+  write_style_state(out);
+}
+
+void Insertion::read_restart(core::StateReader& in, int /*version*/) {
+  rng_.read(in);
+  progress_.read(in);
+  read_style_state(in);
+}
+
+}  // namespace servodem::fix

@@ -1,0 +1,195 @@
+#pragma once
+// What the insertion fixes (insert/pack, insert/stream) share: the common keywords, the
+// schedule, the placement loop (attempt, overlap check, add, progress), the restart state, and
+// their tools (the overlap grid, the particle factory, a region sampler, a feed rate).
+//
+// A style derives from Insertion and supplies only where to sample (prepare, sample, bounds)
+// and when and how many to insert (period, due). insert/pack: a region, filled up to a target;
+// insert/stream: a face's prism, fed at a rate. A steady feed into a region (LIGGGHTS'
+// insert/rate/region) would combine RegionSampler with FeedRate.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fix/fix_args.h"
+#include "fix/particledistribution_discrete.h"
+#include "fix/random_park.h"
+
+namespace servodem::fix {
+
+/// Spheres already placed (existing and new), binned in cells at least as wide as the
+/// largest sum of two radii, so a candidate is tested against 27 cells at most. Cells are a
+/// head/next linked list: adding a sphere is O(1) and allocates nothing per candidate.
+class OverlapGrid {
+ public:
+  /// Grid over [lo, hi] [m] with cells at least `min_cell` [m] wide; dimensions periodic in
+  /// `box` span the box and wrap. `expected` bounds the cell count (about 8 per sphere).
+  void reset(const core::Box& box, Vec3 lo, Vec3 hi, double min_cell, std::size_t expected);
+  void add(const Vec3& x, double r);
+  /// Whether a sphere at x with radius r [m] would overlap one already added.
+  bool overlaps(const Vec3& x, double r) const;
+  std::size_t size() const { return r_.size(); }
+
+ private:
+  int cell_coord(int d, double x) const;
+  Vec3 lo_, len_;
+  double inv_[3] = {1, 1, 1};
+  int n_[3] = {1, 1, 1};
+  bool wrap_[3] = {false, false, false};
+  std::vector<std::int32_t> head_, next_;
+  std::vector<Vec3> x_;
+  std::vector<double> r_;
+};
+
+/// Appends an inserted particle: the next id, the template's type, radius and density, the
+/// fix group plus `all`, and the given velocities. Returns its local index.
+std::size_t add_inserted_particle(core::Simulation& sim, const DistributionEntry& e, const Vec3& x,
+                                  std::uint32_t groupbit, const Vec3& v, const Vec3& omega);
+
+/// Wraps a position into the box along its periodic dimensions [m].
+Vec3 wrap_into_box(const core::Box& box, Vec3 x);
+
+/// The keywords every insertion style takes.
+struct InsertionParams {
+  std::int64_t seed = 0;
+  std::string distribution_id;
+  SourceSpan distribution_span;
+  std::int64_t every = 0;   ///< insertion period [steps]; 0 = the style's default
+  std::int64_t start = -1;  ///< first insertion step; -1 = the next step
+  bool overlapcheck = true;
+  bool all_in = false;  ///< keep whole particles inside the sampled volume
+  int maxattempt = 50;  ///< random positions tried per particle
+  Vec3 velocity;        ///< [m/s]
+  Vec3 omega;           ///< [rad/s]
+  bool verbose = false;
+};
+
+/// Reads the shared keywords of one insertion style and checks the required ones.
+class InsertionKeywords {
+ public:
+  /// `style` names the style in errors ("insert/pack"); `every_once` accepts
+  /// `insert_every once` (stored as every = 0).
+  InsertionKeywords(FixArgs& a, std::string style, bool every_once)
+      : a_(a), style_(std::move(style)), every_once_(every_once) {}
+  /// Reads the value of `kw` into p if it is a shared keyword; false if it is not one.
+  bool parse(const std::string& kw, InsertionParams& p);
+  /// Fails at the command with "STYLE: missing 'what'" unless `have`.
+  void require(bool have, const char* what) const;
+  /// Fails unless seed and distributiontemplate were given.
+  void require_shared() const;
+
+ private:
+  FixArgs& a_;
+  std::string style_;
+  bool every_once_;
+  bool have_seed_ = false, have_dist_ = false;
+};
+
+/// What every insertion fix carries from one insertion to the next, and into restart files.
+struct InsertionProgress {
+  std::int64_t next_step = 0;              ///< step of the next insertion
+  bool finished = false;                   ///< `insert_every once` done, or the target reached
+  std::int64_t inserted = 0;               ///< particles inserted so far
+  double mass_inserted = 0;                ///< their mass [kg]
+  std::vector<std::int64_t> per_template;  ///< running counts, for the distribution split
+  void write(core::StateWriter& out) const;
+  void read(core::StateReader& in);
+};
+
+/// A steady feed: `nparticles N | mass M` in total at `particlerate R | massrate R`, the
+/// fraction of a particle owed carried from one insertion to the next.
+struct FeedRate {
+  bool by_mass = false;  ///< total and rate given as mass (mass, massrate)
+  double total = -1;     ///< particles [-] or mass [kg]; < 0: not given
+  double rate = -1;      ///< particles/s or kg/s; < 0: not given
+  double carry = 0;      ///< particles [-] or mass [kg] owed from earlier insertions
+
+  /// Reads the value of `kw` if it is a feed keyword; false if it is not one.
+  bool parse(script::ArgReader& args, const std::string& kw);
+  /// Fails unless a total and a rate were given.
+  void require(const InsertionKeywords& keywords) const;
+  /// Particles due for an insertion `every` steps of `dt` [s] after the last; marks
+  /// `progress` finished when the total is reached. mean_mass [kg].
+  std::int64_t due(double dt, std::int64_t every, double mean_mass, InsertionProgress& progress);
+  void write(core::StateWriter& out) const;
+  /// Reads the carry; `fix_id` names the fix in the error for an impossible one.
+  void read(core::StateReader& in, const std::string& fix_id);
+};
+
+/// Positions uniform in a bounded region (centre inside, or with `all_in` the whole sphere).
+class RegionSampler {
+ public:
+  /// Looks up the region at run start; `me` ("fix ID STYLE") names the caller in errors.
+  void init(const core::Simulation& sim, const std::string& region_id, const SourceSpan& span,
+            const std::string& me);
+  const core::Region& region() const { return *region_; }
+  /// The region's bounding box [m].
+  void bounds(Vec3& lo, Vec3& hi) const { region_->bounding_box(lo, hi); }
+  /// Sets the sampling box for spheres of radius r [m]; false if none fits.
+  bool prepare(double r, bool all_in);
+  /// One random position: false if it missed the region.
+  bool sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) const;
+
+ private:
+  const core::Region* region_ = nullptr;
+  Vec3 slo_, shi_;  // where centres are drawn for the current radius [m]
+};
+
+/// The base of the insertion fixes: schedule, placement loop, progress and restart state.
+class Insertion : public core::Fix {
+ public:
+  unsigned stages() const override { return core::stage_pre_exchange; }
+  void init(core::Simulation& sim) override;
+  bool pre_exchange(core::Simulation& sim) override;
+
+  /// [0] particles inserted so far, [1] their mass [kg].
+  int vector_size() const override { return 2; }
+  double vector(core::Simulation&, int i) override {
+    return i == 0 ? static_cast<double>(progress_.inserted) : progress_.mass_inserted;
+  }
+
+  bool has_restart_state() const override { return true; }
+  void write_restart(core::StateWriter& out) const override;
+  void read_restart(core::StateReader& in, int version) override;
+
+  /// Inserts now (the pre_exchange body); returns the number of particles added.
+  std::int64_t insert(core::Simulation& sim);
+  std::int64_t inserted() const { return progress_.inserted; }
+  std::int64_t next_step() const { return progress_.next_step; }
+
+ protected:
+  Insertion(std::string fix_id, std::string style, std::uint32_t group_bit,
+            const InsertionParams& shared, std::int64_t step_now);
+
+  /// "fix ID STYLE", for messages.
+  std::string me() const;
+
+  // ---- what a style supplies ----
+  /// Resolves the style's references at run start (after the distribution).
+  virtual void init_style(core::Simulation& sim) = 0;
+  /// Steps between insertions; 0: insert once.
+  virtual std::int64_t period() const = 0;
+  /// Particles wanted by the insertion now; may set progress_.finished.
+  virtual std::int64_t due(core::Simulation& sim) = 0;
+  /// A box holding every position sample() returns [m] (the overlap grid's extent).
+  virtual void sampling_bounds(Vec3& lo, Vec3& hi) const = 0;
+  /// Prepares sample() for particles of template e; false if none of them fits.
+  virtual bool prepare(const DistributionEntry& e) = 0;
+  /// Draws one candidate position for template e into x [m]; false if it is rejected before
+  /// the overlap check (then it counts as a failed attempt).
+  virtual bool sample(core::Simulation& sim, const DistributionEntry& e, Vec3& x) = 0;
+  /// The end of the "less insertions than requested" warning, after "... particles inserted";
+  /// mass_added and mass_wanted [kg].
+  virtual std::string shortfall_advice(double mass_added, double mass_wanted) const = 0;
+  /// The style's own restart state, after the shared one.
+  virtual void write_style_state(core::StateWriter&) const {}
+  virtual void read_style_state(core::StateReader&) {}
+
+  InsertionParams shared_;
+  ParticleDistributionDiscrete* dist_ = nullptr;
+  RandomPark rng_;
+  InsertionProgress progress_;
+};
+
+}  // namespace servodem::fix
