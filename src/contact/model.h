@@ -13,6 +13,15 @@ enum class RollingModel { off, cdt, epsd2 };
 /// `cohesion off|sjkr`.
 enum class CohesionModel { off, sjkr };
 
+/// A list of model values: every value of each model enum, for with_contact_law().
+template <auto... Values>
+struct ModelList {};
+using NormalModels = ModelList<NormalModel::hertz, NormalModel::hooke>;
+using TangentialModels =
+    ModelList<TangentialModel::off, TangentialModel::no_history, TangentialModel::history>;
+using RollingModels = ModelList<RollingModel::off, RollingModel::cdt, RollingModel::epsd2>;
+using CohesionModels = ModelList<CohesionModel::off, CohesionModel::sjkr>;
+
 /// Doubles of contact history used by the tangential spring (shear displacement ξ [m]).
 constexpr int tangential_history_size(TangentialModel t) {
   return t == TangentialModel::history ? 3 : 0;

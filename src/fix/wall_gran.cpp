@@ -297,6 +297,7 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
   // Local copies: the force stores below must not make the compiler reload them per row.
   const contact::ModelSettings settings = params_.settings;
   const double dt = sim.dt;
+  // Outside the row loop: a fresh copy per row costs stack traffic in this hot loop.
   contact::ContactGeometry g;
   contact::ContactResult res;
   std::int64_t touching = 0;
@@ -315,18 +316,8 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
       continue;
     }
     ++touching;
-    g.n = n;
-    g.delta_n = ri - dist;
-    g.r_eff = ri;
-    g.m_eff = p.mass[i];
-    g.ci = ri - 0.5 * g.delta_n;
-    g.cj = 0;
-    g.ri = ri;
-    g.rj = 0;
-    g.dist = dist;
-    g.v_rel = p.v[i] - wall_velocity;
-    g.omega_i = p.omega[i];
-    g.omega_j = Vec3{};
+    g = contact::wall_geometry(n, ri - dist, dist, ri, p.mass[i], p.v[i] - wall_velocity,
+                               p.omega[i]);
     const contact::PairCoeffs& c = coeffs[(p.type[i] - 1) * ntypes + (wall_type - 1)];
     Law::evaluate(settings, c, g, dt, hist, update_history, res);
     p.f[i] += res.force_i;
@@ -432,18 +423,9 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
       const double dist = ri + cand.c.distance;  // centre to the closest point
       // A centre exactly on the triangle has no direction to the closest point: push it out
       // along the face normal instead of dividing 0 by 0.
-      g.n = dist > 0.0 ? cand.c.delta * (-1.0 / dist) : tm.face(cand.tri).normal;
-      g.delta_n = -cand.c.distance;
-      g.r_eff = ri;
-      g.m_eff = p.mass[i];
-      g.ci = ri - 0.5 * g.delta_n;
-      g.cj = 0;
-      g.ri = ri;
-      g.rj = 0;
-      g.dist = dist;
-      g.v_rel = p.v[i] - tm.velocity_at(cand.tri, cand.c.bary);
-      g.omega_i = p.omega[i];
-      g.omega_j = Vec3{};
+      const Vec3 n = dist > 0.0 ? cand.c.delta * (-1.0 / dist) : tm.face(cand.tri).normal;
+      g = contact::wall_geometry(n, -cand.c.distance, dist, ri, p.mass[i],
+                                 p.v[i] - tm.velocity_at(cand.tri, cand.c.bary), p.omega[i]);
       const contact::PairCoeffs& c = coeffs[(p.type[i] - 1) * ntypes + (ms.type() - 1)];
       Law::evaluate(params_.settings, c, g, sim.dt, hist, update_history, res);
       p.f[i] += res.force_i;

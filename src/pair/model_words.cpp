@@ -1,7 +1,10 @@
 #include "pair/model_words.h"
 
 #include <fmt/format.h>
+#include <cstddef>
 #include <initializer_list>
+#include <string_view>
+#include <vector>
 
 #include "util/error.h"
 #include "util/strings.h"
@@ -14,24 +17,51 @@ using contact::NormalModel;
 using contact::RollingModel;
 using contact::TangentialModel;
 
+namespace {
+
+/// One script word of a model enum. Each table lists the words in the order the error
+/// messages show them.
+template <class E>
+struct ModelWord {
+  const char* word;
+  E model;
+};
+
+constexpr ModelWord<NormalModel> normal_words[] = {{"hertz", NormalModel::hertz},
+                                                   {"hooke", NormalModel::hooke}};
+constexpr ModelWord<TangentialModel> tangential_words[] = {
+    {"no_history", TangentialModel::no_history},
+    {"history", TangentialModel::history},
+    {"off", TangentialModel::off}};
+constexpr ModelWord<CohesionModel> cohesion_words[] = {{"off", CohesionModel::off},
+                                                       {"sjkr", CohesionModel::sjkr}};
+constexpr ModelWord<RollingModel> rolling_words[] = {
+    {"off", RollingModel::off}, {"cdt", RollingModel::cdt}, {"epsd2", RollingModel::epsd2}};
+
+/// Reads one of the table's words and returns its model.
+template <class E, std::size_t K>
+E choose_model(script::ArgReader& args, std::string_view what, const ModelWord<E> (&table)[K]) {
+  std::vector<std::string> words;
+  for (const ModelWord<E>& w : table) words.emplace_back(w.word);
+  const std::string word = args.choice(what, words);
+  for (const ModelWord<E>& w : table)
+    if (word == w.word) return w.model;
+  return table[0].model;  // not reached: choice() accepts only the table's words
+}
+
+}  // namespace
+
 ModelSettings parse_model_words(script::ArgReader& args) {
   ModelSettings s;
   if (!args.accept("model")) args.fail_expected("'model' followed by hertz or hooke");
-  const std::string normal = args.choice("a normal model", {"hertz", "hooke"});
-  s.normal = normal == "hooke" ? NormalModel::hooke : NormalModel::hertz;
+  s.normal = choose_model(args, "a normal model", normal_words);
   while (!args.done()) {
     if (args.accept("tangential")) {
-      const std::string t = args.choice("a tangential model", {"no_history", "history", "off"});
-      s.tangential = t == "history"
-                         ? TangentialModel::history
-                         : (t == "off" ? TangentialModel::off : TangentialModel::no_history);
+      s.tangential = choose_model(args, "a tangential model", tangential_words);
     } else if (args.accept("cohesion")) {
-      const std::string c = args.choice("a cohesion model", {"off", "sjkr"});
-      s.cohesion = c == "sjkr" ? CohesionModel::sjkr : CohesionModel::off;
+      s.cohesion = choose_model(args, "a cohesion model", cohesion_words);
     } else if (args.accept("rolling_friction")) {
-      const std::string r = args.choice("a rolling friction model", {"off", "cdt", "epsd2"});
-      s.rolling =
-          r == "cdt" ? RollingModel::cdt : (r == "epsd2" ? RollingModel::epsd2 : RollingModel::off);
+      s.rolling = choose_model(args, "a rolling friction model", rolling_words);
     } else if (args.accept("surface")) {
       args.choice("a surface model", {"default"});
     } else {
