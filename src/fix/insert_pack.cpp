@@ -76,12 +76,9 @@ InsertPackParams parse_insert_pack(FixArgs& a) {
   return p;
 }
 
-InsertPack::InsertPack(std::string fix_id, std::uint32_t group_bit, InsertPackParams p,
-                       std::int64_t step_now)
-    : Insertion(std::move(fix_id), "insert/pack", group_bit, p, step_now), params_(std::move(p)) {}
-
 void InsertPack::init_style(core::Simulation& sim) {
   sampler_.init(sim, params_.region_id, params_.region_span, me());
+  period_ = params_.every;
 }
 
 std::int64_t InsertPack::due(core::Simulation& sim) {

@@ -19,6 +19,7 @@ enum class PackTarget { count, volume_fraction, mass };
 
 /// The shared keywords (`every` 0 = once), then the region and the target.
 struct InsertPackParams : InsertionParams {
+  static constexpr const char* style_name = "insert/pack";
   std::string region_id;
   SourceSpan region_span;
   PackTarget target = PackTarget::count;
@@ -30,25 +31,16 @@ InsertPackParams parse_insert_pack(FixArgs& a);
 
 /// Samples the region's bounding box; inserts once or every `insert_every` steps what the
 /// target still lacks.
-class InsertPack : public Insertion {
+class InsertPack : public InsertionStyle<InsertPackParams> {
  public:
-  InsertPack(std::string fix_id, std::uint32_t group_bit, InsertPackParams p,
-             std::int64_t step_now);
+  using InsertionStyle::InsertionStyle;
 
  private:
   void init_style(core::Simulation& sim) override;
-  std::int64_t period() const override { return params_.every; }
   std::int64_t due(core::Simulation& sim) override;
-  void sampling_bounds(Vec3& lo, Vec3& hi) const override { sampler_.bounds(lo, hi); }
-  bool prepare(const DistributionEntry& e) override {
-    return sampler_.prepare(e.radius, params_.all_in);
-  }
-  bool sample(core::Simulation& sim, const DistributionEntry& e, Vec3& x) override {
-    return sampler_.sample(rng_, sim.box, e.radius, params_.all_in, x);
-  }
+  InsertionVolume& volume() override { return sampler_; }
   std::string shortfall_advice(double mass_added, double mass_wanted) const override;
 
-  InsertPackParams params_;
   RegionSampler sampler_;
 };
 

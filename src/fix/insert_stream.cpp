@@ -51,22 +51,11 @@ InsertStreamParams parse_insert_stream(FixArgs& a) {
   return p;
 }
 
-InsertStream::InsertStream(std::string fix_id, std::uint32_t group_bit, InsertStreamParams p,
-                           std::int64_t step_now)
-    : Insertion(std::move(fix_id), "insert/stream", group_bit, p, step_now),
-      params_(std::move(p)),
-      feed_(params_.feed) {}
-
-void InsertStream::init_style(core::Simulation& sim) {
-  const std::string me = this->me();
-  const auto* face = dynamic_cast<const MeshSurface*>(sim.find_fix(params_.face_id));
-  if (!face)
-    setup_error(fmt::format("{}: mesh '{}' no longer exists", me, params_.face_id),
-                params_.face_span);
-  const mesh::TriMesh& m = face->mesh();
+double FacePrism::init(const MeshSurface& face, const Vec3& velocity, double depth,
+                       const std::string& me, const std::string& face_id, const SourceSpan& span) {
+  const mesh::TriMesh& m = face.mesh();
   if (m.size() == 0)
-    setup_error(fmt::format("{}: insertion face '{}' has no triangles", me, params_.face_id),
-                params_.face_span);
+    setup_error(fmt::format("{}: insertion face '{}' has no triangles", me, face_id), span);
   corners_.clear();
   cumulative_area_.clear();
   double area = 0;
@@ -79,74 +68,85 @@ void InsertStream::init_style(core::Simulation& sim) {
     if (std::abs(dot(cr / len, n0)) < 1.0 - 1e-6)
       setup_error(fmt::format("{}: insertion face '{}' must be planar (triangle {} is not in the "
                               "plane of the first)",
-                              me, params_.face_id, t + 1),
-                  params_.face_span);
+                              me, face_id, t + 1),
+                  span);
     corners_.insert(corners_.end(), {a, b, c});
     area += 0.5 * len;
     cumulative_area_.push_back(area);
   }
-  const double vn = dot(params_.velocity, n0);
-  if (std::abs(vn) <= 1e-12 * std::max(1.0, norm(params_.velocity)))
+  const double vn = dot(velocity, n0);
+  if (std::abs(vn) <= 1e-12 * std::max(1.0, norm(velocity)))
     setup_error(
         fmt::format("{}: the insertion velocity must have a non-zero component normal to face '{}'",
-                    me, params_.face_id),
-        params_.face_span);
-  normal_ = vn > 0 ? n0 : -n0;
-  sweep_ = params_.velocity / std::abs(vn);
-  if (every_ == 0) {
-    // Fixed at the first init: insert_every, or else, as LIGGGHTS chooses it, the number of
-    // steps the stream takes to cross extrude_length.
-    every_ = params_.every;
-    if (every_ == 0) {
-      const double period = (params_.extrude_length + 1e-12) / (sim.dt * std::abs(vn));  // [steps]
-      if (!(period < 1e15))
-        setup_error(fmt::format("{}: no insert_every given, and crossing extrude_length takes "
-                                "{:.3g} steps at this velocity: give insert_every",
-                                me, period),
-                    params_.face_span);
-      every_ = static_cast<std::int64_t>(period);
-      if (every_ < 1)
-        setup_error(fmt::format("{}: no insert_every given, and the insertion velocity is too high "
-                                "or extrude_length too short for a period of one step or more",
-                                me),
-                    params_.face_span);
-    }
-  }
+                    me, face_id),
+        span);
+  sweep_ = velocity / std::abs(vn);
+  depth_ = depth;
+  return std::abs(vn);
 }
 
-void InsertStream::sampling_bounds(Vec3& lo, Vec3& hi) const {
+void FacePrism::bounds(Vec3& lo, Vec3& hi) const {
   lo = {1e300, 1e300, 1e300};
   hi = {-1e300, -1e300, -1e300};
   for (const Vec3& c : corners_)
-    for (const Vec3& q : {c, c - params_.extrude_length * sweep_})
+    for (const Vec3& q : {c, c - depth_ * sweep_})
       for (int d = 0; d < 3; ++d) {
         lo[d] = std::min(lo[d], q[d]);
         hi[d] = std::max(hi[d], q[d]);
       }
 }
 
-bool InsertStream::prepare(const DistributionEntry& e) {
-  const double depth = params_.extrude_length;
-  s_lo_ = params_.all_in ? e.radius : 0.0;
-  s_hi_ = params_.all_in ? depth - e.radius : depth;
+bool FacePrism::prepare(double r, bool all_in) {
+  s_lo_ = all_in ? r : 0.0;
+  s_hi_ = all_in ? depth_ - r : depth_;
   return s_lo_ <= s_hi_;
 }
 
-bool InsertStream::sample(core::Simulation& sim, const DistributionEntry&, Vec3& x) {
-  const double pick = rng_.uniform() * cumulative_area_.back();
+bool FacePrism::sample(RandomPark& rng, const core::Box& box, double /*r*/, bool /*all_in*/,
+                       Vec3& x) {
+  const double pick = rng.uniform() * cumulative_area_.back();
   const std::size_t tri = static_cast<std::size_t>(std::min<std::ptrdiff_t>(
       std::lower_bound(cumulative_area_.begin(), cumulative_area_.end(), pick) -
           cumulative_area_.begin(),
       static_cast<std::ptrdiff_t>(cumulative_area_.size()) - 1));
-  double u = rng_.uniform(), v = rng_.uniform();
+  double u = rng.uniform(), v = rng.uniform();
   if (u + v > 1.0) {
     u = 1.0 - u;
     v = 1.0 - v;
   }
   const Vec3& a = corners_[3 * tri];
   const Vec3 q = a + u * (corners_[3 * tri + 1] - a) + v * (corners_[3 * tri + 2] - a);
-  x = wrap_into_box(sim.box, q - rng_.uniform(s_lo_, s_hi_) * sweep_);
+  x = wrap_into_box(box, q - rng.uniform(s_lo_, s_hi_) * sweep_);
   return true;
+}
+
+void InsertStream::init_style(core::Simulation& sim) {
+  const std::string me = this->me();
+  const auto* face = dynamic_cast<const MeshSurface*>(sim.find_fix(params_.face_id));
+  if (!face)
+    setup_error(fmt::format("{}: mesh '{}' no longer exists", me, params_.face_id),
+                params_.face_span);
+  const double vn = prism_.init(*face, params_.velocity, params_.extrude_length, me,
+                                params_.face_id, params_.face_span);  // [m/s]
+  if (period_ == 0) {
+    // Fixed at the first init: insert_every, or else, as LIGGGHTS chooses it, the number of
+    // steps the stream takes to cross extrude_length.
+    period_ = params_.every;
+    if (period_ == 0) {
+      const double period = (params_.extrude_length + 1e-12) / (sim.dt * vn);  // [steps]
+      if (!(period < 1e15))
+        setup_error(fmt::format("{}: no insert_every given, and crossing extrude_length takes "
+                                "{:.3g} steps at this velocity: give insert_every",
+                                me, period),
+                    params_.face_span);
+      period_ = static_cast<std::int64_t>(period);
+      if (period_ < 1)
+        setup_error(fmt::format("{}: no insert_every given, and the insertion velocity is too high "
+                                "or extrude_length too short for a period of one step or more",
+                                me),
+                    params_.face_span);
+    }
+  }
 }
 
 std::string InsertStream::shortfall_advice(double, double) const {

@@ -300,8 +300,7 @@ bool RegionSampler::prepare(double r, bool all_in) {
   return slo_.x <= shi_.x && slo_.y <= shi_.y && slo_.z <= shi_.z;
 }
 
-bool RegionSampler::sample(RandomPark& rng, const core::Box& box, double r, bool all_in,
-                           Vec3& x) const {
+bool RegionSampler::sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) {
   x = wrap_into_box(box, rng.point_in(slo_, shi_));
   return all_in ? region_->contains_sphere(x, r) : region_->inside(x);
 }
@@ -327,9 +326,8 @@ void Insertion::init(core::Simulation& sim) {
   init_style(sim);
   // A schedule left behind by reset_timestep catches up with the current step.
   if (!progress_.finished && progress_.next_step <= sim.step) {
-    const std::int64_t every = period();
-    if (every > 0)
-      progress_.next_step += ((sim.step - progress_.next_step) / every + 1) * every;
+    if (period_ > 0)
+      progress_.next_step += ((sim.step - progress_.next_step) / period_ + 1) * period_;
     else
       progress_.next_step = sim.step + 1;
   }
@@ -337,9 +335,8 @@ void Insertion::init(core::Simulation& sim) {
 
 bool Insertion::pre_exchange(core::Simulation& sim) {
   if (progress_.finished || sim.step != progress_.next_step) return false;
-  const std::int64_t every = period();
-  if (every > 0)
-    progress_.next_step += every;
+  if (period_ > 0)
+    progress_.next_step += period_;
   else
     progress_.finished = true;
   return insert(sim) > 0;
@@ -350,6 +347,7 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
   if (wanted <= 0) return 0;
   const std::vector<std::int64_t> counts = dist_->split(wanted, progress_.per_template);
   core::Particles& p = sim.particles;
+  InsertionVolume& where = volume();
 
   // A local grid of the particles near the sampled volume: its memory goes when the
   // insertion is done.
@@ -360,7 +358,7 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
     for (double r : p.radius) r_old = std::max(r_old, r);
     const double margin = r_new + r_old;
     Vec3 lo, hi;
-    sampling_bounds(lo, hi);
+    where.bounds(lo, hi);
     lo -= Vec3{margin, margin, margin};
     hi += Vec3{margin, margin, margin};
     const auto near = [&](std::size_t i) {
@@ -383,11 +381,11 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
   const auto& entries = dist_->entries();
   for (std::size_t t = 0; t < entries.size(); ++t) {
     const DistributionEntry& e = entries[t];
-    const bool room = prepare(e);
+    const bool room = where.prepare(e.radius, shared_.all_in);
     for (std::int64_t k = 0; k < counts[t] && room; ++k) {
       for (int attempt = 0; attempt < shared_.maxattempt; ++attempt) {
         Vec3 x;
-        if (!sample(sim, e, x)) continue;
+        if (!where.sample(rng_, sim.box, e.radius, shared_.all_in, x)) continue;
         if (shared_.overlapcheck && grid.overlaps(x, e.radius)) continue;
         if (shared_.overlapcheck) grid.add(x, e.radius);
         add_inserted_particle(sim, e, x, groupbit, shared_.velocity, shared_.omega);

@@ -3,10 +3,10 @@
 // schedule, the placement loop (attempt, overlap check, add, progress), the restart state, and
 // their tools (the overlap grid, the particle factory, a region sampler, a feed rate).
 //
-// A style derives from Insertion and supplies only where to sample (prepare, sample, bounds)
-// and when and how many to insert (period, due). insert/pack: a region, filled up to a target;
-// insert/stream: a face's prism, fed at a rate. A steady feed into a region (LIGGGHTS'
-// insert/rate/region) would combine RegionSampler with FeedRate.
+// A style derives from Insertion and supplies only where to sample (an InsertionVolume) and
+// when and how many to insert (period_, due). insert/pack: a region (RegionSampler) filled up
+// to a target; insert/stream: a face's prism fed at a rate (FeedRate). A steady feed into a
+// region (LIGGGHTS' insert/rate/region) would combine RegionSampler with FeedRate.
 
 #include <cstdint>
 #include <string>
@@ -117,19 +117,31 @@ struct FeedRate {
   void read(core::StateReader& in, const std::string& fix_id);
 };
 
+/// Where an insertion draws positions: a volume, sampled per particle template.
+class InsertionVolume {
+ public:
+  virtual ~InsertionVolume() = default;
+  /// A box holding every position sample() returns [m] (the overlap grid's extent).
+  virtual void bounds(Vec3& lo, Vec3& hi) const = 0;
+  /// Prepares sample() for spheres of radius r [m], with `all_in` wholly inside; false if
+  /// none fits.
+  virtual bool prepare(double r, bool all_in) = 0;
+  /// Draws one position into x [m] (wrapped into the box); false if it is rejected before
+  /// the overlap check (a failed attempt).
+  virtual bool sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) = 0;
+};
+
 /// Positions uniform in a bounded region (centre inside, or with `all_in` the whole sphere).
-class RegionSampler {
+class RegionSampler final : public InsertionVolume {
  public:
   /// Looks up the region at run start; `me` ("fix ID STYLE") names the caller in errors.
   void init(const core::Simulation& sim, const std::string& region_id, const SourceSpan& span,
             const std::string& me);
   const core::Region& region() const { return *region_; }
   /// The region's bounding box [m].
-  void bounds(Vec3& lo, Vec3& hi) const { region_->bounding_box(lo, hi); }
-  /// Sets the sampling box for spheres of radius r [m]; false if none fits.
-  bool prepare(double r, bool all_in);
-  /// One random position: false if it missed the region.
-  bool sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) const;
+  void bounds(Vec3& lo, Vec3& hi) const override { region_->bounding_box(lo, hi); }
+  bool prepare(double r, bool all_in) override;
+  bool sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) override;
 
  private:
   const core::Region* region_ = nullptr;
@@ -166,19 +178,13 @@ class Insertion : public core::Fix {
   std::string me() const;
 
   // ---- what a style supplies ----
-  /// Resolves the style's references at run start (after the distribution).
+  /// Resolves the style's references at run start (after the distribution) and sets
+  /// period_.
   virtual void init_style(core::Simulation& sim) = 0;
-  /// Steps between insertions; 0: insert once.
-  virtual std::int64_t period() const = 0;
   /// Particles wanted by the insertion now; may set progress_.finished.
   virtual std::int64_t due(core::Simulation& sim) = 0;
-  /// A box holding every position sample() returns [m] (the overlap grid's extent).
-  virtual void sampling_bounds(Vec3& lo, Vec3& hi) const = 0;
-  /// Prepares sample() for particles of template e; false if none of them fits.
-  virtual bool prepare(const DistributionEntry& e) = 0;
-  /// Draws one candidate position for template e into x [m]; false if it is rejected before
-  /// the overlap check (then it counts as a failed attempt).
-  virtual bool sample(core::Simulation& sim, const DistributionEntry& e, Vec3& x) = 0;
+  /// Where the particles go.
+  virtual InsertionVolume& volume() = 0;
   /// The end of the "less insertions than requested" warning, after "... particles inserted";
   /// mass_added and mass_wanted [kg].
   virtual std::string shortfall_advice(double mass_added, double mass_wanted) const = 0;
@@ -190,6 +196,20 @@ class Insertion : public core::Fix {
   ParticleDistributionDiscrete* dist_ = nullptr;
   RandomPark rng_;
   InsertionProgress progress_;
+  std::int64_t period_ = 0;  ///< steps between insertions (set by init_style); 0: once
+};
+
+/// An insertion style built from its params struct P: P derives from InsertionParams and names
+/// the style (P::style_name). Styles inherit this constructor.
+template <class P>
+class InsertionStyle : public Insertion {
+ public:
+  InsertionStyle(std::string fix_id, std::uint32_t group_bit, P p, std::int64_t step_now)
+      : Insertion(std::move(fix_id), P::style_name, group_bit, p, step_now),
+        params_(std::move(p)) {}
+
+ protected:
+  P params_;
 };
 
 }  // namespace servodem::fix

@@ -1,5 +1,6 @@
 // Unit tests of the insertion layer: the Park–Miller generator and seed rule, the discrete
-// distribution split, the overlap grid, and insert/pack built without a script.
+// distribution split, the overlap grid, the feed rate and region sampler of the insertion base,
+// and insert/pack built without a script.
 #include <doctest/doctest.h>
 
 #include <chrono>
@@ -255,4 +256,41 @@ TEST_CASE("insert/pack schedule: once at the next step, or every N steps from th
   }
   CHECK(insertions == 4);  // steps 5, 30, 55, 80
   CHECK(every.inserted() == 40);
+}
+
+TEST_CASE(
+    "FeedRate owes rate x period x dt per insertion, carries the fraction, stops at the total") {
+  fix::FeedRate feed;
+  feed.total = 500;
+  feed.rate = 7777;  // particles/s
+  fix::InsertionProgress progress;
+  std::int64_t sum = 0;
+  int insertions = 0;
+  while (!progress.finished && insertions < 100) {
+    const std::int64_t n = feed.due(1e-5, 70, 1.0, progress);  // 5.4439 particles owed each time
+    CHECK(n >= 0);
+    CHECK(feed.carry >= 0.0);
+    CHECK(feed.carry < 1.0);
+    progress.inserted += n;
+    sum += n;
+    ++insertions;
+  }
+  CHECK(progress.finished);
+  CHECK(sum == 500);
+  CHECK(insertions == 92);  // ceil(500 / 5.4439)
+}
+
+TEST_CASE("RegionSampler draws inside the region, and refuses spheres too large for all_in") {
+  Scene s;
+  fix::RegionSampler sampler;
+  sampler.init(s.sim, "ins", {}, "fix t insert/pack");
+  fix::RandomPark rng(32452867);
+  REQUIRE(sampler.prepare(0.002, true));
+  for (int k = 0; k < 1000; ++k) {
+    Vec3 x;
+    REQUIRE(sampler.sample(rng, s.sim.box, 0.002, true, x));  // a block: every draw fits
+    CHECK(sampler.region().contains_sphere(x, 0.002));
+  }
+  CHECK(!sampler.prepare(0.05, true));  // the block is 0.078 m high
+  CHECK(sampler.prepare(0.05, false));
 }
