@@ -58,6 +58,9 @@ struct IndexRemap {
   /// Partners are particles (pair table: remap them too, and keep owner < partner by
   /// negating the antisymmetric history when the roles swap).
   bool partners_are_particles = false;
+  /// False for a rebuild made only for a spatial sort: displacement references (half-skin
+  /// checks of particles and meshes) keep counting from the last full build.
+  bool restarts_skin_check = true;
 };
 
 /// The live entries of `table` only, as a sparse table (rows that hold at least one live

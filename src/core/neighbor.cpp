@@ -120,7 +120,7 @@ void NeighborSearch::build(const Particles& p, const Box& box, double max_radius
   pairs.partners.clear();
   std::int64_t tests = 0;
   if (want_pairs) {
-    const double cdf = settings.contact_distance_factor;
+    const double cdf = settings.reach_factor();
     const double skin = settings.skin;
     const bool periodic = box.any_periodic();
     const double* radius = p.radius.data();

@@ -18,7 +18,19 @@ struct NeighborSettings {
   int delay = 0;        ///< steps since the last build before a rebuild may happen
   int every = 1;        ///< check every this many steps
   bool check = true;    ///< rebuild only when something moved more than half the skin
-  double contact_distance_factor = 1.0;  ///< pairs interact up to factor·(ri+rj) [-]
+  /// `neigh_modify contact_distance_factor` [-]. Above 1, a pair that separates loses its
+  /// history at once (LIGGGHTS calls surfacesClose within this reach); at 1, a separated
+  /// pair keeps its history until the next neighbour rebuild.
+  double contact_distance_factor = 1.0;
+  double pair_reach_factor = 1.0;  ///< the pair style's own reach (cohesion) [-]
+  /// Pairs and meshes interact up to this factor·(ri+rj) [-].
+  double reach_factor() const {
+    return contact_distance_factor > pair_reach_factor ? contact_distance_factor
+                                                       : pair_reach_factor;
+  }
+  /// Whether a separated pair keeps its history until the next rebuild (LIGGGHTS 3.8's rule
+  /// with contact_distance_factor 1).
+  bool history_until_rebuild() const { return contact_distance_factor <= 1.0; }
   int sort_every = 1000;  ///< spatial sort period in steps (0: never) — `atom_modify sort`
   bool settings_given = false;
 };
@@ -196,7 +208,7 @@ class NeighborSearch {
 
   /// Largest particle interaction reach: 2·rmax·cdf + skin [m].
   double cutoff(double max_radius) const {
-    return 2.0 * max_radius * settings.contact_distance_factor + settings.skin;
+    return 2.0 * max_radius * settings.reach_factor() + settings.skin;
   }
   /// Classifies the particles (split_radius, large) and bins them into `grid` (cells
   /// cutoff(split_radius) wide); the spatial sort uses that order.

@@ -132,26 +132,63 @@ void Simulation::update_shrink_wrap() {
   }
 }
 
-void Simulation::rebuild_neighbors() {
+namespace {
+
+// Zeroes the history of the entries of `table` (old local indices, mapped by `remap`) whose
+// particles do not touch at the current positions, so they do not cross the rebuild.
+void clear_separated(ContactTable& table, const IndexRemap& remap, const Particles& p,
+                     const Box& box) {
+  const std::size_t hs = static_cast<std::size_t>(table.history_size);
+  const bool periodic = box.any_periodic();
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const std::uint32_t old_i = table.owner_of_row(r);
+    const std::int64_t i = remap.order_changed ? remap.particle(old_i) : old_i;
+    for (std::size_t k = table.offsets[r]; k < table.offsets[r + 1]; ++k) {
+      const std::uint32_t old_j = table.partners[k];
+      const std::int64_t j = remap.order_changed ? remap.particle(old_j) : old_j;
+      if (i < 0 || j < 0) continue;  // a particle that is gone takes its history along
+      Vec3 d = p.x[static_cast<std::size_t>(i)] - p.x[static_cast<std::size_t>(j)];
+      if (periodic) minimum_image(d, box);
+      const double radsum =
+          p.radius[static_cast<std::size_t>(i)] + p.radius[static_cast<std::size_t>(j)];
+      if (norm2(d) >= radsum * radsum)
+        std::fill_n(table.history.begin() + static_cast<std::ptrdiff_t>(k * hs), hs, 0.0);
+    }
+  }
+}
+
+}  // namespace
+
+void Simulation::rebuild_neighbors(bool drop_separated_history, bool restart_skin_check) {
   update_shrink_wrap();
   // Only the live history crosses the rebuild; the new list is built into the old one's
   // storage, so memory holds one pair list, not two (about 200 bytes per particle in a bed).
   previous_pair_contacts = live_entries(pair_contacts);
   pair_contacts.history_size = pair ? pair->history_size() : 0;
-  if (pair) neighbor.settings.contact_distance_factor = std::max(1.0, pair->reach_factor());
-  neighbor.build(particles, box, max_radius(), pair_contacts, pair != nullptr);
+  neighbor.settings.pair_reach_factor = pair ? pair->reach_factor() : 1.0;
   IndexRemap remap;
   remap.order_changed = order_changed_;
+  remap.restarts_skin_check = restart_skin_check;
   const std::vector<ParticleId>& old_ids = neighbor.ids_at_build;
   remap.particle = [this, &old_ids](std::uint32_t old_index) -> std::int64_t {
     return old_index < old_ids.size() ? particles.index_of(old_ids[old_index]) : -1;
   };
+  // LIGGGHTS 3.8 (contact_distance_factor 1): a pair that separated keeps its history while
+  // the list lasts, and a rebuild inside a run carries only the pairs touching now. A run's
+  // first build carries every live entry, so a run continued from a restart file (which
+  // holds those entries) is the uninterrupted run.
+  if (drop_separated_history && neighbor.settings.history_until_rebuild())
+    clear_separated(previous_pair_contacts, remap, particles, box);
+  neighbor.build(particles, box, max_radius(), pair_contacts, pair != nullptr);
   remap.partners_are_particles = true;
   transfer_history(previous_pair_contacts, pair_contacts, remap);
   previous_pair_contacts = ContactTable{};
   remap.partners_are_particles = false;
   for (const auto& f : fixes) f->after_rebuild(*this, remap);
-  neighbor.record_build(particles, step);
+  if (restart_skin_check)
+    neighbor.record_build(particles, step);
+  else
+    neighbor.ids_at_build = particles.id;  // the list's order, for the next transfer
   order_changed_ = false;
   rebuild_requested_ = false;
   ++run_neighbor_builds;
@@ -337,8 +374,19 @@ void Simulation::setup_run(const RunOptions& options) {
     pair_contacts.history_size = hs;
     rebuild_requested_ = true;
   }
+  for (const auto& f : fixes) {
+    auto it = pending_build_references.find(f->id);
+    if (it == pending_build_references.end()) continue;
+    f->set_build_reference(std::move(it->second));
+    pending_build_references.erase(it);
+  }
   if (options.pre || !first_run_done) {
-    rebuild_neighbors();
+    // The run goes on from the last build's reference when it still describes these
+    // particles: a run after a run (or after read_restart) rebuilds on the steps one long
+    // run would. LIGGGHTS starts every run with a full build; see the man page.
+    const bool reference_valid =
+        neighbor.x_at_build.size() == particles.size() && neighbor.ids_at_build == particles.id;
+    rebuild_neighbors(false, !reference_valid);
     if (!forces_current) {
       compute_forces(false);
       forces_current = true;
@@ -351,28 +399,36 @@ void Simulation::setup_run(const RunOptions& options) {
 void Simulation::one_step() {
   using clock = std::chrono::steady_clock;
   ++step;
+  // A mesh that has moved more than half the skin forces a rebuild whatever delay and every
+  // say: its contacts would otherwise be missed. As in LIGGGHTS, the test sees the mesh as
+  // the last step left it, so the rebuild comes one step after the move that crossed.
+  bool rebuild = false;
+  for (std::size_t k = 0; k < fixes.size() && !rebuild; ++k)
+    rebuild = fixes[k]->needs_rebuild(*this);
   auto t0 = clock::now();
   for (Fix* f : initial_integrate_) f->initial_integrate(*this);
   auto t1 = clock::now();
 
-  bool rebuild = boundary_pass();
+  rebuild = boundary_pass() || rebuild;
   for (Fix* f : pre_exchange_) rebuild = f->pre_exchange(*this) || rebuild;
-  const bool sort_due =
-      neighbor.settings.sort_every > 0 && step % neighbor.settings.sort_every == 0;
-  rebuild = rebuild || rebuild_requested_ || sort_due;
-  // A mesh that moved more than half the skin forces a rebuild whatever delay and every say
-  // (as LIGGGHTS does): its contacts would otherwise be missed.
-  for (std::size_t k = 0; k < fixes.size() && !rebuild; ++k)
-    rebuild = fixes[k]->needs_rebuild(*this);
+  rebuild = rebuild || rebuild_requested_;
   if (!rebuild) {
     const NeighborSettings& ns = neighbor.settings;
     const bool allowed =
         (step - neighbor.last_build_step) >= ns.delay && step % std::max(ns.every, 1) == 0;
     if (allowed) rebuild = !ns.check || neighbor.moved_beyond_half_skin(particles);
   }
+  const bool sort_due =
+      neighbor.settings.sort_every > 0 && step % neighbor.settings.sort_every == 0;
   if (rebuild) {
     if (sort_due) sort_particles();
-    rebuild_neighbors();
+    rebuild_neighbors(true);
+  } else if (sort_due) {
+    // The sort's own rebuild is invisible to the physics: separated pairs keep their
+    // history and the skin check keeps counting from the last real build, so the rebuilds
+    // that matter fall on the steps LIGGGHTS takes them (it sorts only when it rebuilds).
+    sort_particles();
+    rebuild_neighbors(false, false);
   }
   auto t2 = clock::now();
   compute_forces(true);

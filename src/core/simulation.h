@@ -99,6 +99,9 @@ class Simulation {
   NeighborSearch neighbor;
   /// The pair list with its contact history; `previous` keeps the last one for transfer.
   ContactTable pair_contacts, previous_pair_contacts;
+  /// Build references of moving geometry read from a restart file, by fix id; each fix that
+  /// is defined again takes its own at the next run's set-up.
+  std::map<std::string, std::vector<Vec3>> pending_build_references;
   std::unique_ptr<PairStyle> pair;
   std::vector<std::unique_ptr<Fix>> fixes;
   std::vector<std::unique_ptr<Compute>> computes;
@@ -162,7 +165,11 @@ class Simulation {
   /// Marks that local particle indices changed (removal, external reorder) since the build.
   void note_order_changed() { order_changed_ = true; }
   /// Builds the neighbour lists now (and transfers history); used by setup and by commands.
-  void rebuild_neighbors();
+  /// `drop_separated_history`: a rebuild inside a run, where a pair that no longer touches
+  /// leaves its history behind (see NeighborSettings::history_until_rebuild).
+  /// `restart_skin_check` false: a rebuild only for a sort, after which the half-skin test
+  /// still measures from the last full build.
+  void rebuild_neighbors(bool drop_separated_history = false, bool restart_skin_check = true);
   /// Zeroes forces and computes pair and wall forces for the current state.
   void compute_forces(bool update_history);
 

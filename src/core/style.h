@@ -68,6 +68,12 @@ class Fix {
   virtual void write_restart(StateWriter&) const {}
   virtual void read_restart(StateReader&, int /*version*/) {}
 
+  /// Moving geometry: positions at the last neighbour build [m], from which the half-skin
+  /// rebuild trigger measures (nullptr: none). Restart files carry them, so a continued run
+  /// rebuilds on the steps the uninterrupted run does.
+  virtual const std::vector<Vec3>* build_reference() const { return nullptr; }
+  virtual void set_build_reference(std::vector<Vec3> /*positions*/) {}
+
   virtual std::size_t memory_bytes() const { return 0; }
 
   std::string id;

@@ -152,6 +152,12 @@ class MeshSurface : public core::Fix {
                         const std::function<std::string()>& consequence = {}) const;
   /// Called by the wall fix after it rebuilt its candidates.
   void record_build() { nodes_at_build_.assign(mesh_.nodes().begin(), mesh_.nodes().end()); }
+  /// Whether the node positions of the last build match this mesh (one per node).
+  bool has_build_reference() const { return nodes_at_build_.size() == mesh_.nodes().size(); }
+  const std::vector<Vec3>* build_reference() const override {
+    return moving() ? &nodes_at_build_ : nullptr;
+  }
+  void set_build_reference(std::vector<Vec3> nodes) override { nodes_at_build_ = std::move(nodes); }
 
  protected:
   /// Whether this fix moves its own mesh (the servo wall does).

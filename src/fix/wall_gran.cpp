@@ -179,7 +179,7 @@ double WallGran::primitive_distance(const Vec3& x, Vec3& n) const {
 
 void WallGran::build_primitive_candidates(core::Simulation& sim, core::ContactTable& out) const {
   const core::Particles& p = sim.particles;
-  const double cdf = sim.neighbor.settings.contact_distance_factor;
+  const double cdf = sim.neighbor.settings.reach_factor();
   const double skin = sim.neighbor.settings.skin;
   out.dense = false;
   out.owners.clear();
@@ -199,7 +199,7 @@ void WallGran::build_primitive_candidates(core::Simulation& sim, core::ContactTa
 
 void WallGran::build_mesh_candidates(core::Simulation& sim, core::ContactTable& out) {
   const core::Particles& p = sim.particles;
-  const double cdf = sim.neighbor.settings.contact_distance_factor;
+  const double cdf = sim.neighbor.settings.reach_factor();
   // The grid holds every particle but is sized on the small ones; particles much larger than
   // the rest (neighbor.large) are tested against every triangle instead of padding every
   // triangle's cell range by their radius.
@@ -276,7 +276,8 @@ void WallGran::after_rebuild(core::Simulation& sim, const core::IndexRemap& rema
   if (params_.is_mesh) {
     if (meshes_.empty()) init(sim);
     build_mesh_candidates(sim, table_);
-    for (MeshSurface* m : meshes_) m->record_build();
+    for (MeshSurface* m : meshes_)
+      if (remap.restarts_skin_check || !m->has_build_reference()) m->record_build();
   } else {
     build_primitive_candidates(sim, table_);
   }

@@ -141,6 +141,8 @@ std::string section_kind_name(std::uint32_t kind) {
       return "pair history";
     case SectionKind::fix_state:
       return "fix";
+    case SectionKind::neighbor_state:
+      return "neighbours";
   }
   return fmt::format("unknown kind {}", kind);
 }

@@ -29,10 +29,11 @@ inline constexpr std::uint32_t restart_format_version = 1;
 
 /// What a section holds. Values are stored in files: never renumber.
 enum class SectionKind : std::uint32_t {
-  meta = 1,          ///< program version, units, box, step, time, dt, types, groups, fixes
-  particles = 2,     ///< every per-particle field in local order
-  pair_history = 3,  ///< live particle–particle contact history keyed by both ids
-  fix_state = 4,     ///< one fix's state, keyed by (fix id, style)
+  meta = 1,            ///< program version, units, box, step, time, dt, types, groups, fixes
+  particles = 2,       ///< every per-particle field in local order
+  pair_history = 3,    ///< live particle–particle contact history keyed by both ids
+  fix_state = 4,       ///< one fix's state, keyed by (fix id, style)
+  neighbor_state = 5,  ///< the last neighbour build: its step and reference positions
 };
 
 /// Human-readable name of a section kind ("meta", "particles", …; "unknown kind N").

@@ -20,7 +20,8 @@ static_assert(sizeof(std::array<int, 3>) == 12 && sizeof(int) == 4,
               "image flags must be three int32");
 static_assert(sizeof(core::ParticleId) == 8);
 
-constexpr std::uint32_t meta_version = 1, particles_version = 1, pair_version = 1;
+constexpr std::uint32_t meta_version = 1, particles_version = 1, pair_version = 1,
+                        neighbor_version = 1;
 
 template <class T>
 void get_array(core::StateReader& r, std::vector<T>& v, std::size_t n) {
@@ -143,6 +144,27 @@ std::vector<OutSection> collect_restart_state(const core::Simulation& sim,
                  {},
                  0};
     f->write_restart(s.payload);
+    out.push_back(std::move(s));
+  }
+  {
+    // The last build's step and reference positions (particles, then each moving mesh by
+    // fix id): the continued run rebuilds, and so lets separated pairs' history go, on the
+    // steps the uninterrupted run does. Positions only while they match the local order.
+    const core::NeighborSearch& nb = sim.neighbor;
+    const bool aligned = nb.x_at_build.size() == n && nb.ids_at_build == p.id;
+    OutSection s{SectionKind::neighbor_state, neighbor_version, "", "", {}, {}, {}, 0};
+    core::StateWriter& w = s.payload;
+    w.put_i64(nb.last_build_step);
+    w.put_vec3s(aligned ? nb.x_at_build : std::vector<Vec3>{});
+    std::uint64_t meshes = 0;
+    for (const auto& f : sim.fixes) meshes += f->build_reference() != nullptr;
+    w.put_u64(meshes);
+    for (const auto& f : sim.fixes) {
+      if (const std::vector<Vec3>* ref = f->build_reference()) {
+        w.put_string(f->id);
+        w.put_vec3s(*ref);
+      }
+    }
     out.push_back(std::move(s));
   }
   return out;
@@ -334,7 +356,39 @@ void restore_particles(core::Simulation& sim, const RestartFile& file, const Res
   // The history tables below and in the wall fixes are in this local order; the first
   // neighbour build maps them through these ids.
   sim.neighbor.ids_at_build = p.id;
-  sim.neighbor.x_at_build = p.x;
+  // Without the file's build reference the first run starts with a full build.
+  sim.neighbor.x_at_build.clear();
+  sim.neighbor.last_build_step = sim.step;
+  sim.pending_build_references.clear();
+  if (const InSection* ns = file.find(SectionKind::neighbor_state);
+      ns && ns->version <= neighbor_version) {
+    core::StateReader nr = file.reader(*ns);
+    const std::int64_t last_build = nr.get_i64();
+    std::vector<Vec3> reference = nr.get_vec3s();
+    const auto all_finite = [](const std::vector<Vec3>& v) {
+      return std::all_of(v.begin(), v.end(), [](const Vec3& a) {
+        return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+      });
+    };
+    const std::uint64_t meshes = nr.get_count(8 + 8);
+    for (std::uint64_t m = 0; m < meshes; ++m) {
+      std::string id = nr.get_string();
+      std::vector<Vec3> nodes = nr.get_vec3s();
+      if (!all_finite(nodes))
+        io_error(fmt::format("{}: mesh '{}' has a non-finite build reference", nr.what(), id));
+      sim.pending_build_references[id] = std::move(nodes);
+    }
+    expect_consumed(nr);
+    if (!all_finite(reference))
+      io_error(fmt::format("{}: a non-finite build reference position", nr.what()));
+    if (last_build > sim.step)
+      io_error(fmt::format("{}: last neighbour build at step {} is after the file's step {}",
+                           nr.what(), last_build, sim.step));
+    if (reference.size() == n) {
+      sim.neighbor.x_at_build = std::move(reference);
+      sim.neighbor.last_build_step = last_build;
+    }
+  }
   sim.request_rebuild();
 }
 

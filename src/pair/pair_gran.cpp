@@ -103,6 +103,7 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
   const double dt = sim.dt;
   const core::Box box = sim.box;
   const contact::ModelSettings local_settings = settings;
+  const bool clear_apart = update_history && !sim.neighbor.settings.history_until_rebuild();
 
   TouchingBlock block;
   std::size_t pending = 0;  // touching contacts in the block
@@ -162,11 +163,13 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
       const double rsq = norm2(d);
       const double radsum = ri + radius[j];
       if (rsq >= radsum * radsum) {
-        // Apart: a later touch starts with fresh history (LIGGGHTS resets it too).
+        // Apart. With contact_distance_factor above 1 the history goes at once, as LIGGGHTS
+        // resets it within that reach; at 1 it stays until the next rebuild, so a pair that
+        // touches again before then goes on from it (core::NeighborSettings).
         if constexpr (hs > 0) {
           // Most entries within the skin are not touching and already clear: read, not write.
           double* h = history + static_cast<std::size_t>(k) * hs;
-          if (update_history && contact::history_live(h, hs)) contact::clear_history(h, hs);
+          if (clear_apart && contact::history_live(h, hs)) contact::clear_history(h, hs);
         }
         continue;
       }

@@ -171,7 +171,7 @@ TEST_CASE("each damaged part names what is wrong") {
   Scene s;
   const std::vector<std::uint8_t> good = image_of(s.sim);
   const io::RestartFile f = io::parse_restart_bytes(good, "t");
-  REQUIRE(f.sections.size() == 3);
+  REQUIRE(f.sections.size() == 4);  // meta, particles, pair history, neighbours
   auto message = [](std::vector<std::uint8_t> b) { return load(b); };
   CHECK(message({}).find("empty (0 bytes)") != std::string::npos);
   {
