@@ -1,7 +1,8 @@
 #pragma once
-// The simulation commands of the script language, bound to one Simulation: the command
-// table rows for units … run, the fix/compute style tables, and the glue that lets
-// formulas read the simulation (ExpressionContext) and fixes read variables.
+// The simulation commands of the script language, bound to one Simulation. The command table
+// is register_commands() in sim_session.cpp; the handlers live by concern in
+// setup_commands.cpp, style_commands.cpp, run_commands.cpp, output_commands.cpp and
+// restart_commands.cpp; formula_context.cpp lets formulas read the simulation.
 
 #include <limits>
 #include <map>
@@ -11,6 +12,7 @@
 
 #include "core/simulation.h"
 #include "fix/fix_args.h"
+#include "interp/formula_context.h"
 #include "interp/interpreter.h"
 #include "io/dump_base.h"
 #include "io/dump_thermo.h"
@@ -32,14 +34,12 @@ class SimulationSession {
   void set_step_limit(std::int64_t steps) { step_limit_ = steps; }
 
  private:
-  class Context;
-  class VariableBridge;
   void register_commands();
   void before_command(const Command& c, const CommandFlags& flags);
   void require_box(const Command& c) const;
   void require_no_box(const Command& c) const;
 
-  // commands (sim_commands.cpp)
+  // set-up commands (setup_commands.cpp)
   void cmd_units(Command& c);
   void cmd_atom_style(Command& c);
   void cmd_atom_modify(Command& c);
@@ -56,6 +56,9 @@ class SimulationSession {
   void cmd_timestep(Command& c);
   void cmd_neighbor(Command& c);
   void cmd_neigh_modify(Command& c);
+  void cmd_velocity(Command& c);
+
+  // style commands (style_commands.cpp)
   void cmd_pair_style(Command& c);
   void cmd_pair_coeff(Command& c);
   void cmd_fix(Command& c);
@@ -63,21 +66,25 @@ class SimulationSession {
   void cmd_fix_modify(Command& c);
   void cmd_compute(Command& c);
   void cmd_uncompute(Command& c);
+  std::unique_ptr<core::Compute> make_compute(Command& c, const std::string& id,
+                                              std::uint32_t groupbit);
+
+  // thermo and run commands (run_commands.cpp)
   void cmd_thermo(Command& c);
   void cmd_thermo_style(Command& c);
   void cmd_thermo_modify(Command& c);
   void cmd_run(Command& c);
   void cmd_reset_timestep(Command& c);
-  void cmd_velocity(Command& c);
+  void run_steps(const core::RunOptions& options, const SourceSpan& at);
 
-  // output commands (sim_output.cpp)
+  // output commands (output_commands.cpp)
   void register_output();
   void cmd_dump(Command& c);
   void cmd_dump_modify(Command& c);
   void cmd_undump(Command& c);
   void cmd_thermo_log(Command& c);
 
-  // restart files (sim_restart.cpp)
+  // restart files (restart_commands.cpp)
   void cmd_write_restart(Command& c);
   void cmd_restart(Command& c);
   void cmd_read_restart(Command& c);
@@ -90,22 +97,19 @@ class SimulationSession {
   [[noreturn]] void stop_run(const SourceSpan& at);
   struct RestartState;
 
-  void run_steps(const core::RunOptions& options, const SourceSpan& at);
-  std::unique_ptr<core::Compute> make_compute(Command& c, const std::string& id,
-                                              std::uint32_t groupbit);
-
   Interpreter& interp_;
   Console& console_;
   core::Simulation sim_;
   io::ThermoSettings thermo_settings_;
   io::Thermo thermo_{thermo_settings_};
   SourceSpan thermo_style_at_;
-  std::unique_ptr<Context> context_;
+  std::unique_ptr<script::ExpressionContext> context_;
   std::unique_ptr<VariableBridge> bridge_;
   std::map<std::string, fix::FixFactory> fix_styles_;
   bool pending_restart_ = false;           // read_restart happened; fixes are being redefined
   std::shared_ptr<RestartState> restart_;  // pending sections, `restart N` schedule
-  // Output (sim_output.cpp): dumps in definition order, the thermo-only file, the progress line.
+  // Output (output_commands.cpp): dumps in definition order, the thermo-only file, the progress
+  // line.
   std::vector<std::unique_ptr<io::Dump>> dumps_;
   std::unique_ptr<io::ThermoLog> thermo_log_;
   std::unique_ptr<io::ProgressLine> progress_;

@@ -1,0 +1,461 @@
+// The set-up commands: units, atom_style, atom_modify, boundary, newton, communicate, region,
+// create_box, create_atoms, read_data, write_data, set, group, timestep, neighbor, neigh_modify,
+// velocity.
+
+#include <fmt/format.h>
+#include <cmath>
+#include <limits>
+
+#include "interp/sim_session.h"
+#include "io/data_file.h"
+#include "util/error.h"
+#include "util/strings.h"
+
+namespace servodem::interp {
+
+void SimulationSession::cmd_units(Command& c) {
+  require_no_box(c);
+  const std::string style = c.args.choice(
+      "a unit style", {"si", "cgs", "lj", "metal", "real", "micro", "nano", "electron"});
+  if (style != "si" && style != "cgs")
+    c.args.fail(
+        c.args.previous(),
+        fmt::format("units {} is not consistent with granular models; use si or cgs", style));
+  c.args.expect_end();
+  sim_.units = style;
+  // LIGGGHTS' defaults for the unit style.
+  sim_.dt = style == "si" ? 1e-8 : 1e-8;
+  if (!sim_.neighbor.settings.settings_given)
+    sim_.neighbor.settings.skin = style == "si" ? 0.001 : 0.1;
+}
+
+void SimulationSession::cmd_atom_style(Command& c) {
+  require_no_box(c);
+  c.args.choice("an atom style", {"granular", "sphere"});
+  c.args.expect_end();
+}
+
+void SimulationSession::cmd_atom_modify(Command& c) {
+  while (!c.args.done()) {
+    const std::string kw = c.args.choice("an atom_modify keyword", {"map", "sort", "first", "id"});
+    if (kw == "map") {
+      require_no_box(c);
+      c.args.choice("a map style", {"array", "hash", "yes"});  // servodem always keeps an id map
+    } else if (kw == "sort") {
+      const long long every = c.args.integer("the sort period in steps");
+      if (every < 0) c.args.fail(c.args.previous(), "the sort period must be >= 0");
+      c.args.number("the sort bin size");  // bins follow the neighbour cells
+      sim_.neighbor.settings.sort_every = static_cast<int>(every);
+    } else if (kw == "first") {
+      c.args.next("a group name");
+    } else {
+      c.args.yes_no();
+    }
+  }
+}
+
+void SimulationSession::cmd_boundary(Command& c) {
+  require_no_box(c);
+  for (int d = 0; d < 3; ++d) {
+    const script::Word& w =
+        c.args.next(fmt::format("a boundary style for {} (p, f, s or m)", char('x' + d)));
+    if (w.text.size() < 1 || w.text.size() > 2)
+      c.args.fail(w, fmt::format("expected one or two of p, f, s, m, got '{}'", w.text));
+    for (int side = 0; side < 2; ++side) {
+      const char ch = w.text[w.text.size() == 1 ? 0 : static_cast<std::size_t>(side)];
+      if (ch != 'p' && ch != 'f' && ch != 's' && ch != 'm')
+        c.args.fail(w, fmt::format("unknown boundary style '{}'; expected p, f, s or m", ch));
+      sim_.box.boundary[static_cast<std::size_t>(d)][static_cast<std::size_t>(side)] =
+          static_cast<core::BoundaryStyle>(ch);
+    }
+    if ((w.text[0] == 'p') != (w.text.back() == 'p'))
+      c.args.fail(w, "both sides of a periodic dimension must be periodic");
+  }
+  c.args.expect_end();
+}
+
+void SimulationSession::cmd_newton(Command& c) {
+  sim_.newton_pair = c.args.choice("'on' or 'off'", {"on", "off"}) == "on";
+  if (!c.args.done()) c.args.choice("'on' or 'off'", {"on", "off"});
+  c.args.expect_end();
+}
+
+void SimulationSession::cmd_communicate(Command& c) {
+  // Only matters in parallel; `vel yes` is recorded for LIGGGHTS' pair gran check.
+  while (!c.args.done()) {
+    const script::Word& w = c.args.next("a communicate keyword");
+    if (w.text == "vel") sim_.ghost_velocities = c.args.yes_no();
+  }
+}
+
+void SimulationSession::cmd_region(Command& c) {
+  const script::Word& id = c.args.next("a region ID");
+  if (sim_.regions.count(id.text)) c.args.fail(id, fmt::format("reuse of region ID '{}'", id.text));
+  const std::string style = c.args.choice("a region style", {"block", "cylinder", "sphere"});
+  // INF/EDGE bounds come from the box.
+  auto bound = [&](int dim, int side) {
+    const script::Word& w = c.args.next("a region bound");
+    if (w.text == "INF" || w.text == "EDGE") {
+      if (!sim_.box.defined)
+        c.args.fail(w, fmt::format("'{}' can only be used once the box exists", w.text));
+      if (w.text == "INF") return side == 0 ? -1e300 : 1e300;
+      return side == 0 ? sim_.box.lo[dim] : sim_.box.hi[dim];
+    }
+    auto v = parse_double(w.text);
+    if (!v)
+      c.args.fail(w, fmt::format("expected a region bound after '{}', got '{}'",
+                                 c.args.words()[c.args.position() - 2].text, w.text));
+    return *v;
+  };
+  std::unique_ptr<core::Region> region;
+  if (style == "block") {
+    Vec3 lo, hi;
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = bound(d, 0);
+      hi[d] = bound(d, 1);
+      if (lo[d] > hi[d])
+        c.args.fail(c.args.previous(),
+                    fmt::format("illegal region block: {}lo > {}hi", char('x' + d), char('x' + d)));
+    }
+    region = std::make_unique<core::BlockRegion>(lo, hi);
+  } else if (style == "cylinder") {
+    const std::string dim = c.args.choice("the cylinder axis", {"x", "y", "z"});
+    const double c1 = c.args.number("the first axis coordinate");
+    const double c2 = c.args.number("the second axis coordinate");
+    const double r = c.args.number("the cylinder radius");
+    if (!(r > 0)) c.args.fail(c.args.previous(), "illegal region cylinder: radius must be > 0");
+    const int axis = dim[0] - 'x';
+    const double lo = bound(axis, 0), hi = bound(axis, 1);
+    if (lo > hi) c.args.fail(c.args.previous(), "illegal region cylinder: lo > hi");
+    region = std::make_unique<core::CylinderRegion>(axis, c1, c2, r, lo, hi);
+  } else {
+    const Vec3 centre = c.args.vec3("a sphere centre coordinate");
+    const double r = c.args.number("the sphere radius");
+    if (!(r > 0)) c.args.fail(c.args.previous(), "illegal region sphere: radius must be > 0");
+    region = std::make_unique<core::SphereRegion>(centre, r);
+  }
+  while (!c.args.done()) {
+    const std::string kw = c.args.choice("a region keyword", {"side", "units"});
+    if (kw == "side")
+      region->side_out = c.args.choice("'in' or 'out'", {"in", "out"}) == "out";
+    else if (c.args.choice("'box' or 'lattice'", {"box", "lattice"}) == "lattice")
+      c.args.fail(
+          c.args.previous(),
+          "units lattice needs a lattice, which granular scripts do not define; use units box");
+  }
+  region->id = id.text;
+  region->style = style;
+  region->defined_at = c.name.span;
+  sim_.regions[id.text] = std::move(region);
+}
+
+void SimulationSession::cmd_create_box(Command& c) {
+  if (sim_.box.defined)
+    c.args.fail(c.name, "cannot create_box after the simulation box is defined");
+  const long long n = c.args.integer("the number of atom types");
+  if (n < 1) c.args.fail(c.args.previous(), "the number of atom types must be at least 1");
+  const script::Word& rid = c.args.next("a region ID");
+  auto it = sim_.regions.find(rid.text);
+  if (it == sim_.regions.end()) {
+    std::vector<std::string> names;
+    for (const auto& [k, v] : sim_.regions) names.push_back(k);
+    c.args.fail(rid, fmt::format("create_box: region '{}' does not exist{}", rid.text,
+                                 did_you_mean(rid.text, names)));
+  }
+  Vec3 lo, hi;
+  if (!it->second->bounding_box(lo, hi))
+    c.args.fail(rid, "create_box: the region does not have a bounding box");
+  c.args.expect_end();
+  sim_.box.lo = lo;
+  sim_.box.hi = hi;
+  sim_.box.initial_lo = lo;
+  sim_.box.initial_hi = hi;
+  sim_.box.defined = true;
+  sim_.ntypes = static_cast<int>(n);
+  console_.to_both(fmt::format("Created orthogonal box = ({} {} {}) to ({} {} {})\n", lo.x, lo.y,
+                               lo.z, hi.x, hi.y, hi.z));
+}
+
+void SimulationSession::cmd_create_atoms(Command& c) {
+  require_box(c);
+  const long long type = c.args.integer("an atom type");
+  if (type < 1 || type > sim_.ntypes)
+    c.args.fail(c.args.previous(), fmt::format("atom type {} is outside 1..{}", type, sim_.ntypes));
+  c.args.choice("a create_atoms style", {"single"});
+  const Vec3 x = c.args.vec3("a coordinate");
+  while (!c.args.done()) {
+    const std::string kw = c.args.choice("a create_atoms keyword", {"units", "remap"});
+    if (kw == "units") {
+      if (c.args.choice("'box' or 'lattice'", {"box", "lattice"}) == "lattice")
+        c.args.fail(c.args.previous(), "units lattice is not supported; use units box");
+    } else {
+      c.args.yes_no();
+    }
+  }
+  int created = 0;
+  bool inside = true;
+  for (int d = 0; d < 3; ++d) inside = inside && x[d] >= sim_.box.lo[d] && x[d] < sim_.box.hi[d];
+  if (inside) {
+    // LIGGGHTS' defaults for a new granular atom: radius 0.5, density 1.
+    sim_.particles.add(sim_.particles.max_id() + 1, static_cast<int>(type), x, 0.5, 1.0);
+    sim_.request_rebuild();
+    created = 1;
+  }
+  console_.to_both(fmt::format("Created {} atoms\n", created));
+}
+
+void SimulationSession::cmd_read_data(Command& c) {
+  require_no_box(c);
+  const script::Word& file = c.args.next("a data file name");
+  c.args.expect_end();
+  try {
+    io::read_data(sim_, file.text);
+  } catch (Error& e) {
+    throw Error(e.kind(), e.message(), file.span);
+  }
+  sim_.request_rebuild();
+  console_.to_both(fmt::format("  {} atoms\n", sim_.particles.size()));
+}
+
+void SimulationSession::cmd_write_data(Command& c) {
+  require_box(c);
+  const script::Word& file = c.args.next("a data file name");
+  while (!c.args.done()) {
+    const std::string kw = c.args.choice("a write_data keyword", {"pair", "nocoeff"});
+    if (kw == "pair") c.args.next("ii or ij");
+  }
+  std::string path = file.text;
+  if (auto star = path.find('*'); star != std::string::npos)
+    path.replace(star, 1, std::to_string(sim_.step));
+  try {
+    io::write_data(sim_, path, program_version);
+  } catch (Error& e) {
+    throw Error(e.kind(), e.message(), file.span);
+  }
+}
+
+// Selects particles for set/group/velocity: atom ID | type T | group G | region R.
+namespace {
+std::vector<std::size_t> select_particles(core::Simulation& sim, script::ArgReader& args,
+                                          const std::string& style, const script::Word& target) {
+  std::vector<std::size_t> out;
+  const core::Particles& p = sim.particles;
+  if (style == "atom" || style == "type") {
+    // `N`, `N*`, `*N`, `M*N` ranges as LAMMPS accepts.
+    long long lo = 0, hi = 0;
+    const std::string& t = target.text;
+    const auto star = t.find('*');
+    auto num = [&](const std::string& s, long long dflt) {
+      if (s.empty()) return dflt;
+      auto v = parse_integer(s);
+      if (!v)
+        args.fail(target, fmt::format("expected an {} or a range, got '{}'",
+                                      style == "atom" ? "atom id" : "atom type", t));
+      return *v;
+    };
+    if (star == std::string::npos) {
+      lo = hi = num(t, 0);
+    } else {
+      lo = num(t.substr(0, star), 1);
+      hi = num(t.substr(star + 1), std::numeric_limits<long long>::max());
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const long long key = style == "atom" ? p.id[i] : p.type[i];
+      if (key >= lo && key <= hi) out.push_back(i);
+    }
+  } else if (style == "group") {
+    const std::uint32_t bit = fix::group_bit_or_error(sim, target, args);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.mask[i] & bit) out.push_back(i);
+  } else {
+    auto it = sim.regions.find(target.text);
+    if (it == sim.regions.end()) args.fail(target, fmt::format("unknown region '{}'", target.text));
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (it->second->inside(p.x[i])) out.push_back(i);
+  }
+  return out;
+}
+}  // namespace
+
+void SimulationSession::cmd_set(Command& c) {
+  require_box(c);
+  const std::string style = c.args.choice("what to set", {"atom", "type", "group", "region"});
+  const script::Word& target = c.args.next("an ID");
+  const std::vector<std::size_t> chosen = select_particles(sim_, c.args, style, target);
+  if (c.args.done()) c.args.fail_expected("a set keyword");
+  core::Particles& p = sim_.particles;
+  while (!c.args.done()) {
+    const std::string kw =
+        c.args.choice("a set keyword", {"diameter", "density", "vx", "vy", "vz", "omegax", "omegay",
+                                        "omegaz", "type", "x", "y", "z", "mass"});
+    const double v = c.args.number(fmt::format("a value for '{}'", kw));
+    if (kw == "diameter" && v < 0)
+      c.args.fail(c.args.previous(), "invalid diameter in set command (must be >= 0)");
+    if ((kw == "density" || kw == "mass") && !(v > 0))
+      c.args.fail(c.args.previous(), fmt::format("invalid {} in set command (must be > 0)", kw));
+    if (kw == "type" && (v < 1 || v > sim_.ntypes || v != std::floor(v)))
+      c.args.fail(c.args.previous(),
+                  fmt::format("invalid type {} in set command (1..{})", v, sim_.ntypes));
+    for (std::size_t i : chosen) {
+      if (kw == "diameter") {
+        p.radius[i] = 0.5 * v;
+        p.update_mass(i);
+      } else if (kw == "density") {
+        p.density[i] = v;
+        p.update_mass(i);
+      } else if (kw == "mass") {
+        p.mass[i] = v;
+      } else if (kw == "type") {
+        p.type[i] = static_cast<int>(v);
+      } else if (kw[0] == 'v') {
+        p.v[i][kw[1] - 'x'] = v;
+      } else if (kw.rfind("omega", 0) == 0) {
+        p.omega[i][kw[5] - 'x'] = v;
+      } else {
+        p.x[i][kw[0] - 'x'] = v;
+      }
+    }
+  }
+  sim_.request_rebuild();
+  console_.to_both(fmt::format("  {} settings made\n", chosen.size()));
+}
+
+void SimulationSession::cmd_group(Command& c) {
+  const script::Word& name = c.args.next("a group name");
+  const std::string style = c.args.choice(
+      "a group style", {"region", "type", "id", "delete", "subtract", "union", "intersect"});
+  if (style == "delete") {
+    c.args.expect_end();
+    if (name.text == "all") c.args.fail(name, "the group 'all' cannot be deleted");
+    const std::uint32_t bit = fix::group_bit_or_error(sim_, name, c.args);
+    // As LIGGGHTS: a group that a fix, compute or dump works on stays.
+    const auto in_use = [&](const std::string& what) {
+      c.args.fail(name, fmt::format("group '{}' cannot be deleted: {} uses it", name.text, what));
+    };
+    for (const auto& f : sim_.fixes)
+      if (f->groupbit == bit) in_use(fmt::format("fix {} ({})", f->id, f->style));
+    for (const auto& k : sim_.computes)
+      if (k->groupbit == bit) in_use(fmt::format("compute {} ({})", k->id, k->style));
+    for (const auto& d : dumps_)
+      if (d->settings().groupbit == bit) in_use(fmt::format("dump {}", d->settings().id));
+    for (std::uint32_t& m : sim_.particles.mask) m &= ~bit;
+    sim_.groups.remove(name.text);
+    return;
+  }
+  if (name.text == "all") c.args.fail(name, "the group 'all' cannot be changed");
+  const std::uint32_t bit = sim_.groups.define(name.text);
+  core::Particles& p = sim_.particles;
+  std::size_t count = 0;
+  if (style == "region" || style == "type" || style == "id") {
+    const std::string sel = style == "id" ? "atom" : style;
+    do {
+      const script::Word& target =
+          c.args.next(style == "region" ? "a region ID" : "an ID or range");
+      for (std::size_t i : select_particles(sim_, c.args, sel, target)) p.mask[i] |= bit;
+    } while (style != "region" && !c.args.done());
+  } else {
+    std::vector<std::uint32_t> bits;
+    while (!c.args.done())
+      bits.push_back(fix::group_bit_or_error(sim_, c.args.next("a group name"), c.args));
+    if (bits.empty()) c.args.fail_expected("a group name");
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      bool in = false;
+      if (style == "union") {
+        for (auto b : bits) in = in || (p.mask[i] & b);
+      } else if (style == "intersect") {
+        in = true;
+        for (auto b : bits) in = in && (p.mask[i] & b);
+      } else {
+        in = p.mask[i] & bits[0];
+        for (std::size_t k = 1; k < bits.size(); ++k) in = in && !(p.mask[i] & bits[k]);
+      }
+      if (in) p.mask[i] |= bit;
+    }
+  }
+  c.args.expect_end();
+  for (std::size_t i = 0; i < p.size(); ++i) count += (p.mask[i] & bit) ? 1 : 0;
+  console_.to_both(fmt::format("{} atoms in group {}\n", count, name.text));
+}
+
+void SimulationSession::cmd_timestep(Command& c) {
+  const double dt = c.args.number("a time step");
+  if (!(dt > 0)) c.args.fail(c.args.previous(), "the time step must be > 0");
+  c.args.expect_end();
+  sim_.set_timestep(dt);
+}
+
+void SimulationSession::cmd_neighbor(Command& c) {
+  const double skin = c.args.number("a skin distance");
+  if (skin < 0) c.args.fail(c.args.previous(), "the skin must be >= 0");
+  // Binning is always used: nsq and multi would give the same lists, only slower.
+  c.args.choice("a neighbor style", {"bin", "nsq", "multi"});
+  c.args.expect_end();
+  sim_.neighbor.settings.skin = skin;
+  sim_.neighbor.settings.settings_given = true;
+}
+
+void SimulationSession::cmd_neigh_modify(Command& c) {
+  auto& s = sim_.neighbor.settings;
+  while (!c.args.done()) {
+    const std::string kw = c.args.choice(
+        "a neigh_modify keyword",
+        {"delay", "every", "check", "once", "one", "page", "contact_distance_factor", "binsize"});
+    if (kw == "delay") {
+      const long long n = c.args.integer("a delay in steps");
+      if (n < 0) c.args.fail(c.args.previous(), "delay must be >= 0");
+      s.delay = static_cast<int>(n);
+    } else if (kw == "every") {
+      const long long n = c.args.integer("a check interval in steps");
+      if (n < 1) c.args.fail(c.args.previous(), "every must be >= 1");
+      s.every = static_cast<int>(n);
+    } else if (kw == "check") {
+      s.check = c.args.yes_no();
+    } else if (kw == "once") {
+      c.args.yes_no();
+    } else if (kw == "contact_distance_factor") {
+      const double f = c.args.number("a factor");
+      if (f < 1.0) c.args.fail(c.args.previous(), "contact_distance_factor must be >= 1");
+      s.contact_distance_factor = f;
+    } else {
+      c.args.number("a value");  // one/page/binsize: sizes of LAMMPS' pages, not needed here
+    }
+  }
+}
+
+void SimulationSession::cmd_velocity(Command& c) {
+  require_box(c);
+  const script::Word& group = c.args.next("a group ID");
+  const std::uint32_t bit = fix::group_bit_or_error(sim_, group, c.args);
+  const std::string style = c.args.choice("a velocity style", {"set", "zero"});
+  core::Particles& p = sim_.particles;
+  if (style == "zero") {
+    const std::string what = c.args.choice("'linear' or 'angular'", {"linear", "angular"});
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.mask[i] & bit) (what == "linear" ? p.v[i] : p.omega[i]) = Vec3{};
+  } else {
+    double comp[3];
+    bool given[3];
+    for (int d = 0; d < 3; ++d) {
+      const script::Word& w = c.args.next("a velocity component or NULL");
+      given[d] = w.text != "NULL";
+      if (given[d]) {
+        auto v = parse_double(w.text);
+        if (!v)
+          c.args.fail(w, fmt::format("expected a velocity component or NULL, got '{}'", w.text));
+        comp[d] = *v;
+      }
+    }
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.mask[i] & bit)
+        for (int d = 0; d < 3; ++d)
+          if (given[d]) p.v[i][d] = comp[d];
+  }
+  while (!c.args.done()) {
+    const std::string kw = c.args.choice("a velocity keyword", {"units", "sum"});
+    if (kw == "units")
+      c.args.choice("'box'", {"box"});
+    else
+      c.args.yes_no();
+  }
+}
+}  // namespace servodem::interp

@@ -1,0 +1,220 @@
+// The style commands: pair_style, pair_coeff, fix, unfix, fix_modify, compute, uncompute.
+
+#include <fmt/format.h>
+
+#include "compute/computes.h"
+#include "fix/mesh_surface.h"
+#include "fix/wall_gran.h"
+#include "interp/sim_session.h"
+#include "pair/pair_gran.h"
+#include "util/error.h"
+#include "util/strings.h"
+
+namespace servodem::interp {
+
+void SimulationSession::cmd_pair_style(Command& c) {
+  const std::string style = c.args.choice("a pair style", {"gran", "none"});
+  if (style == "none") {
+    sim_.pair.reset();
+    c.args.expect_end();
+    return;
+  }
+  auto params = pair::parse_pair_gran(c.args);
+  auto p = std::make_unique<pair::PairGran>(std::move(params));
+  p->defined_at = c.name.span;
+  sim_.pair = std::move(p);
+  sim_.request_rebuild();
+}
+
+void SimulationSession::cmd_pair_coeff(Command& c) {
+  if (!sim_.pair) c.args.fail(c.name, "pair_coeff before pair_style");
+  for (int k = 0; k < 2; ++k) {
+    const script::Word& w = c.args.next("an atom type or range (*, n*, *n, m*n)");
+    bool ok = !w.text.empty();
+    for (char ch : w.text) ok = ok && (std::isdigit(static_cast<unsigned char>(ch)) || ch == '*');
+    if (!ok) c.args.fail(w, fmt::format("expected an atom type or range, got '{}'", w.text));
+  }
+  if (!c.args.done())
+    c.args.fail(c.args.peek(),
+                "incorrect args for pair coefficients: pair gran takes no coefficients (use "
+                "'pair_coeff * *')");
+}
+void SimulationSession::cmd_fix(Command& c) {
+  require_box(c);
+  const script::Word& id = c.args.next("a fix ID");
+  const script::Word& group = c.args.next("a group ID");
+  const std::uint32_t groupbit = fix::group_bit_or_error(sim_, group, c.args);
+  const script::Word& style = c.args.next("a fix style");
+  auto it = fix_styles_.find(style.text);
+  if (it == fix_styles_.end()) {
+    std::vector<std::string> names;
+    for (const auto& [k, v] : fix_styles_) names.push_back(k);
+    c.args.fail(style, fmt::format("unknown fix style '{}'{}", style.text,
+                                   did_you_mean(style.text, names)));
+  }
+  // Redefining an ID replaces the old fix in place (LIGGGHTS); a different style is allowed
+  // too, except that restart state only goes to the same style.
+  std::size_t position = sim_.fixes.size();
+  for (std::size_t k = 0; k < sim_.fixes.size(); ++k)
+    if (sim_.fixes[k]->id == id.text) position = k;
+  std::unique_ptr<core::Fix> old;
+  if (position < sim_.fixes.size()) old = std::move(sim_.fixes[position]);
+  sim_.fixes.erase(
+      sim_.fixes.begin() + static_cast<std::ptrdiff_t>(std::min(position, sim_.fixes.size())),
+      sim_.fixes.begin() +
+          static_cast<std::ptrdiff_t>(std::min(position + (old ? 1 : 0), sim_.fixes.size())));
+  old.reset();
+  fix::FixArgs args{
+      sim_,        id.text,
+      group.text,  groupbit,
+      style,       c.args,
+      c.name.span, [this](const script::Word& w) { return interp_.substitute_word(w); }};
+  std::unique_ptr<core::Fix> f = it->second(args);
+  f->defined_at = c.name.span;
+  if (pending_restart_) claim_restart_state(*f);
+  sim_.fixes.insert(
+      sim_.fixes.begin() + static_cast<std::ptrdiff_t>(std::min(position, sim_.fixes.size())),
+      std::move(f));
+  sim_.request_rebuild();
+}
+
+void SimulationSession::cmd_unfix(Command& c) {
+  const script::Word& id = c.args.next("a fix ID");
+  c.args.expect_end();
+  for (std::size_t k = 0; k < sim_.fixes.size(); ++k) {
+    if (sim_.fixes[k]->id != id.text) continue;
+    if (auto* m = dynamic_cast<fix::MeshSurface*>(sim_.fixes[k].get())) {
+      for (const auto& f : sim_.fixes)
+        if (f->id == m->used_by_wall)
+          c.args.fail(
+              id, fmt::format(
+                      "cannot unfix mesh '{}' while fix {} wall/gran uses it; unfix the wall first",
+                      id.text, f->id));
+    }
+    if (auto* w = dynamic_cast<fix::WallGran*>(sim_.fixes[k].get()))
+      for (const auto& mid : w->params().mesh_ids)
+        if (auto* m = dynamic_cast<fix::MeshSurface*>(sim_.find_fix(mid))) m->used_by_wall.clear();
+    sim_.fixes.erase(sim_.fixes.begin() + static_cast<std::ptrdiff_t>(k));
+    sim_.request_rebuild();
+    return;
+  }
+  std::vector<std::string> names;
+  for (const auto& f : sim_.fixes) names.push_back(f->id);
+  c.args.fail(id, fmt::format("could not find fix ID '{}' to delete{}", id.text,
+                              did_you_mean(id.text, names)));
+}
+
+void SimulationSession::cmd_fix_modify(Command& c) {
+  const script::Word& id = c.args.next("a fix ID");
+  core::Fix* f = sim_.find_fix(id.text);
+  if (!f) {
+    std::vector<std::string> names;
+    for (const auto& x : sim_.fixes) names.push_back(x->id);
+    c.args.fail(id, fmt::format("could not find fix_modify ID '{}'{}", id.text,
+                                did_you_mean(id.text, names)));
+  }
+  auto* modifiable = dynamic_cast<fix::ModifiableFix*>(f);
+  if (c.args.done()) c.args.fail_expected("a fix_modify option");
+  while (!c.args.done()) {
+    const script::Word& option = c.args.peek();
+    if (option.text == "energy") {
+      c.args.next("energy");
+      c.args.yes_no();
+      continue;
+    }
+    if (modifiable && modifiable->modify_option(c.args)) continue;
+    std::vector<std::string> names{"energy"};
+    if (modifiable)
+      for (const auto& n : modifiable->modify_option_names()) names.push_back(n);
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    c.args.fail(option,
+                fmt::format("unknown fix_modify option '{}' for fix {} ({}){}; valid options: {}",
+                            option.text, f->id, f->style, did_you_mean(option.text, names), list));
+  }
+}
+
+std::unique_ptr<core::Compute> SimulationSession::make_compute(Command& c, const std::string& id,
+                                                               std::uint32_t groupbit) {
+  const std::string style =
+      c.args.choice("a compute style", {"ke", "erotate/sphere", "property/atom", "reduce"});
+  if (style == "ke" || style == "erotate/sphere") {
+    if (!c.args.done()) c.args.accept("halfstep");
+    c.args.expect_end();
+    if (style == "ke") return std::make_unique<compute::ComputeKe>(id, style, groupbit);
+    return std::make_unique<compute::ComputeErotateSphere>(id, style, groupbit);
+  }
+  if (style == "property/atom") {
+    std::vector<std::string> fields;
+    while (!c.args.done())
+      fields.push_back(c.args.choice("a per-particle field", compute::particle_field_names()));
+    if (fields.empty()) c.args.fail_expected("a per-particle field");
+    return std::make_unique<compute::ComputePropertyAtom>(id, groupbit, std::move(fields));
+  }
+  const std::string mode = c.args.choice("a reduce mode", {"sum", "min", "max", "ave"});
+  compute::ComputeReduce::Mode m = mode == "sum"   ? compute::ComputeReduce::Mode::sum
+                                   : mode == "min" ? compute::ComputeReduce::Mode::min
+                                   : mode == "max" ? compute::ComputeReduce::Mode::max
+                                                   : compute::ComputeReduce::Mode::ave;
+  std::vector<compute::PeratomSource> inputs;
+  while (!c.args.done()) {
+    const script::Word& w = c.args.next("a per-particle input");
+    if (auto get = compute::particle_field_accessor(w.text)) {
+      inputs.push_back([get](core::Simulation& s, std::vector<double>& out) {
+        out.resize(s.particles.size());
+        for (std::size_t i = 0; i < out.size(); ++i) out[i] = get(s, i);
+      });
+    } else if (w.text.rfind("v_", 0) == 0) {
+      const std::string name = w.text.substr(2);
+      const SourceSpan span = w.span;
+      inputs.push_back([this, name, span](core::Simulation&, std::vector<double>& out) {
+        interp_.variables().evaluate_atoms(name, span, out);
+      });
+    } else if (w.text.rfind("c_", 0) == 0) {
+      std::string ref = w.text.substr(2);
+      int column = 0;
+      if (auto open = ref.find('['); open != std::string::npos) {
+        auto n = parse_integer(ref.substr(open + 1, ref.size() - open - 2));
+        if (!n || ref.back() != ']' || *n < 1)
+          c.args.fail(w, fmt::format("bad compute reference '{}'", w.text));
+        column = static_cast<int>(*n) - 1;
+        ref = ref.substr(0, open);
+      }
+      core::Compute* src = sim_.find_compute(ref);
+      if (!src || src->peratom_columns() <= column)
+        c.args.fail(w, fmt::format("compute '{}' does not exist or has no per-particle column {}",
+                                   ref, column + 1));
+      inputs.push_back([src, column](core::Simulation& s, std::vector<double>& out) {
+        src->peratom(s, column, out);
+      });
+    } else {
+      c.args.fail(w, fmt::format("expected a per-particle field, c_ID or v_name, got '{}'{}",
+                                 w.text, did_you_mean(w.text, compute::particle_field_names())));
+    }
+  }
+  if (inputs.empty()) c.args.fail_expected("a per-particle input");
+  return std::make_unique<compute::ComputeReduce>(id, groupbit, m, std::move(inputs));
+}
+
+void SimulationSession::cmd_compute(Command& c) {
+  require_box(c);
+  const script::Word& id = c.args.next("a compute ID");
+  if (sim_.find_compute(id.text)) c.args.fail(id, fmt::format("reuse of compute ID '{}'", id.text));
+  const script::Word& group = c.args.next("a group ID");
+  const std::uint32_t groupbit = fix::group_bit_or_error(sim_, group, c.args);
+  auto comp = make_compute(c, id.text, groupbit);
+  comp->defined_at = c.name.span;
+  sim_.computes.push_back(std::move(comp));
+}
+
+void SimulationSession::cmd_uncompute(Command& c) {
+  const script::Word& id = c.args.next("a compute ID");
+  c.args.expect_end();
+  for (std::size_t k = 0; k < sim_.computes.size(); ++k)
+    if (sim_.computes[k]->id == id.text) {
+      sim_.computes.erase(sim_.computes.begin() + static_cast<std::ptrdiff_t>(k));
+      return;
+    }
+  c.args.fail(id, fmt::format("could not find compute ID '{}' to delete", id.text));
+}
+}  // namespace servodem::interp
