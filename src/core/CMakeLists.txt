@@ -1,1 +1,1 @@
-servodem_layer(core DEPS servodem_util)
+servodem_layer(core DEPS servodem_script)

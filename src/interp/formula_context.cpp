@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <functional>
 
-#include "compute/computes.h"
+#include "compute/particle_fields.h"
 #include "io/thermo.h"
 #include "util/error.h"
 #include "util/strings.h"
@@ -58,10 +58,10 @@ class FormulaContext : public script::ExpressionContext {
     return v;
   }
   int resolve_atom_field(std::string_view field, const SourceSpan&) override {
-    auto get = compute::particle_field_accessor(std::string(field));
-    if (!get) return -1;
-    accessors_.push_back(get);
-    return static_cast<int>(accessors_.size() - 1);
+    if (!compute::particle_field_accessor(std::string(field))) return -1;
+    columns_.emplace_back();
+    compute::field_source(std::string(field))(sim_, columns_.back());
+    return static_cast<int>(columns_.size() - 1);
   }
   int resolve_atom_compute(std::string_view id, int column, const SourceSpan& where) override {
     core::Compute* c = sim_.find_compute(std::string(id));
@@ -73,16 +73,15 @@ class FormulaContext : public script::ExpressionContext {
                                       c->peratom_columns(), column));
     columns_.emplace_back();
     c->peratom(sim_, col, columns_.back());
-    return 100000 + static_cast<int>(columns_.size() - 1);
+    return static_cast<int>(columns_.size() - 1);
   }
   int resolve_atom_fix(std::string_view, int, const SourceSpan&) override { return -1; }
+  // A handle is a column of per-particle values, filled when the formula is bound.
   double atom_value(int handle, std::size_t index) override {
-    if (handle >= 100000) return columns_[static_cast<std::size_t>(handle - 100000)][index];
-    return accessors_[static_cast<std::size_t>(handle)](sim_, index);
+    return columns_[static_cast<std::size_t>(handle)][index];
   }
   std::size_t atom_count() override {
     // A new atom-style evaluation starts: drop handles of the previous one.
-    accessors_.clear();
     columns_.clear();
     return sim_.particles.size();
   }
@@ -169,7 +168,6 @@ class FormulaContext : public script::ExpressionContext {
 
  private:
   core::Simulation& sim_;
-  std::vector<std::function<double(const core::Simulation&, std::size_t)>> accessors_;
   std::vector<std::vector<double>> columns_;
 };
 

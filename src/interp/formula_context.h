@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "compute/peratom_input.h"
 #include "core/simulation.h"
 #include "fix/adapt.h"
 #include "interp/variables.h"
@@ -18,10 +19,18 @@ namespace servodem::interp {
 /// and group functions of `sim`.
 std::unique_ptr<script::ExpressionContext> make_formula_context(core::Simulation& sim);
 
-/// Lets fixes evaluate script variables (equal-style for set points, atom-style for adapt).
-class VariableBridge : public core::VariableAccess, public fix::AtomVariableAccess {
+/// Lets fixes evaluate script variables (equal-style for set points, atom-style for adapt), and
+/// computes and dumps read atom-style variables per particle.
+class VariableBridge : public core::VariableAccess,
+                       public fix::AtomVariableAccess,
+                       public compute::AtomVariables {
  public:
   explicit VariableBridge(Variables& v) : vars_(v) {}
+  bool exists(const std::string& name) const override { return vars_.exists(name); }
+  std::vector<std::string> names() const override { return vars_.names(); }
+  void evaluate(const std::string& name, const SourceSpan& at, std::vector<double>& out) override {
+    vars_.evaluate_atoms(name, at, out);
+  }
   bool is_atom_style(const std::string& name) const override {
     return vars_.exists(name) && vars_.style(name) == VariableStyle::atom;
   }
@@ -38,4 +47,5 @@ class VariableBridge : public core::VariableAccess, public fix::AtomVariableAcce
  private:
   Variables& vars_;
 };
+
 }  // namespace servodem::interp

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "script/style_table.h"
 #include "util/error.h"
 #include "util/stop_request.h"
 #include "util/strings.h"
@@ -138,8 +139,8 @@ void Interpreter::execute(std::vector<script::Word> words) {
                                   location_string(name.span)));
   auto it = commands_.find(name.text);
   if (it == commands_.end())
-    script_error(name.span, fmt::format("unknown command '{}'{}", name.text,
-                                        did_you_mean(name.text, command_names())));
+    script::unknown_style(name, fmt::format("unknown command '{}'", name.text), "", command_names(),
+                          liggghts_only_commands_);
   // Copy the entry: a handler may replace commands while it runs.
   const Entry entry = it->second;
   Command command{name, script::ArgReader(name, {words.begin() + 1, words.end()}), *this, words};

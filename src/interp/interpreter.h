@@ -50,6 +50,10 @@ class Interpreter {
   void add_command(std::string name, CommandHandler handler, CommandFlags flags = {});
   bool has_command(std::string_view name) const;
   std::vector<std::string> command_names() const;
+  /// Commands of LIGGGHTS 3.8 that servodem does not have yet: naming one says so.
+  void set_liggghts_only_commands(std::vector<std::string> names) {
+    liggghts_only_commands_ = std::move(names);
+  }
 
   /// Runs a script file to its end (`-in FILE`, `servodem FILE`); io error if missing.
   void run_file(const std::string& path);
@@ -108,7 +112,8 @@ class Interpreter {
   Console& console_;
   std::unique_ptr<script::FileReader> reader_;
   Variables variables_;
-  std::map<std::string, Entry, std::less<>> commands_;
+  std::map<std::string, Entry, std::less<>> commands_;  // the command table
+  std::vector<std::string> liggghts_only_commands_;
   std::vector<std::unique_ptr<Frame>> frames_;
   bool echo_screen_ = false;
   bool echo_log_ = true;

@@ -91,58 +91,12 @@ void SimulationSession::cmd_communicate(Command& c) {
 void SimulationSession::cmd_region(Command& c) {
   const script::Word& id = c.args.next("a region ID");
   if (sim_.regions.count(id.text)) c.args.fail(id, fmt::format("reuse of region ID '{}'", id.text));
-  const std::string style = c.args.choice("a region style", {"block", "cylinder", "sphere"});
-  // INF/EDGE bounds come from the box.
-  auto bound = [&](int dim, int side) {
-    const script::Word& w = c.args.next("a region bound");
-    if (w.text == "INF" || w.text == "EDGE") {
-      if (!sim_.box.defined)
-        c.args.fail(w, fmt::format("'{}' can only be used once the box exists", w.text));
-      if (w.text == "INF") return side == 0 ? -1e300 : 1e300;
-      return side == 0 ? sim_.box.lo[dim] : sim_.box.hi[dim];
-    }
-    auto v = parse_double(w.text);
-    if (!v)
-      c.args.fail(w, fmt::format("expected a region bound after '{}', got '{}'",
-                                 c.args.words()[c.args.position() - 2].text, w.text));
-    return *v;
-  };
-  std::unique_ptr<core::Region> region;
-  if (style == "block") {
-    Vec3 lo, hi;
-    for (int d = 0; d < 3; ++d) {
-      lo[d] = bound(d, 0);
-      hi[d] = bound(d, 1);
-      if (lo[d] > hi[d])
-        c.args.fail(c.args.previous(),
-                    fmt::format("illegal region block: {}lo > {}hi", char('x' + d), char('x' + d)));
-    }
-    region = std::make_unique<core::BlockRegion>(lo, hi);
-  } else if (style == "cylinder") {
-    const std::string dim = c.args.choice("the cylinder axis", {"x", "y", "z"});
-    const double c1 = c.args.number("the first axis coordinate");
-    const double c2 = c.args.number("the second axis coordinate");
-    const double r = c.args.number("the cylinder radius");
-    if (!(r > 0)) c.args.fail(c.args.previous(), "illegal region cylinder: radius must be > 0");
-    const int axis = dim[0] - 'x';
-    const double lo = bound(axis, 0), hi = bound(axis, 1);
-    if (lo > hi) c.args.fail(c.args.previous(), "illegal region cylinder: lo > hi");
-    region = std::make_unique<core::CylinderRegion>(axis, c1, c2, r, lo, hi);
-  } else {
-    const Vec3 centre = c.args.vec3("a sphere centre coordinate");
-    const double r = c.args.number("the sphere radius");
-    if (!(r > 0)) c.args.fail(c.args.previous(), "illegal region sphere: radius must be > 0");
-    region = std::make_unique<core::SphereRegion>(centre, r);
-  }
-  while (!c.args.done()) {
-    const std::string kw = c.args.choice("a region keyword", {"side", "units"});
-    if (kw == "side")
-      region->side_out = c.args.choice("'in' or 'out'", {"in", "out"}) == "out";
-    else if (c.args.choice("'box' or 'lattice'", {"box", "lattice"}) == "lattice")
-      c.args.fail(
-          c.args.previous(),
-          "units lattice needs a lattice, which granular scripts do not define; use units box");
-  }
+  const core::RegionFactory& make = script::read_style(
+      c.args, "a region style", "region", region_styles_, core::liggghts_only_region_styles());
+  const std::string style = c.args.previous().text;
+  core::RegionArgs args{sim_.box, c.args};
+  std::unique_ptr<core::Region> region = make(args);
+  core::read_region_keywords(*region, c.args);
   region->id = id.text;
   region->style = style;
   region->defined_at = c.name.span;

@@ -10,8 +10,6 @@
 
 namespace servodem::interp {
 
-std::map<std::string, fix::FixFactory> make_fix_styles();  // sim_styles.cpp
-
 SimulationSession::SimulationSession(Interpreter& interp, Console& console)
     : interp_(interp), console_(console), sim_(console) {
   context_ = make_formula_context(sim_);
@@ -19,7 +17,6 @@ SimulationSession::SimulationSession(Interpreter& interp, Console& console)
   sim_.variables = bridge_.get();
   sim_.observers.push_back(&thermo_);
   interp_.set_expression_context(context_.get());
-  fix_styles_ = make_fix_styles();
   register_commands();
   interp_.before_command = [this](const Command& c, const CommandFlags& flags) {
     before_command(c, flags);
@@ -100,6 +97,11 @@ void SimulationSession::register_commands() {
       {"restart", &SimulationSession::cmd_restart, true},
       {"read_restart", &SimulationSession::cmd_read_restart, true},
   };
+  // LIGGGHTS 3.8 commands servodem does not have yet.
+  interp_.set_liggghts_only_commands({"bond_coeff", "bond_style", "change_box", "delete_atoms",
+                                      "delete_bonds", "dimension", "displace_atoms", "lattice",
+                                      "mass", "min_modify", "min_style", "minimize", "read_dump",
+                                      "replicate", "rerun", "run_style", "write_dump"});
   for (const Row& r : rows) {
     Handler h = r.handler;
     CommandFlags flags;

@@ -10,11 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "compute/compute_styles.h"
+#include "core/region_styles.h"
 #include "core/simulation.h"
-#include "fix/fix_args.h"
+#include "fix/fix_styles.h"
 #include "interp/formula_context.h"
 #include "interp/interpreter.h"
 #include "io/dump_base.h"
+#include "io/dump_styles.h"
 #include "io/dump_thermo.h"
 #include "io/progress.h"
 #include "io/thermo.h"
@@ -66,8 +69,6 @@ class SimulationSession {
   void cmd_fix_modify(Command& c);
   void cmd_compute(Command& c);
   void cmd_uncompute(Command& c);
-  std::unique_ptr<core::Compute> make_compute(Command& c, const std::string& id,
-                                              std::uint32_t groupbit);
 
   // thermo and run commands (run_commands.cpp)
   void cmd_thermo(Command& c);
@@ -105,7 +106,12 @@ class SimulationSession {
   SourceSpan thermo_style_at_;
   std::unique_ptr<script::ExpressionContext> context_;
   std::unique_ptr<VariableBridge> bridge_;
-  std::map<std::string, fix::FixFactory> fix_styles_;
+  // The style tables, one per kind of style (the command table is register_commands()).
+  fix::FixStyles fix_styles_ = fix::fix_styles();
+  compute::ComputeStyles compute_styles_ = compute::compute_styles();
+  core::RegionStyles region_styles_ = core::region_styles();
+  io::DumpStyles dump_styles_ = io::dump_styles();
+  io::MeshFixes mesh_fixes_;               // what the mesh dumps see of the mesh fixes
   bool pending_restart_ = false;           // read_restart happened; fixes are being redefined
   std::shared_ptr<RestartState> restart_;  // pending sections, `restart N` schedule
   // Output (output_commands.cpp): dumps in definition order, the thermo-only file, the progress

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include "compute/computes.h"
 #include "fix/mesh_surface.h"
 #include "fix/wall_gran.h"
 #include "interp/sim_session.h"
@@ -46,12 +45,9 @@ void SimulationSession::cmd_fix(Command& c) {
   const std::uint32_t groupbit = fix::group_bit_or_error(sim_, group, c.args);
   const script::Word& style = c.args.next("a fix style");
   auto it = fix_styles_.find(style.text);
-  if (it == fix_styles_.end()) {
-    std::vector<std::string> names;
-    for (const auto& [k, v] : fix_styles_) names.push_back(k);
-    c.args.fail(style, fmt::format("unknown fix style '{}'{}", style.text,
-                                   did_you_mean(style.text, names)));
-  }
+  if (it == fix_styles_.end())
+    script::unknown_style(style, fmt::format("unknown fix style '{}'", style.text), "fix",
+                          script::style_names(fix_styles_), fix::liggghts_only_fix_styles());
   // Redefining an ID replaces the old fix in place (LIGGGHTS); a different style is allowed
   // too, except that restart state only goes to the same style.
   std::size_t position = sim_.fixes.size();
@@ -134,75 +130,17 @@ void SimulationSession::cmd_fix_modify(Command& c) {
   }
 }
 
-std::unique_ptr<core::Compute> SimulationSession::make_compute(Command& c, const std::string& id,
-                                                               std::uint32_t groupbit) {
-  const std::string style =
-      c.args.choice("a compute style", {"ke", "erotate/sphere", "property/atom", "reduce"});
-  if (style == "ke" || style == "erotate/sphere") {
-    if (!c.args.done()) c.args.accept("halfstep");
-    c.args.expect_end();
-    if (style == "ke") return std::make_unique<compute::ComputeKe>(id, style, groupbit);
-    return std::make_unique<compute::ComputeErotateSphere>(id, style, groupbit);
-  }
-  if (style == "property/atom") {
-    std::vector<std::string> fields;
-    while (!c.args.done())
-      fields.push_back(c.args.choice("a per-particle field", compute::particle_field_names()));
-    if (fields.empty()) c.args.fail_expected("a per-particle field");
-    return std::make_unique<compute::ComputePropertyAtom>(id, groupbit, std::move(fields));
-  }
-  const std::string mode = c.args.choice("a reduce mode", {"sum", "min", "max", "ave"});
-  compute::ComputeReduce::Mode m = mode == "sum"   ? compute::ComputeReduce::Mode::sum
-                                   : mode == "min" ? compute::ComputeReduce::Mode::min
-                                   : mode == "max" ? compute::ComputeReduce::Mode::max
-                                                   : compute::ComputeReduce::Mode::ave;
-  std::vector<compute::PeratomSource> inputs;
-  while (!c.args.done()) {
-    const script::Word& w = c.args.next("a per-particle input");
-    if (auto get = compute::particle_field_accessor(w.text)) {
-      inputs.push_back([get](core::Simulation& s, std::vector<double>& out) {
-        out.resize(s.particles.size());
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = get(s, i);
-      });
-    } else if (w.text.rfind("v_", 0) == 0) {
-      const std::string name = w.text.substr(2);
-      const SourceSpan span = w.span;
-      inputs.push_back([this, name, span](core::Simulation&, std::vector<double>& out) {
-        interp_.variables().evaluate_atoms(name, span, out);
-      });
-    } else if (w.text.rfind("c_", 0) == 0) {
-      std::string ref = w.text.substr(2);
-      int column = 0;
-      if (auto open = ref.find('['); open != std::string::npos) {
-        auto n = parse_integer(ref.substr(open + 1, ref.size() - open - 2));
-        if (!n || ref.back() != ']' || *n < 1)
-          c.args.fail(w, fmt::format("bad compute reference '{}'", w.text));
-        column = static_cast<int>(*n) - 1;
-        ref = ref.substr(0, open);
-      }
-      core::Compute* src = sim_.find_compute(ref);
-      if (!src || src->peratom_columns() <= column)
-        c.args.fail(w, fmt::format("compute '{}' does not exist or has no per-particle column {}",
-                                   ref, column + 1));
-      inputs.push_back([src, column](core::Simulation& s, std::vector<double>& out) {
-        src->peratom(s, column, out);
-      });
-    } else {
-      c.args.fail(w, fmt::format("expected a per-particle field, c_ID or v_name, got '{}'{}",
-                                 w.text, did_you_mean(w.text, compute::particle_field_names())));
-    }
-  }
-  if (inputs.empty()) c.args.fail_expected("a per-particle input");
-  return std::make_unique<compute::ComputeReduce>(id, groupbit, m, std::move(inputs));
-}
-
 void SimulationSession::cmd_compute(Command& c) {
   require_box(c);
   const script::Word& id = c.args.next("a compute ID");
   if (sim_.find_compute(id.text)) c.args.fail(id, fmt::format("reuse of compute ID '{}'", id.text));
   const script::Word& group = c.args.next("a group ID");
   const std::uint32_t groupbit = fix::group_bit_or_error(sim_, group, c.args);
-  auto comp = make_compute(c, id.text, groupbit);
+  const compute::ComputeFactory& make =
+      script::read_style(c.args, "a compute style", "compute", compute_styles_,
+                         compute::liggghts_only_compute_styles());
+  compute::ComputeArgs args{sim_, id.text, groupbit, c.args.previous(), c.args, *bridge_};
+  auto comp = make(args);
   comp->defined_at = c.name.span;
   sim_.computes.push_back(std::move(comp));
 }

@@ -1,1 +1,1 @@
-servodem_layer(io DEPS servodem_core servodem_mesh)
+servodem_layer(io DEPS servodem_compute servodem_mesh servodem_script)

@@ -7,7 +7,9 @@
 #include <cstring>
 #include <iterator>
 
+#include "compute/peratom_input.h"
 #include "util/error.h"
+#include "util/strings.h"
 
 namespace servodem::io {
 
@@ -117,6 +119,74 @@ void DumpCustom::write_snapshot(core::Simulation& sim, const std::string& path) 
     if (!ok || std::ferror(f))
       io_error(fmt::format("cannot write dump file '{}': {}", path, std::strerror(errno)));
   }
+}
+
+std::vector<DumpColumn> read_dump_columns(DumpArgs& a, bool repeat_once,
+                                          std::vector<std::string>& seen) {
+  script::ArgReader& args = a.args;
+  const std::string& style = a.settings.style;
+  std::vector<DumpColumn> columns;
+  while (!args.done()) {
+    const script::Word& w = args.next("a dump field");
+    const compute::PeratomInput in = compute::classify_peratom_input(w.text);
+    DumpColumn col;
+    col.name = w.text;
+    if (in.kind == compute::PeratomInput::Kind::field) {
+      col.integer = compute::is_integer_field(w.text);
+      col.fill = compute::field_source(w.text);
+    } else if (in.kind == compute::PeratomInput::Kind::compute) {
+      const std::string& cid = in.name;
+      const int index = in.index;
+      if (!in.well_formed || cid.empty())
+        args.fail(w, fmt::format("bad compute reference '{}'", w.text));
+      core::Compute* comp = a.sim.find_compute(cid);
+      if (!comp) args.fail(w, fmt::format("could not find dump {} compute ID '{}'", style, cid));
+      if (comp->peratom_columns() == 0)
+        args.fail(w, fmt::format("dump {} compute '{}' does not compute per-particle values", style,
+                                 cid));
+      if (index > comp->peratom_columns() || (index == 0 && comp->peratom_columns() > 1))
+        args.fail(
+            w, fmt::format("dump {} compute '{}' has {} per-particle column(s); {} is out of range",
+                           style, cid, comp->peratom_columns(),
+                           index == 0 ? std::string("no index") : w.text));
+      const int column = index == 0 ? 0 : index - 1;
+      const std::string dump_id = a.settings.id;
+      col.fill = [cid, column, dump_id](core::Simulation& sim, std::vector<double>& out) {
+        core::Compute* cc = sim.find_compute(cid);
+        if (!cc || cc->peratom_columns() <= column)
+          setup_error(fmt::format("dump {}: compute '{}' no longer exists or lost column {}",
+                                  dump_id, cid, column + 1));
+        cc->peratom(sim, column, out);
+      };
+    } else if (in.kind == compute::PeratomInput::Kind::variable) {
+      const std::string& name = in.name;
+      if (!a.variables.exists(name))
+        args.fail(w, fmt::format("could not find dump {} variable name '{}'{}", style, name,
+                                 did_you_mean(name, a.variables.names())));
+      if (!a.variables.is_atom_style(name))
+        args.fail(w,
+                  fmt::format("dump {} variable '{}' is not an atom-style variable", style, name));
+      col.fill = compute::variable_source(a.variables, name, w.span);
+    } else if (in.kind == compute::PeratomInput::Kind::fix) {
+      args.fail(w, fmt::format("dump {}: fix '{}' has no per-particle values in servodem", style,
+                               w.text.substr(2)));
+    } else {
+      args.fail(w, fmt::format("unknown dump {} field '{}'{}", style, w.text,
+                               did_you_mean(w.text, compute::particle_field_names())));
+    }
+    // custom/vtk writes a repeated field once (LIGGGHTS' `type type`); custom repeats it.
+    if (repeat_once && std::find(seen.begin(), seen.end(), w.text) != seen.end()) continue;
+    seen.push_back(w.text);
+    columns.push_back(std::move(col));
+  }
+  if (columns.empty()) args.fail_expected("at least one dump field");
+  return columns;
+}
+
+std::unique_ptr<Dump> make_dump_custom(DumpArgs& a) {
+  std::vector<std::string> seen;
+  std::vector<DumpColumn> columns = read_dump_columns(a, false, seen);
+  return std::make_unique<DumpCustom>(a.settings, std::move(columns));
 }
 
 }  // namespace servodem::io

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "io/dump_args.h"
 #include "io/dump_base.h"
 
 namespace servodem::io {
@@ -63,5 +64,12 @@ class DumpCustom : public ParticleDump {
   std::FILE* file_ = nullptr;  // the single file (not per-step patterns)
   fmt::memory_buffer text_;    // reused output buffer
 };
+
+/// Reads the per-particle columns after the file name: fields, c_ID[i] or v_name.
+/// `repeat_once`: a field named again is skipped (custom/vtk). `seen` gets the names read.
+std::vector<DumpColumn> read_dump_columns(DumpArgs& a, bool repeat_once,
+                                          std::vector<std::string>& seen);
+
+std::unique_ptr<Dump> make_dump_custom(DumpArgs& a);
 
 }  // namespace servodem::io

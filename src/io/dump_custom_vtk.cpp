@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include <algorithm>
+#include "compute/particle_fields.h"
 #include "util/error.h"
 
 namespace servodem::io {
@@ -248,6 +250,21 @@ void DumpCustomVtk::write_xml(const std::string& path) {
   append(text_,
          "\n        </DataArray>\n      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n");
   write_text_file(path, text_.data(), text_.size());
+}
+
+std::unique_ptr<Dump> make_dump_custom_vtk(DumpArgs& a) {
+  std::vector<std::string> seen;
+  std::vector<DumpColumn> columns = read_dump_columns(a, true, seen);
+  for (const char* axis : {"x", "y", "z"})
+    if (std::find(seen.begin(), seen.end(), axis) == seen.end())
+      columns.push_back({axis, false, compute::field_source(axis)});
+  const std::string& file = a.file.text;
+  const std::string ext = file.size() >= 4 ? file.substr(file.size() - 4) : "";
+  if (ext != ".vtk" && ext != ".vtp")
+    a.args.fail(
+        a.file,
+        "dump custom/vtk writes legacy '.vtk' or XML '.vtp' files; name the file accordingly");
+  return std::make_unique<DumpCustomVtk>(a.settings, std::move(columns));
 }
 
 }  // namespace servodem::io

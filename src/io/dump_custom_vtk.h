@@ -48,4 +48,6 @@ void append_exact(std::string& out, double v);
 /// The same at `p` (at most 24 characters); returns the end.
 char* put_exact(char* p, double v);
 
+std::unique_ptr<Dump> make_dump_custom_vtk(DumpArgs& a);
+
 }  // namespace servodem::io

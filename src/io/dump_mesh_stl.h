@@ -6,21 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "io/dump_args.h"
 #include "io/dump_base.h"
 #include "mesh/tri_mesh.h"
 
 namespace servodem::io {
 
-/// One mesh a mesh dump writes, found at run start.
-struct MeshSource {
-  std::string fix_id;
-  const mesh::TriMesh* mesh = nullptr;
-  /// Force on each triangle this step [N] (empty without `stress on`).
-  const std::vector<Vec3>* triangle_forces = nullptr;
-};
-
-/// Finds the meshes at run start (throws a setup error when a named fix is gone).
-using MeshResolver = std::function<std::vector<MeshSource>(core::Simulation&)>;
+struct MeshVtkFields;
 
 class DumpMeshStl : public Dump {
  public:
@@ -35,5 +27,11 @@ class DumpMeshStl : public Dump {
   MeshResolver resolver_;
   std::vector<MeshSource> meshes_;
 };
+
+/// Reads the mesh fix IDs after the file name (none: every mesh fix at run start); mesh/vtk
+/// also takes its field keywords into `fields` (nullptr for mesh/stl).
+MeshResolver read_mesh_dump_words(DumpArgs& a, MeshVtkFields* fields);
+
+std::unique_ptr<Dump> make_dump_mesh_stl(DumpArgs& a);
 
 }  // namespace servodem::io

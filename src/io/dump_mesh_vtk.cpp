@@ -51,4 +51,10 @@ void DumpMeshVtk::write_snapshot(core::Simulation& sim, const std::string& path)
   index_.add(path, sim.time());
 }
 
+std::unique_ptr<Dump> make_dump_mesh_vtk(DumpArgs& a) {
+  MeshVtkFields fields;
+  MeshResolver resolver = read_mesh_dump_words(a, &fields);
+  return std::make_unique<DumpMeshVtk>(a.settings, fields, std::move(resolver));
+}
+
 }  // namespace servodem::io

@@ -37,4 +37,6 @@ class DumpMeshVtk : public Dump {
   TimeSeriesIndex index_;
 };
 
+std::unique_ptr<Dump> make_dump_mesh_vtk(DumpArgs& a);
+
 }  // namespace servodem::io

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "script/reference.h"
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -84,25 +85,6 @@ const Builtin builtins[] = {
      [](core::Simulation& s) { return static_cast<double>(s.neighbor.builds); }},
 };
 
-// "c_ID" / "f_ID[3]" → prefix, id, index (0 scalar).
-bool split_reference(const std::string& kw, char& prefix, std::string& id, int& index) {
-  if (kw.size() < 3 || kw[1] != '_' || (kw[0] != 'c' && kw[0] != 'f' && kw[0] != 'v')) return false;
-  prefix = kw[0];
-  const std::string rest = kw.substr(2);
-  const auto open = rest.find('[');
-  index = 0;
-  if (open == std::string::npos) {
-    id = rest;
-    return !id.empty();
-  }
-  if (rest.back() != ']') return false;
-  id = rest.substr(0, open);
-  const auto n = parse_integer(rest.substr(open + 1, rest.size() - open - 2));
-  if (!n || *n < 1) return false;
-  index = static_cast<int>(*n);
-  return !id.empty();
-}
-
 }  // namespace
 
 const std::vector<std::string>& thermo_keyword_names() {
@@ -134,14 +116,16 @@ ThermoColumn make_thermo_column(core::Simulation& sim, const std::string& keywor
       return c;
     }
   }
-  char prefix = 0;
-  std::string id;
-  int index = 0;
-  if (!split_reference(keyword, prefix, id, index)) {
+  // "c_ID" / "f_ID[3]" / "v_name": prefix, id, index (0 scalar).
+  const auto ref = keyword.size() >= 3 ? script::parse_reference(keyword) : std::nullopt;
+  if (!ref || !ref->well_formed || ref->id.empty()) {
     error(fmt::format("unknown thermo keyword '{}'{}", keyword,
                       did_you_mean(keyword, thermo_keyword_names())));
     return c;
   }
+  const char prefix = ref->prefix;
+  const std::string& id = ref->id;
+  const int index = ref->index;
   c.header = keyword;
   if (prefix == 'c') {
     core::Compute* comp = sim.find_compute(id);

@@ -52,6 +52,7 @@ fix g all gravty 9.81 vector 0 0 -1
      R"X(in.4:3:11: error: unknown fix style 'gravty', did you mean 'gravity'?
 fix g all gravty 9.81 vector 0 0 -1
           ^~~~~~
+note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
@@ -247,6 +248,55 @@ if "${mode} == yes" then "print yes"
     ^~~~~~~
 note: expanded from '${mode}'; variable 'mode' defined at in.27:1:10
 note: if compares numbers, as in LIGGGHTS 3.8 (which has no string comparison): give the choice a number, e.g. `variable use_servo equal 1` and `if "${use_servo} == 1" then ...`
+)X"},
+    // Styles LIGGGHTS 3.8 has and servodem does not yet: said so, with the allowed list.
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix f all freeze
+)X",
+     2,
+     R"X(in.28:3:11: error: LIGGGHTS 3.8 has 'fix freeze'; servodem does not yet
+fix f all freeze
+          ^~~~~~
+note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+compute c all contact/atom
+)X",
+     2,
+     R"X(in.29:3:15: error: LIGGGHTS 3.8 has 'compute contact/atom'; servodem does not yet
+compute c all contact/atom
+              ^~~~~~~~~~~~
+note: allowed: erotate/sphere, ke, property/atom, reduce
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+region r cone z 0 0 1 0 0 1
+)X",
+     2,
+     R"X(in.30:3:10: error: LIGGGHTS 3.8 has 'region cone'; servodem does not yet
+region r cone z 0 0 1 0 0 1
+         ^~~~
+note: allowed: block, cylinder, sphere
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+dump d all custum 1 out.txt id
+)X",
+     2,
+     R"X(in.31:3:12: error: expected a dump style after 'all', got 'custum', did you mean 'custom'?
+dump d all custum 1 out.txt id
+           ^~~~~~
+note: allowed: custom, custom/vtk, mesh/stl, mesh/vtk
+)X"},
+    {R"X(delete_atoms group all
+)X",
+     2,
+     R"X(in.32:1:1: error: LIGGGHTS 3.8 has 'delete_atoms'; servodem does not yet
+delete_atoms group all
+^~~~~~~~~~~~
+note: allowed: atom_modify, atom_style, boundary, comm_modify, communicate, compute, create_atoms, create_box, dump, dump_modify, echo, fix, fix_modify, group, if, include, jump, label, log, neigh_modify, neighbor, newton, next, pair_coeff, pair_style, print, processors, quit, read_data, read_restart, region, reset_timestep, restart, run, set, shell, thermo, thermo_log, thermo_modify, thermo_style, timestep, uncompute, undump, unfix, units, variable, velocity, write_data, write_restart
 )X"},
 };
 }  // namespace

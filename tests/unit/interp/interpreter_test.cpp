@@ -179,7 +179,9 @@ TEST_CASE("script errors with their full messages") {
   CHECK(h.error("units si\nfixx 1 all gravity\n") ==
         "in.main:2:1: error: unknown command 'fixx', did you mean 'fix'?\n"
         "fixx 1 all gravity\n"
-        "^~~~\n");
+        "^~~~\n"
+        "note: allowed: comm_modify, communicate, echo, fix, if, include, jump, label, log, next, "
+        "print, processors, quit, run, shell, thermo, units, variable\n");
   CHECK(h.error("label a\njump SELF nowhere\n") ==
         "in.main:2:11: error: label 'nowhere' not found in 'in.main'\n"
         "jump SELF nowhere\n"
@@ -238,7 +240,17 @@ TEST_CASE("script errors with their full messages") {
   CHECK(h.error("if \"1\" then \"prin x\"\n") ==
         "in.main:1:14: error: unknown command 'prin', did you mean 'print'?\n"
         "if \"1\" then \"prin x\"\n"
-        "             ^~~~\n");
+        "             ^~~~\n"
+        "note: allowed: comm_modify, communicate, echo, fix, if, include, jump, label, log, next, "
+        "print, processors, quit, run, shell, thermo, units, variable\n");
+  // A command LIGGGHTS 3.8 has says so (the harness registers a few simulation commands).
+  h.interp->set_liggghts_only_commands({"delete_atoms"});
+  CHECK(h.error("delete_atoms group all\n") ==
+        "in.main:1:1: error: LIGGGHTS 3.8 has 'delete_atoms'; servodem does not yet\n"
+        "delete_atoms group all\n"
+        "^~~~~~~~~~~~\n"
+        "note: allowed: comm_modify, communicate, echo, fix, if, include, jump, label, log, next, "
+        "print, processors, quit, run, shell, thermo, units, variable\n");
   CHECK(h.error("shell rm -rf x\n") ==
         "in.main:1:1: error: the shell command is not supported: servodem does not run programs "
         "named in scripts\n"

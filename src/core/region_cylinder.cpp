@@ -1,26 +1,11 @@
-#include "core/region.h"
+// `region ID cylinder x|y|z c1 c2 radius lo hi`: a finite circular cylinder along an axis.
 
-#include <cmath>
+#include "core/region_styles.h"
+
+#include <fmt/format.h>
 #include <numbers>
 
 namespace servodem::core {
-
-bool BlockRegion::interior(const Vec3& p) const {
-  return p.x >= lo_.x && p.x <= hi_.x && p.y >= lo_.y && p.y <= hi_.y && p.z >= lo_.z &&
-         p.z <= hi_.z;
-}
-bool BlockRegion::contains_sphere(const Vec3& c, double r) const {
-  if (side_out) return !interior(c);  // approximate for the rare outside case
-  return c.x - r >= lo_.x && c.x + r <= hi_.x && c.y - r >= lo_.y && c.y + r <= hi_.y &&
-         c.z - r >= lo_.z && c.z + r <= hi_.z;
-}
-bool BlockRegion::bounding_box(Vec3& lo, Vec3& hi) const {
-  if (side_out) return false;
-  lo = lo_;
-  hi = hi_;
-  return true;
-}
-double BlockRegion::volume() const { return (hi_.x - lo_.x) * (hi_.y - lo_.y) * (hi_.z - lo_.z); }
 
 namespace {
 // The two in-plane coordinates and the axial coordinate of p for a cylinder along dim.
@@ -71,20 +56,17 @@ bool CylinderRegion::bounding_box(Vec3& lo, Vec3& hi) const {
 }
 double CylinderRegion::volume() const { return std::numbers::pi * radius_ * radius_ * (hi_ - lo_); }
 
-bool SphereRegion::interior(const Vec3& p) const { return norm2(p - centre_) <= radius_ * radius_; }
-bool SphereRegion::contains_sphere(const Vec3& c, double r) const {
-  if (side_out) return !interior(c);
-  const double inner = radius_ - r;
-  return inner >= 0 && norm2(c - centre_) <= inner * inner;
-}
-bool SphereRegion::bounding_box(Vec3& lo, Vec3& hi) const {
-  if (side_out) return false;
-  lo = centre_ - Vec3{radius_, radius_, radius_};
-  hi = centre_ + Vec3{radius_, radius_, radius_};
-  return true;
-}
-double SphereRegion::volume() const {
-  return 4.0 / 3.0 * std::numbers::pi * radius_ * radius_ * radius_;
+std::unique_ptr<Region> make_region_cylinder(RegionArgs& a) {
+  script::ArgReader& args = a.args;
+  const std::string dim = args.choice("the cylinder axis", {"x", "y", "z"});
+  const double c1 = args.number("the first axis coordinate");
+  const double c2 = args.number("the second axis coordinate");
+  const double r = args.number("the cylinder radius");
+  if (!(r > 0)) args.fail(args.previous(), "illegal region cylinder: radius must be > 0");
+  const int axis = dim[0] - 'x';
+  const double lo = region_bound(a, axis, 0), hi = region_bound(a, axis, 1);
+  if (lo > hi) args.fail(args.previous(), "illegal region cylinder: lo > hi");
+  return std::make_unique<CylinderRegion>(axis, c1, c2, r, lo, hi);
 }
 
 }  // namespace servodem::core

@@ -1,8 +1,4 @@
-#include "compute/computes.h"
-
-#include <algorithm>
-#include <cmath>
-#include <limits>
+#include "compute/particle_fields.h"
 
 namespace servodem::compute {
 
@@ -78,55 +74,16 @@ bool particle_field(const core::Simulation& sim, const std::string& field, std::
   return false;
 }
 
-double ComputeKe::scalar(core::Simulation& sim) {
-  const core::Particles& p = sim.particles;
-  double e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.mask[i] & groupbit) e += p.mass[i] * norm2(p.v[i]);
-  return 0.5 * e;
+bool is_integer_field(const std::string& name) {
+  return name == "id" || name == "type" || name == "ix" || name == "iy" || name == "iz";
 }
 
-double ComputeErotateSphere::scalar(core::Simulation& sim) {
-  const core::Particles& p = sim.particles;
-  double e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.mask[i] & groupbit) e += 0.4 * p.mass[i] * p.radius[i] * p.radius[i] * norm2(p.omega[i]);
-  return 0.5 * e;
-}
-
-void ComputePropertyAtom::peratom(core::Simulation& sim, int column, std::vector<double>& out) {
-  auto get = particle_field_accessor(fields_[static_cast<std::size_t>(column)]);
-  out.resize(sim.particles.size());
-  for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = (sim.particles.mask[i] & groupbit) ? get(sim, i) : 0.0;
-}
-
-double ComputeReduce::reduce(core::Simulation& sim, std::size_t input) {
-  inputs_[input](sim, scratch_);
-  const core::Particles& p = sim.particles;
-  double acc = 0;
-  std::size_t count = 0;
-  if (mode_ == Mode::min) acc = std::numeric_limits<double>::max();
-  if (mode_ == Mode::max) acc = -std::numeric_limits<double>::max();
-  for (std::size_t i = 0; i < p.size() && i < scratch_.size(); ++i) {
-    if (!(p.mask[i] & groupbit)) continue;
-    const double v = scratch_[i];
-    switch (mode_) {
-      case Mode::sum:
-      case Mode::ave:
-        acc += v;
-        break;
-      case Mode::min:
-        acc = std::min(acc, v);
-        break;
-      case Mode::max:
-        acc = std::max(acc, v);
-        break;
-    }
-    ++count;
-  }
-  if (count == 0) return 0.0;
-  return mode_ == Mode::ave ? acc / static_cast<double>(count) : acc;
+PeratomSource field_source(const std::string& field) {
+  auto get = particle_field_accessor(field);
+  return [get](core::Simulation& sim, std::vector<double>& out) {
+    out.resize(sim.particles.size());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = get(sim, i);
+  };
 }
 
 }  // namespace servodem::compute

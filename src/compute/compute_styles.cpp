@@ -1,0 +1,41 @@
+#include "compute/compute_styles.h"
+
+#include "compute/erotate_sphere.h"
+#include "compute/ke.h"
+#include "compute/property_atom.h"
+#include "compute/reduce.h"
+
+namespace servodem::compute {
+
+ComputeStyles compute_styles() {
+  return {
+      {"ke", make_ke},
+      {"erotate/sphere", make_erotate_sphere},
+      {"property/atom", make_property_atom},
+      {"reduce", make_reduce},
+  };
+}
+
+const std::vector<std::string>& liggghts_only_compute_styles() {
+  static const std::vector<std::string> names = {"com",
+                                                 "contact/atom",
+                                                 "coord/atom",
+                                                 "displace/atom",
+                                                 "erotate",
+                                                 "group/group",
+                                                 "ke/atom",
+                                                 "msd",
+                                                 "nparticles/tracer/region",
+                                                 "pair/gran/local",
+                                                 "pe",
+                                                 "pressure",
+                                                 "property/local",
+                                                 "rdf",
+                                                 "reduce/region",
+                                                 "stress/atom",
+                                                 "temp",
+                                                 "wall/gran/local"};
+  return names;
+}
+
+}  // namespace servodem::compute

@@ -1,0 +1,74 @@
+#include "fix/fix_styles.h"
+
+#include "fix/adapt.h"
+#include "fix/check_timestep_gran.h"
+#include "fix/gravity.h"
+#include "fix/insert_pack.h"
+#include "fix/insert_stream.h"
+#include "fix/mesh_surface.h"
+#include "fix/mesh_surface_stress_servo.h"
+#include "fix/move_mesh.h"
+#include "fix/nve_sphere.h"
+#include "fix/particledistribution_discrete.h"
+#include "fix/particletemplate_sphere.h"
+#include "fix/print.h"
+#include "fix/property_global.h"
+#include "fix/wall_gran.h"
+
+namespace servodem::fix {
+
+FixStyles fix_styles() {
+  return {
+      {"property/global", make_property_global},
+      {"nve/sphere", make_nve_sphere},
+      {"gravity", make_gravity},
+      {"particletemplate/sphere", make_particletemplate_sphere},
+      {"particledistribution/discrete", make_particledistribution_discrete},
+      {"particledistribution/discrete/numberbased", make_particledistribution_discrete_numberbased},
+      {"insert/pack", make_insert_pack},
+      {"insert/stream", make_insert_stream},
+      {"check/timestep/gran", make_check_timestep_gran},
+      {"adapt", make_adapt},
+      {"wall/gran", make_wall_gran},
+      {"mesh/surface", make_mesh_surface},
+      {"mesh/surface/planar", make_mesh_surface},
+      {"mesh/surface/stress", make_mesh_surface},
+      {"mesh/surface/stress/servo", make_mesh_surface_stress_servo},
+      {"move/mesh", make_move_mesh},
+      {"print", make_print},
+  };
+}
+
+const std::vector<std::string>& liggghts_only_fix_styles() {
+  static const std::vector<std::string> names = {"addforce",
+                                                 "ave/atom",
+                                                 "ave/correlate",
+                                                 "ave/histo",
+                                                 "ave/spatial",
+                                                 "ave/time",
+                                                 "aveforce",
+                                                 "deform",
+                                                 "efield",
+                                                 "enforce2d",
+                                                 "freeze",
+                                                 "heat/gran",
+                                                 "heat/gran/conduction",
+                                                 "insert/rate/region",
+                                                 "lineforce",
+                                                 "massflow/mesh",
+                                                 "momentum",
+                                                 "multisphere",
+                                                 "nve",
+                                                 "nve/limit",
+                                                 "planeforce",
+                                                 "property/atom",
+                                                 "rigid",
+                                                 "setforce",
+                                                 "spring",
+                                                 "store/state",
+                                                 "viscous",
+                                                 "wall/reflect"};
+  return names;
+}
+
+}  // namespace servodem::fix
