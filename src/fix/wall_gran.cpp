@@ -119,12 +119,9 @@ WallGran::WallGran(FixArgs& a, WallGranParams params)
 }
 
 void WallGran::init(core::Simulation& sim) {
-  try {
+  at_location(defined_at, [&] {
     materials_ = pair::build_materials(sim, params_.settings, fmt::format("fix {} wall/gran", id));
-  } catch (Error& e) {
-    if (!e.where()) throw Error(e.kind(), e.message(), defined_at, e.notes());
-    throw;
-  }
+  });
   meshes_.clear();
   mesh_offsets_.clear();
   int offset = 0;

@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "compute/particle_fields.h"
+#include "core/lookup.h"
 #include "io/thermo.h"
 #include "util/error.h"
 #include "util/strings.h"
@@ -91,16 +92,9 @@ class FormulaContext : public script::ExpressionContext {
       script_error(where, fmt::format("unknown group '{}' in {}(){}", q.group, q.function,
                                       did_you_mean(q.group, sim_.groups.names())));
     const core::Region* region = nullptr;
-    if (!q.region.empty()) {
-      auto it = sim_.regions.find(q.region);
-      if (it == sim_.regions.end()) {
-        std::vector<std::string> names;
-        for (const auto& [id, r] : sim_.regions) names.push_back(id);
-        script_error(where, fmt::format("unknown region '{}' in {}(){}", q.region, q.function,
-                                        did_you_mean(q.region, names)));
-      }
-      region = it->second.get();
-    }
+    if (!q.region.empty())
+      region = &core::region_or_error(
+          sim_, q.region, where, fmt::format("unknown region '{}' in {}()", q.region, q.function));
     const core::Particles& p = sim_.particles;
     const int dim = q.detail.empty() ? 0 : q.detail[0] - 'x';
     const bool lowest = q.detail.size() == 4 && q.detail.compare(1, 3, "min") == 0;

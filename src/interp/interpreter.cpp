@@ -21,21 +21,6 @@ struct Interpreter::Frame {
   SourceSpan jump_at;  ///< the label word of the `jump` that started the search
 };
 
-namespace {
-
-// Re-throws an error of reading a file so it points at the word that named the file.
-template <typename F>
-auto at_word(const script::Word& word, F&& f) {
-  try {
-    return f();
-  } catch (const Error& e) {
-    if (e.where()) throw;
-    throw Error(e.kind(), e.message(), word.span, e.notes());
-  }
-}
-
-}  // namespace
-
 Interpreter::Interpreter(Console& console, std::unique_ptr<script::FileReader> reader)
     : console_(console), reader_(std::move(reader)) {
   register_builtins();
@@ -211,7 +196,7 @@ void Interpreter::cmd_include(Command& c) {
     }
     throw error;
   }
-  auto file = at_word(file_word, [&] { return reader_->read(file_word.text); });
+  auto file = at_location(file_word.span, [&] { return reader_->read(file_word.text); });
   // The included file runs to its end now, then the including line's caller continues.
   const std::size_t depth = frames_.size();
   auto frame = std::make_unique<Frame>(std::move(file));
@@ -248,7 +233,7 @@ void Interpreter::cmd_jump(Command& c) {
                    "jump SELF cannot be used when the script is read from standard input");
     frame.reader.rewind();
   } else {
-    auto file = at_word(file_word, [&] { return reader_->read(file_word.text); });
+    auto file = at_location(file_word.span, [&] { return reader_->read(file_word.text); });
     frame.reader = script::LineReader(std::move(file));
     frame.kind = SourceKind::file;
   }
@@ -364,7 +349,7 @@ void Interpreter::cmd_log(Command& c) {
   const script::Word& file_word = c.args.next("a log file name");
   const bool append = c.args.accept("append");
   c.args.expect_end();
-  at_word(file_word, [&] {
+  at_location(file_word.span, [&] {
     console_.open_log(file_word.text, append);
     return 0;
   });

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 
+#include "core/lookup.h"
 #include "fix/mesh_surface.h"
 #include "fix/print.h"
 #include "interp/sim_session.h"
@@ -40,12 +41,7 @@ void SimulationSession::register_output() {
     };
   };
   // The mesh dumps see the mesh fixes through these (io does not know the fixes).
-  mesh_fixes_.ids = [](core::Simulation& sim) {
-    std::vector<std::string> ids;
-    for (const auto& f : sim.fixes)
-      if (dynamic_cast<fix::MeshSurface*>(f.get())) ids.push_back(f->id);
-    return ids;
-  };
+  mesh_fixes_.ids = [](core::Simulation& sim) { return core::fix_ids<fix::MeshSurface>(sim); };
   mesh_fixes_.find = [](core::Simulation& sim,
                         const std::string& id) -> std::optional<io::MeshSource> {
     auto* m = dynamic_cast<fix::MeshSurface*>(sim.find_fix(id));
@@ -77,11 +73,7 @@ void SimulationSession::cmd_dump(Command& c) {
   io::DumpArgs args{sim_, s, file, c.args, *bridge_, mesh_fixes_};
   std::unique_ptr<io::Dump> dump = make(args);
 
-  try {
-    dump->open(sim_);
-  } catch (Error& e) {
-    throw Error(e.kind(), e.message(), file.span);
-  }
+  at_location(file.span, [&] { dump->open(sim_); });
   sim_.observers.push_back(dump.get());
   dumps_.push_back(std::move(dump));
 }
@@ -162,11 +154,7 @@ void SimulationSession::cmd_thermo_log(Command& c) {
     append = true;
   }
   c.args.expect_end();
-  try {
-    set_thermo_log(file.text, append);
-  } catch (Error& e) {
-    throw Error(e.kind(), e.message(), file.span);
-  }
+  at_location(file.span, [&] { set_thermo_log(file.text, append); });
 }
 
 }  // namespace servodem::interp

@@ -43,8 +43,7 @@ class PeriodicRestart : public core::StepObserver {
   void write(core::Simulation& sim) {
     std::string path = files[next_file];
     if (files.size() == 2) next_file = 1 - next_file;
-    if (auto star = path.find('*'); star != std::string::npos)
-      path.replace(star, 1, std::to_string(sim.step));
+    path = io::snapshot_path(path, sim.step);
     try {
       io::write_restart_file(path, io::collect_restart_state(sim, program_version));
     } catch (Error& e) {
@@ -57,12 +56,6 @@ class PeriodicRestart : public core::StepObserver {
     last_path = path;
   }
 };
-
-std::string with_step(std::string path, std::int64_t step) {
-  if (auto star = path.find('*'); star != std::string::npos)
-    path.replace(star, 1, std::to_string(step));
-  return path;
-}
 
 // `read_restart file.*`: the file of that pattern with the largest step (LAMMPS semantics).
 std::optional<std::string> newest_matching(const std::string& pattern) {
@@ -126,12 +119,10 @@ void SimulationSession::cmd_write_restart(Command& c) {
               w.text));
     c.args.expect_end();
   }
-  const std::string path = with_step(file.text, sim_.step);
-  try {
+  const std::string path = io::snapshot_path(file.text, sim_.step);
+  at_location(file.span, [&] {
     io::write_restart_file(path, io::collect_restart_state(sim_, program_version));
-  } catch (Error& e) {
-    throw Error(e.kind(), e.message(), file.span);
-  }
+  });
 }
 
 void SimulationSession::cmd_restart(Command& c) {
@@ -149,11 +140,7 @@ void SimulationSession::cmd_restart(Command& c) {
   // As dumps do: the folder is created now, and a path that cannot be written is an error
   // here rather than at the first write, perhaps hours in.
   const auto folder_exists = [&](const script::Word& w) {
-    try {
-      io::check_writable(w.text, "restart file");
-    } catch (Error& e) {
-      throw Error(e.kind(), e.message(), w.span);
-    }
+    at_location(w.span, [&] { io::check_writable(w.text, "restart file"); });
     return w.text;
   };
   files.push_back(folder_exists(c.args.next("a restart file name")));
@@ -200,7 +187,7 @@ void SimulationSession::cmd_read_restart(Command& c) {
   }
   if (!restart_) restart_ = std::make_shared<RestartState>();
   RestartState& r = *restart_;
-  try {
+  at_location(file.span, [&] {
     const io::RestartFile f = io::read_restart_file(path);
     r.meta = io::restore_meta(sim_, f);
     io::restore_particles(sim_, f, r.meta);
@@ -218,9 +205,7 @@ void SimulationSession::cmd_read_restart(Command& c) {
       pend.payload.assign(f.data + s.payload_offset, f.data + s.payload_offset + s.payload_size);
       r.pending.push_back(std::move(pend));
     }
-  } catch (Error& e) {
-    throw Error(e.kind(), e.message(), file.span);
-  }
+  });
   pending_restart_ = true;
   console_.to_both(fmt::format("Reading restart file '{}' written by {} at step {}\n", path,
                                r.meta.program_version, sim_.step));

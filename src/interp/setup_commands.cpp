@@ -6,8 +6,10 @@
 #include <cmath>
 #include <limits>
 
+#include "core/lookup.h"
 #include "interp/sim_session.h"
 #include "io/data_file.h"
+#include "io/dump_base.h"
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -109,15 +111,10 @@ void SimulationSession::cmd_create_box(Command& c) {
   const long long n = c.args.integer("the number of atom types");
   if (n < 1) c.args.fail(c.args.previous(), "the number of atom types must be at least 1");
   const script::Word& rid = c.args.next("a region ID");
-  auto it = sim_.regions.find(rid.text);
-  if (it == sim_.regions.end()) {
-    std::vector<std::string> names;
-    for (const auto& [k, v] : sim_.regions) names.push_back(k);
-    c.args.fail(rid, fmt::format("create_box: region '{}' does not exist{}", rid.text,
-                                 did_you_mean(rid.text, names)));
-  }
+  const core::Region& region = core::region_or_error(
+      sim_, rid.text, rid.span, fmt::format("create_box: region '{}' does not exist", rid.text));
   Vec3 lo, hi;
-  if (!it->second->bounding_box(lo, hi))
+  if (!region.bounding_box(lo, hi))
     c.args.fail(rid, "create_box: the region does not have a bounding box");
   c.args.expect_end();
   sim_.box.lo = lo;
@@ -162,11 +159,7 @@ void SimulationSession::cmd_read_data(Command& c) {
   require_no_box(c);
   const script::Word& file = c.args.next("a data file name");
   c.args.expect_end();
-  try {
-    io::read_data(sim_, file.text);
-  } catch (Error& e) {
-    throw Error(e.kind(), e.message(), file.span);
-  }
+  at_location(file.span, [&] { io::read_data(sim_, file.text); });
   sim_.request_rebuild();
   console_.to_both(fmt::format("  {} atoms\n", sim_.particles.size()));
 }
@@ -178,14 +171,8 @@ void SimulationSession::cmd_write_data(Command& c) {
     const std::string kw = c.args.choice("a write_data keyword", {"pair", "nocoeff"});
     if (kw == "pair") c.args.next("ii or ij");
   }
-  std::string path = file.text;
-  if (auto star = path.find('*'); star != std::string::npos)
-    path.replace(star, 1, std::to_string(sim_.step));
-  try {
-    io::write_data(sim_, path, program_version);
-  } catch (Error& e) {
-    throw Error(e.kind(), e.message(), file.span);
-  }
+  const std::string path = io::snapshot_path(file.text, sim_.step);
+  at_location(file.span, [&] { io::write_data(sim_, path, program_version); });
 }
 
 // Selects particles for set/group/velocity: atom ID | type T | group G | region R.
@@ -222,10 +209,10 @@ std::vector<std::size_t> select_particles(core::Simulation& sim, script::ArgRead
     for (std::size_t i = 0; i < p.size(); ++i)
       if (p.mask[i] & bit) out.push_back(i);
   } else {
-    auto it = sim.regions.find(target.text);
-    if (it == sim.regions.end()) args.fail(target, fmt::format("unknown region '{}'", target.text));
+    const core::Region& region = core::region_or_error(
+        sim, target.text, target.span, fmt::format("unknown region '{}'", target.text));
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (it->second->inside(p.x[i])) out.push_back(i);
+      if (region.inside(p.x[i])) out.push_back(i);
   }
   return out;
 }

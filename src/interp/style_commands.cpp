@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/lookup.h"
 #include "fix/mesh_surface.h"
 #include "fix/wall_gran.h"
 #include "interp/sim_session.h"
@@ -77,6 +78,8 @@ void SimulationSession::cmd_fix(Command& c) {
 void SimulationSession::cmd_unfix(Command& c) {
   const script::Word& id = c.args.next("a fix ID");
   c.args.expect_end();
+  core::fix_or_error(sim_, id.text, id.span,
+                     fmt::format("could not find fix ID '{}' to delete", id.text));
   for (std::size_t k = 0; k < sim_.fixes.size(); ++k) {
     if (sim_.fixes[k]->id != id.text) continue;
     if (auto* m = dynamic_cast<fix::MeshSurface*>(sim_.fixes[k].get())) {
@@ -94,21 +97,12 @@ void SimulationSession::cmd_unfix(Command& c) {
     sim_.request_rebuild();
     return;
   }
-  std::vector<std::string> names;
-  for (const auto& f : sim_.fixes) names.push_back(f->id);
-  c.args.fail(id, fmt::format("could not find fix ID '{}' to delete{}", id.text,
-                              did_you_mean(id.text, names)));
 }
 
 void SimulationSession::cmd_fix_modify(Command& c) {
   const script::Word& id = c.args.next("a fix ID");
-  core::Fix* f = sim_.find_fix(id.text);
-  if (!f) {
-    std::vector<std::string> names;
-    for (const auto& x : sim_.fixes) names.push_back(x->id);
-    c.args.fail(id, fmt::format("could not find fix_modify ID '{}'{}", id.text,
-                                did_you_mean(id.text, names)));
-  }
+  core::Fix* f = &core::fix_or_error(sim_, id.text, id.span,
+                                     fmt::format("could not find fix_modify ID '{}'", id.text));
   auto* modifiable = dynamic_cast<fix::ModifiableFix*>(f);
   if (c.args.done()) c.args.fail_expected("a fix_modify option");
   while (!c.args.done()) {

@@ -26,13 +26,9 @@ PairGranParams parse_pair_gran(script::ArgReader& args) {
 }
 
 void PairGran::init(core::Simulation& sim) {
-  try {
-    materials_ = build_materials(sim, params_.settings, "pair_style gran");
-  } catch (Error& e) {
-    // Point at the pair_style line that asked for the materials, if nothing more precise.
-    if (!e.where()) throw Error(e.kind(), e.message(), defined_at, e.notes());
-    throw;
-  }
+  // Point at the pair_style line that asked for the materials, if nothing more precise.
+  at_location(defined_at,
+              [&] { materials_ = build_materials(sim, params_.settings, "pair_style gran"); });
 }
 
 namespace {

@@ -59,6 +59,18 @@ class Error : public std::runtime_error {
 [[noreturn]] void runtime_error(const std::string& message);
 [[noreturn]] void io_error(const std::string& message);
 
+/// Runs `f`; an Error it throws without a location is thrown again at `where`, its notes kept
+/// (a file that cannot be read points at the word that named it). One with a location passes.
+template <typename F>
+auto at_location(const SourceSpan& where, F&& f) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    if (e.where()) throw;
+    throw Error(e.kind(), e.message(), where, e.notes());
+  }
+}
+
 /// The source line and a caret line under `span`, tabs kept so the caret aligns.
 std::string caret_excerpt(const SourceSpan& span);
 
