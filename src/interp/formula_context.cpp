@@ -24,30 +24,10 @@ class FormulaContext : public script::ExpressionContext {
     return io::thermo_keyword_value(sim_, std::string(name));
   }
   double compute_value(std::string_view id, int index, const SourceSpan& where) override {
-    core::Compute* c = sim_.find_compute(std::string(id));
-    if (!c) script_error(where, fmt::format("unknown compute ID '{}'", id));
-    if (index == 0) {
-      if (!c->has_scalar())
-        script_error(where, fmt::format("compute '{}' does not compute a scalar", id));
-      return c->scalar(sim_);
-    }
-    if (index > c->vector_size())
-      script_error(where, fmt::format("compute '{}' vector is accessed out of range ([{}] of {})",
-                                      id, index, c->vector_size()));
-    return c->vector(sim_, index - 1);
+    return global_value(sim_.find_compute(std::string(id)), "compute", id, index, where);
   }
   double fix_value(std::string_view id, int index, const SourceSpan& where) override {
-    core::Fix* f = sim_.find_fix(std::string(id));
-    if (!f) script_error(where, fmt::format("unknown fix ID '{}'", id));
-    if (index == 0) {
-      if (!f->has_scalar())
-        script_error(where, fmt::format("fix '{}' does not compute a scalar", id));
-      return f->scalar(sim_);
-    }
-    if (index > f->vector_size())
-      script_error(where, fmt::format("fix '{}' vector is accessed out of range ([{}] of {})", id,
-                                      index, f->vector_size()));
-    return f->vector(sim_, index - 1);
+    return global_value(sim_.find_fix(std::string(id)), "fix", id, index, where);
   }
   double atom_value_by_id(std::string_view field, long long id, const SourceSpan& where) override {
     const std::int64_t i = sim_.particles.index_of(id);
@@ -161,6 +141,22 @@ class FormulaContext : public script::ExpressionContext {
   }
 
  private:
+  // c_ID / f_ID: the scalar; c_ID[i] / f_ID[i]: the i-th (1-based) vector element.
+  template <class Source>
+  double global_value(Source* source, std::string_view kind, std::string_view id, int index,
+                      const SourceSpan& where) {
+    if (!source) script_error(where, fmt::format("unknown {} ID '{}'", kind, id));
+    if (index == 0) {
+      if (!source->has_scalar())
+        script_error(where, fmt::format("{} '{}' does not compute a scalar", kind, id));
+      return source->scalar(sim_);
+    }
+    if (index > source->vector_size())
+      script_error(where, fmt::format("{} '{}' vector is accessed out of range ([{}] of {})", kind,
+                                      id, index, source->vector_size()));
+    return source->vector(sim_, index - 1);
+  }
+
   core::Simulation& sim_;
   std::vector<std::vector<double>> columns_;
 };

@@ -60,9 +60,13 @@ void Interpreter::set_echo(bool screen, bool log) {
 void Interpreter::run_file(const std::string& path) { run_source(reader_->read(path)); }
 
 void Interpreter::run_source(std::shared_ptr<const SourceFile> file, SourceKind kind) {
-  const std::size_t depth = frames_.size();
   auto frame = std::make_unique<Frame>(std::move(file));
   frame->kind = kind;
+  run_frame(std::move(frame));
+}
+
+void Interpreter::run_frame(std::unique_ptr<Frame> frame) {
+  const std::size_t depth = frames_.size();
   frames_.push_back(std::move(frame));
   try {
     run_frames(depth);
@@ -198,17 +202,9 @@ void Interpreter::cmd_include(Command& c) {
   }
   auto file = at_location(file_word.span, [&] { return reader_->read(file_word.text); });
   // The included file runs to its end now, then the including line's caller continues.
-  const std::size_t depth = frames_.size();
   auto frame = std::make_unique<Frame>(std::move(file));
   frame->included_at = file_word.span;
-  frames_.push_back(std::move(frame));
-  try {
-    run_frames(depth);
-  } catch (...) {
-    frames_.resize(depth);
-    throw;
-  }
-  frames_.resize(depth);
+  run_frame(std::move(frame));
 }
 
 void Interpreter::cmd_label(Command& c) {

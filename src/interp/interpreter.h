@@ -92,6 +92,8 @@ class Interpreter {
   };
 
   void run_frames(std::size_t depth);
+  /// Pushes `frame`, runs it (and what it includes) to its end, pops it (also on an error).
+  void run_frame(std::unique_ptr<Frame> frame);
   void process(script::LogicalLine line);
   void execute(std::vector<script::Word> words);
   void echo_line(const std::string& text);

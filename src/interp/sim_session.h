@@ -21,6 +21,7 @@
 #include "io/dump_thermo.h"
 #include "io/progress.h"
 #include "io/thermo.h"
+#include "pair/pair_styles.h"
 
 namespace servodem::interp {
 
@@ -107,6 +108,7 @@ class SimulationSession {
   std::unique_ptr<script::ExpressionContext> context_;
   std::unique_ptr<VariableBridge> bridge_;
   // The style tables, one per kind of style (the command table is register_commands()).
+  pair::PairStyles pair_styles_ = pair::pair_styles();
   fix::FixStyles fix_styles_ = fix::fix_styles();
   compute::ComputeStyles compute_styles_ = compute::compute_styles();
   core::RegionStyles region_styles_ = core::region_styles();

@@ -6,21 +6,20 @@
 #include "fix/mesh_surface.h"
 #include "fix/wall_gran.h"
 #include "interp/sim_session.h"
-#include "pair/pair_gran.h"
+#include "pair/pair_styles.h"
 #include "util/error.h"
 #include "util/strings.h"
 
 namespace servodem::interp {
 
 void SimulationSession::cmd_pair_style(Command& c) {
-  const std::string style = c.args.choice("a pair style", {"gran", "none"});
-  if (style == "none") {
+  const pair::PairFactory& make = script::read_style(c.args, "a pair style", "pair", pair_styles_,
+                                                     pair::liggghts_only_pair_styles());
+  std::unique_ptr<core::PairStyle> p = make(c.args);
+  if (!p) {  // pair_style none
     sim_.pair.reset();
-    c.args.expect_end();
     return;
   }
-  auto params = pair::parse_pair_gran(c.args);
-  auto p = std::make_unique<pair::PairGran>(std::move(params));
   p->defined_at = c.name.span;
   sim_.pair = std::move(p);
   sim_.request_rebuild();

@@ -25,6 +25,10 @@ PairGranParams parse_pair_gran(script::ArgReader& args) {
   return p;
 }
 
+std::unique_ptr<core::PairStyle> make_pair_gran(script::ArgReader& args) {
+  return std::make_unique<PairGran>(parse_pair_gran(args));
+}
+
 void PairGran::init(core::Simulation& sim) {
   // Point at the pair_style line that asked for the materials, if nothing more precise.
   at_location(defined_at,

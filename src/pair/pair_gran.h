@@ -14,6 +14,8 @@ struct PairGranParams {
 
 /// Parses the words after `pair_style gran`.
 PairGranParams parse_pair_gran(script::ArgReader& args);
+/// The factory of `pair_style gran …` (the pair style table's row).
+std::unique_ptr<core::PairStyle> make_pair_gran(script::ArgReader& args);
 
 class PairGran : public core::PairStyle {
  public:

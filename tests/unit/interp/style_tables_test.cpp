@@ -8,6 +8,7 @@
 #include "core/region_styles.h"
 #include "fix/fix_styles.h"
 #include "io/dump_styles.h"
+#include "pair/pair_styles.h"
 
 namespace servodem {
 namespace {
@@ -27,6 +28,7 @@ void check_disjoint(const script::StyleTable<Factory>& table,
 }
 
 TEST_CASE("each style kind has a table, disjoint from its LIGGGHTS 3.8 list") {
+  check_disjoint(pair::pair_styles(), pair::liggghts_only_pair_styles());
   check_disjoint(fix::fix_styles(), fix::liggghts_only_fix_styles());
   check_disjoint(compute::compute_styles(), compute::liggghts_only_compute_styles());
   check_disjoint(core::region_styles(), core::liggghts_only_region_styles());
