@@ -1,6 +1,7 @@
 #include "io/dump_custom_vtk.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -9,7 +10,6 @@
 #include <stdexcept>
 #include <string_view>
 
-#include <algorithm>
 #include "compute/particle_fields.h"
 #include "util/error.h"
 

@@ -1,11 +1,9 @@
 #include "io/dump_mesh_stl.h"
 
-#include "mesh/mesh_export.h"
-
 #include <fmt/format.h>
 
 #include "io/dump_mesh_vtk.h"
-
+#include "mesh/mesh_export.h"
 #include "util/error.h"
 #include "util/strings.h"
 
