@@ -10,17 +10,20 @@ bool BlockRegion::interior(const Vec3& p) const {
   return p.x >= lo_.x && p.x <= hi_.x && p.y >= lo_.y && p.y <= hi_.y && p.z >= lo_.z &&
          p.z <= hi_.z;
 }
+
 bool BlockRegion::contains_sphere(const Vec3& c, double r) const {
   if (side_out) return !interior(c);  // approximate for the rare outside case
   return c.x - r >= lo_.x && c.x + r <= hi_.x && c.y - r >= lo_.y && c.y + r <= hi_.y &&
          c.z - r >= lo_.z && c.z + r <= hi_.z;
 }
+
 bool BlockRegion::bounding_box(Vec3& lo, Vec3& hi) const {
   if (side_out) return false;
   lo = lo_;
   hi = hi_;
   return true;
 }
+
 double BlockRegion::volume() const { return (hi_.x - lo_.x) * (hi_.y - lo_.y) * (hi_.z - lo_.z); }
 
 std::unique_ptr<Region> make_region_block(RegionArgs& a) {

@@ -21,6 +21,7 @@ inline void split(int dim, const Vec3& p, double& a, double& b, double& axial) {
   }
   axial = p[dim];
 }
+
 }  // namespace
 
 bool CylinderRegion::interior(const Vec3& p) const {
@@ -29,6 +30,7 @@ bool CylinderRegion::interior(const Vec3& p) const {
   const double da = a - c1_, db = b - c2_;
   return da * da + db * db <= radius_ * radius_ && axial >= lo_ && axial <= hi_;
 }
+
 bool CylinderRegion::contains_sphere(const Vec3& c, double r) const {
   if (side_out) return !interior(c);
   double a, b, axial;
@@ -37,6 +39,7 @@ bool CylinderRegion::contains_sphere(const Vec3& c, double r) const {
   const double inner = radius_ - r;
   return inner >= 0 && da * da + db * db <= inner * inner && axial - r >= lo_ && axial + r <= hi_;
 }
+
 bool CylinderRegion::bounding_box(Vec3& lo, Vec3& hi) const {
   if (side_out) return false;
   Vec3 l, h;
@@ -54,6 +57,7 @@ bool CylinderRegion::bounding_box(Vec3& lo, Vec3& hi) const {
   hi = h;
   return true;
 }
+
 double CylinderRegion::volume() const { return std::numbers::pi * radius_ * radius_ * (hi_ - lo_); }
 
 std::unique_ptr<Region> make_region_cylinder(RegionArgs& a) {

@@ -13,12 +13,14 @@ bool SphereRegion::contains_sphere(const Vec3& c, double r) const {
   const double inner = radius_ - r;
   return inner >= 0 && norm2(c - centre_) <= inner * inner;
 }
+
 bool SphereRegion::bounding_box(Vec3& lo, Vec3& hi) const {
   if (side_out) return false;
   lo = centre_ - Vec3{radius_, radius_, radius_};
   hi = centre_ + Vec3{radius_, radius_, radius_};
   return true;
 }
+
 double SphereRegion::volume() const {
   return 4.0 / 3.0 * std::numbers::pi * radius_ * radius_ * radius_;
 }

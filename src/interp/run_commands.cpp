@@ -167,4 +167,5 @@ void SimulationSession::cmd_reset_timestep(Command& c) {
   sim_.atimestep = n;
   sim_.step = n;
 }
+
 }  // namespace servodem::interp

@@ -216,6 +216,7 @@ std::vector<std::size_t> select_particles(core::Simulation& sim, script::ArgRead
   }
   return out;
 }
+
 }  // namespace
 
 void SimulationSession::cmd_set(Command& c) {
@@ -399,4 +400,5 @@ void SimulationSession::cmd_velocity(Command& c) {
       c.args.yes_no();
   }
 }
+
 }  // namespace servodem::interp

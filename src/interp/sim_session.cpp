@@ -111,4 +111,5 @@ void SimulationSession::register_commands() {
   }
   register_output();
 }
+
 }  // namespace servodem::interp

@@ -38,6 +38,7 @@ void SimulationSession::cmd_pair_coeff(Command& c) {
                 "incorrect args for pair coefficients: pair gran takes no coefficients (use "
                 "'pair_coeff * *')");
 }
+
 void SimulationSession::cmd_fix(Command& c) {
   require_box(c);
   const script::Word& id = c.args.next("a fix ID");
@@ -148,4 +149,5 @@ void SimulationSession::cmd_uncompute(Command& c) {
     }
   c.args.fail(id, fmt::format("could not find compute ID '{}' to delete", id.text));
 }
+
 }  // namespace servodem::interp
