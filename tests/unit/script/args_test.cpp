@@ -7,16 +7,6 @@ using namespace servodem;
 using namespace servodem::script;
 using namespace servodem::script::testing;
 
-namespace {
-// Keeps the words alive for an ArgReader over "in.servo" line `text`.
-struct Line {
-  std::vector<Word> words;
-  ArgReader args;
-  explicit Line(const std::string& text)
-      : words(lex(text).at(0)), args(words.at(0), {words.begin() + 1, words.end()}) {}
-};
-}  // namespace
-
 TEST_CASE("ArgReader reads typed values in order") {
   Line l("fix s all servo kp 1.5 steps 20 ctrlPV force com 0 0 0.15 target v_ft yes");
   CHECK(l.args.next("an ID").text == "s");

@@ -11,13 +11,6 @@ using namespace servodem::script::testing;
 
 namespace {
 
-struct Line {
-  std::vector<Word> words;
-  ArgReader args;
-  explicit Line(const std::string& text)
-      : words(lex(text).at(0)), args(words.at(0), {words.begin() + 1, words.end()}) {}
-};
-
 using Table = StyleTable<std::function<int()>>;
 const Table table = {{"block", [] { return 1; }}, {"sphere", [] { return 2; }}};
 const std::vector<std::string> liggghts = {"cone"};

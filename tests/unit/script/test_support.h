@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "script/args.h"
 #include "script/expression.h"
 #include "script/lexer.h"
 #include "util/error.h"
@@ -114,6 +115,14 @@ inline std::vector<std::vector<Word>> lex(const std::string& text, Substituter* 
   while (reader.next(line)) out.push_back(words_of(line, subst));
   return out;
 }
+
+/// Keeps the words alive for an ArgReader over the first line of `text` (file "in.test").
+struct Line {
+  std::vector<Word> words;
+  ArgReader args;
+  explicit Line(const std::string& text)
+      : words(lex(text).at(0)), args(words.at(0), {words.begin() + 1, words.end()}) {}
+};
 
 /// Words shown as "[a] [b] [\"c d\"]".
 inline std::string show(const std::vector<Word>& words) {
