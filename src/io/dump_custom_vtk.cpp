@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "compute/particle_fields.h"
+#include "script/reference.h"
 #include "util/error.h"
 
 namespace servodem::io {
@@ -105,12 +106,13 @@ std::vector<VtkArray> vtk_arrays_for(const std::vector<DumpColumn>& columns) {
   // c_ and v_ columns in the order written (LIGGGHTS names a variable array without "v_").
   for (std::size_t c = 0; c < columns.size(); ++c) {
     const std::string& n = columns[c].name;
-    if (n.rfind("c_", 0) != 0 && n.rfind("v_", 0) != 0 && n.rfind("f_", 0) != 0) continue;
+    const auto ref = script::parse_reference(n);
+    if (!ref) continue;
     bool seen = false;
     for (const VtkArray& a : out)
       seen = seen || (a.columns.size() == 1 && columns[a.columns[0]].name == n);
     if (seen) continue;
-    out.push_back({n.rfind("v_", 0) == 0 ? n.substr(2) : n, columns[c].integer, {c}});
+    out.push_back({ref->prefix == 'v' ? n.substr(2) : n, columns[c].integer, {c}});
   }
   return out;
 }
