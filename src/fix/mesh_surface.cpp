@@ -166,12 +166,9 @@ void check_mesh_params(const FixArgs& a, const MeshParams& p, const script::Word
 }
 
 mesh::TriMesh load_mesh(core::Simulation& sim, const MeshParams& p, const std::string& fix_id) {
-  mesh::TriangleSoup soup;
-  try {
-    soup = mesh::read_mesh_file(p.file);
-  } catch (Error& e) {
-    throw Error(e.kind(), fmt::format("fix {}: {}", fix_id, e.message()), p.file_span);
-  }
+  const std::string prefix = fmt::format("fix {}: ", fix_id);
+  mesh::TriangleSoup soup = at_location(
+      p.file_span, [&] { return mesh::read_mesh_file(p.file); }, prefix);
   for (const MeshTransform& t : p.transforms) {
     switch (t.kind) {
       case MeshTransform::Kind::scale:
@@ -190,12 +187,8 @@ mesh::TriMesh load_mesh(core::Simulation& sim, const MeshParams& p, const std::s
   if (p.curvature_deg > 0) options.curvature_cos = std::cos(p.curvature_deg * M_PI / 180.0);
   options.heal = p.heal;
   options.curvature_tolerant = p.curvature_tolerant;
-  mesh::MeshBuild built;
-  try {
-    built = mesh::build_mesh(std::move(soup), options);
-  } catch (Error& e) {
-    throw Error(e.kind(), fmt::format("fix {}: {}", fix_id, e.message()), p.file_span);
-  }
+  mesh::MeshBuild built = at_location(
+      p.file_span, [&] { return mesh::build_mesh(std::move(soup), options); }, prefix);
   for (const auto& w : built.warnings) sim.console.warning(fmt::format("fix {}: {}", fix_id, w));
   return std::move(built.mesh);
 }

@@ -59,15 +59,16 @@ class Error : public std::runtime_error {
 [[noreturn]] void runtime_error(const std::string& message);
 [[noreturn]] void io_error(const std::string& message);
 
-/// Runs `f`; an Error it throws without a location is thrown again at `where`, its notes kept
-/// (a file that cannot be read points at the word that named it). One with a location passes.
+/// Runs `f`; an Error it throws without a location is thrown again at `where`, its message
+/// after `prefix` and its notes kept (a file that cannot be read points at the word that named
+/// it). One with a location passes.
 template <typename F>
-auto at_location(const SourceSpan& where, F&& f) {
+auto at_location(const SourceSpan& where, F&& f, const std::string& prefix = "") {
   try {
     return f();
   } catch (const Error& e) {
     if (e.where()) throw;
-    throw Error(e.kind(), e.message(), where, e.notes());
+    throw Error(e.kind(), prefix + e.message(), where, e.notes());
   }
 }
 
