@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "script/style_table.h"
 #include "util/error.h"
 #include "util/stop_request.h"
 #include "util/strings.h"
@@ -19,21 +20,6 @@ struct Interpreter::Frame {
   std::optional<std::string> searching_label;
   SourceSpan jump_at;  ///< the label word of the `jump` that started the search
 };
-
-namespace {
-
-// Re-throws an error of reading a file so it points at the word that named the file.
-template <typename F>
-auto at_word(const script::Word& word, F&& f) {
-  try {
-    return f();
-  } catch (const Error& e) {
-    if (e.where()) throw;
-    throw Error(e.kind(), e.message(), word.span, e.notes());
-  }
-}
-
-}  // namespace
 
 Interpreter::Interpreter(Console& console, std::unique_ptr<script::FileReader> reader)
     : console_(console), reader_(std::move(reader)) {
@@ -74,9 +60,13 @@ void Interpreter::set_echo(bool screen, bool log) {
 void Interpreter::run_file(const std::string& path) { run_source(reader_->read(path)); }
 
 void Interpreter::run_source(std::shared_ptr<const SourceFile> file, SourceKind kind) {
-  const std::size_t depth = frames_.size();
   auto frame = std::make_unique<Frame>(std::move(file));
   frame->kind = kind;
+  run_frame(std::move(frame));
+}
+
+void Interpreter::run_frame(std::unique_ptr<Frame> frame) {
+  const std::size_t depth = frames_.size();
   frames_.push_back(std::move(frame));
   try {
     run_frames(depth);
@@ -138,8 +128,8 @@ void Interpreter::execute(std::vector<script::Word> words) {
                                   location_string(name.span)));
   auto it = commands_.find(name.text);
   if (it == commands_.end())
-    script_error(name.span, fmt::format("unknown command '{}'{}", name.text,
-                                        did_you_mean(name.text, command_names())));
+    script::unknown_style(name, fmt::format("unknown command '{}'", name.text), "", command_names(),
+                          liggghts_only_commands_);
   // Copy the entry: a handler may replace commands while it runs.
   const Entry entry = it->second;
   Command command{name, script::ArgReader(name, {words.begin() + 1, words.end()}), *this, words};
@@ -210,19 +200,11 @@ void Interpreter::cmd_include(Command& c) {
     }
     throw error;
   }
-  auto file = at_word(file_word, [&] { return reader_->read(file_word.text); });
+  auto file = at_location(file_word.span, [&] { return reader_->read(file_word.text); });
   // The included file runs to its end now, then the including line's caller continues.
-  const std::size_t depth = frames_.size();
   auto frame = std::make_unique<Frame>(std::move(file));
   frame->included_at = file_word.span;
-  frames_.push_back(std::move(frame));
-  try {
-    run_frames(depth);
-  } catch (...) {
-    frames_.resize(depth);
-    throw;
-  }
-  frames_.resize(depth);
+  run_frame(std::move(frame));
 }
 
 void Interpreter::cmd_label(Command& c) {
@@ -247,7 +229,7 @@ void Interpreter::cmd_jump(Command& c) {
                    "jump SELF cannot be used when the script is read from standard input");
     frame.reader.rewind();
   } else {
-    auto file = at_word(file_word, [&] { return reader_->read(file_word.text); });
+    auto file = at_location(file_word.span, [&] { return reader_->read(file_word.text); });
     frame.reader = script::LineReader(std::move(file));
     frame.kind = SourceKind::file;
   }
@@ -363,7 +345,7 @@ void Interpreter::cmd_log(Command& c) {
   const script::Word& file_word = c.args.next("a log file name");
   const bool append = c.args.accept("append");
   c.args.expect_end();
-  at_word(file_word, [&] {
+  at_location(file_word.span, [&] {
     console_.open_log(file_word.text, append);
     return 0;
   });

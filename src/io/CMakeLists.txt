@@ -1,1 +1,1 @@
-servodem_layer(io DEPS servodem_mesh servodem_core servodem_util)
+servodem_layer(io DEPS servodem_compute servodem_mesh servodem_core servodem_script servodem_util)

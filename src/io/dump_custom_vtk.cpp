@@ -1,6 +1,7 @@
 #include "io/dump_custom_vtk.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -9,6 +10,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "compute/particle_fields.h"
+#include "script/reference.h"
 #include "util/error.h"
 
 namespace servodem::io {
@@ -103,12 +106,13 @@ std::vector<VtkArray> vtk_arrays_for(const std::vector<DumpColumn>& columns) {
   // c_ and v_ columns in the order written (LIGGGHTS names a variable array without "v_").
   for (std::size_t c = 0; c < columns.size(); ++c) {
     const std::string& n = columns[c].name;
-    if (n.rfind("c_", 0) != 0 && n.rfind("v_", 0) != 0 && n.rfind("f_", 0) != 0) continue;
+    const auto ref = script::parse_reference(n);
+    if (!ref) continue;
     bool seen = false;
     for (const VtkArray& a : out)
       seen = seen || (a.columns.size() == 1 && columns[a.columns[0]].name == n);
     if (seen) continue;
-    out.push_back({n.rfind("v_", 0) == 0 ? n.substr(2) : n, columns[c].integer, {c}});
+    out.push_back({ref->prefix == 'v' ? n.substr(2) : n, columns[c].integer, {c}});
   }
   return out;
 }
@@ -248,6 +252,21 @@ void DumpCustomVtk::write_xml(const std::string& path) {
   append(text_,
          "\n        </DataArray>\n      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n");
   write_text_file(path, text_.data(), text_.size());
+}
+
+std::unique_ptr<Dump> make_dump_custom_vtk(DumpArgs& a) {
+  std::vector<std::string> seen;
+  std::vector<DumpColumn> columns = read_dump_columns(a, true, seen);
+  for (const char* axis : {"x", "y", "z"})
+    if (std::find(seen.begin(), seen.end(), axis) == seen.end())
+      columns.push_back({axis, false, compute::field_source(axis)});
+  const std::string& file = a.file.text;
+  const std::string ext = file.size() >= 4 ? file.substr(file.size() - 4) : "";
+  if (ext != ".vtk" && ext != ".vtp")
+    a.args.fail(
+        a.file,
+        "dump custom/vtk writes legacy '.vtk' or XML '.vtp' files; name the file accordingly");
+  return std::make_unique<DumpCustomVtk>(a.settings, std::move(columns));
 }
 
 }  // namespace servodem::io

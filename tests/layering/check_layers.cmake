@@ -11,9 +11,10 @@
 # Usage: cmake -DSOURCE_DIR=<folder holding the layer folders> -P check_layers.cmake
 #
 # The allowed graph, as levels: a layer may link and include only layers on lower levels.
-# util at the bottom; script, core, contact and mesh are independent siblings above it.
+# util at the bottom; script above it (tokens, arguments, formulas); core, contact and mesh
+# are independent siblings above those (contact and mesh use util only).
 # (CMake lists do not nest, so a level's layers are separated by commas.)
-set(levels util script,core,contact,mesh pair,compute fix,io interp app)
+set(levels util script core,contact,mesh pair,compute fix,io interp app)
 
 cmake_minimum_required(VERSION 3.25)
 

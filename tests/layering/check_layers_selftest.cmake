@@ -54,9 +54,9 @@ endfunction()
 fresh_copy()
 expect(clean "")
 
-# core and script are siblings: core may not include the script layer (not even a header).
-plant_include(core/box.h script/word.h)
-expect(upward_sibling "src/core/box.h: upward include \"script/word.h\"")
+# core and mesh are siblings: core may not include the mesh layer (not even a header).
+plant_include(core/box.h mesh/tri_mesh.h)
+expect(upward_sibling "src/core/box.h: upward include \"mesh/tri_mesh.h\"")
 
 fresh_copy()
 plant_include(util/strings.h core/box.h)
