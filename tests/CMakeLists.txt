@@ -34,6 +34,7 @@ add_test(NAME layering_selftest COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_
          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers_selftest.cmake)
 
 add_subdirectory(bench)
+add_subdirectory(liggghts)
 
 # End-to-end tests: the real binary on scripts (tests/e2e/*.cpp).
 file(GLOB e2e_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp)

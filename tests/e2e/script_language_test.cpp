@@ -18,8 +18,8 @@ TEST_CASE("the script-language example prints what its README shows") {
         "step 1: 1 is small\n"
         "step 2: 4 is four\n"
         "step 3: 9 is large\n"
-        "immediate: 7.8540 and servo/hello\n"
-        "triple \"quotes\" keep 'both' kinds\n"
+        "immediate: 7.85398163397448279 and servo/hello\n"
+        "single quotes keep \"double\" ones\n"
         "Total wall time: 0:00:00\n");
 }
 

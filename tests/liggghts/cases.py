@@ -1,0 +1,90 @@
+"""The cases of the LIGGGHTS compatibility suite (compat.py runs them).
+
+A case is a scene folder (a LIGGGHTS tutorial from Debian's liggghts-doc, copied at test time,
+or a folder of this repository), the script to run unchanged in both programs, `-var` values
+that shorten it where it offers them, and the comparisons with their tolerances.
+
+How the tolerances are chosen:
+- Deterministic and short (the same state integrated by both, before chaos separates them):
+  relative 1e-6 on printed values; the two programs sum forces in different orders, so the
+  last digits of a 10-digit print may differ, nothing more.
+- Random insertion (insert/pack, insert/stream): the two programs draw different positions, so
+  beds are statistically alike, not equal: particle counts within 3 %, kinetic energy in the
+  active phase (a mean over many thermo rows) within 5 %, the same number of dump files.
+- MPI (-np 2): LIGGGHTS inserts per processor and sums in another order; the same statistical
+  tolerances hold, and exact-digit checks are compared with the serial run only (mpi=False).
+"""
+
+from checks import FirstStep, Files, Last, Lines, Mean, Series  # noqa: F401
+
+
+class Case:
+    def __init__(self, name, script, tutorial=None, folder=None, vars=None, checks=(),
+                 before=(), prepare=None, mpi=True, timeout=900):
+        self.name = name
+        self.script = script
+        self.tutorial = tutorial  # folder under liggghts-doc's Tutorials_public
+        self.folder = folder      # or a folder of this repository
+        self.vars = vars or {}
+        self.checks = list(checks)
+        self.before = list(before)  # scripts each program runs first in the same folder
+        self.prepare = prepare      # (script, vars) run once by servodem to make a shared state
+        self.mpi = mpi
+        self.timeout = timeout
+
+
+CASES = [
+    # ---- LIGGGHTS 3.8 tutorials (liggghts-doc), unchanged --------------------------------
+    Case("tutorial_packing", "in.packing", tutorial="packing",
+         checks=[Last("Atoms", rel=0.03), Mean("KinEng", rel=0.05, steps=(1, 50000)),
+                 Files("post/packing_[0-9]*.vtk")]),
+    Case("tutorial_meshGran", "in.meshGran", tutorial="meshGran",
+         checks=[Last("Atoms", rel=0.03), Mean("KinEng", rel=0.05),
+                 Files("post/meshGran_[0-9]*.vtk"), Files("post/dump*.stl")]),
+    Case("tutorial_movingMeshGran", "in.movingMeshGran", tutorial="movingMeshGran",
+         checks=[Last("Atoms", rel=0.03), Mean("KinEng", rel=0.05),
+                 Files("post/movingMesh_[0-9]*.vtk"), Files("post/dump*.stl")]),
+    Case("tutorial_conveyor", "in.conveyor", tutorial="conveyor",
+         checks=[Last("Atoms", rel=0.03), Mean("KinEng", rel=0.05),
+                 Files("post/conveyor_[0-9]*.vtk")]),
+    Case("tutorial_insert_stream", "in.insert_stream", tutorial="insert_stream",
+         checks=[Last("Atoms", rel=0.03), Mean("KinEng", rel=0.05),
+                 Files("post/stream_[0-9]*.vtk")]),
+    Case("tutorial_insert_stream_reset_timestep", "in.insert_stream_reset_timestep",
+         tutorial="insert_stream", before=["in.insert_stream"],
+         checks=[Last("Atoms", rel=0.03), Mean("KinEng", rel=0.05),
+                 Files("post/stream_[0-9]*.vtk")]),
+    Case("tutorial_cohesion", "in.cohesion", tutorial="cohesion",
+         checks=[Last("Atoms", rel=0.03), Mean("KinEng", rel=0.05),
+                 Files("post/cohesion_[0-9]*.vtk")]),
+    Case("tutorial_noCohesion", "in.noCohesion", tutorial="cohesion",
+         checks=[Last("Atoms", rel=0.03), Mean("KinEng", rel=0.05),
+                 Files("post/noCohesion_[0-9]*.vtk")]),
+    Case("tutorial_newModels", "in.newModels", tutorial="contactModels",
+         checks=[Last("Atoms", rel=0.03), Mean("KinEng", rel=0.05),
+                 Files("post/newModels_[0-9]*.vtk")]),
+
+    # ---- deterministic scenes: both programs start from one bed made by servodem ---------
+    # servodem and LIGGGHTS integrate the same state to round-off (contact history kept until
+    # the next rebuild, the mesh trigger one step late): 1e-12 up to step 3000, growing to
+    # ~1e-8 by 4000 as round-off does in a dense bed. Checked to 1e-8 through the first
+    # contact (step 2300) and past it; the settled state by means.
+    Case("servo_plate", "in.servo_plate", folder="tests/liggghts/scenes/servo_plate",
+         prepare=("in.bed", {}), vars={"nservo": 8000},
+         checks=[Series("KinEng", rel=1e-8, steps=(0, 3000), mpi=False),
+                 Series("servo[3]", rel=1e-8, floor=1e-3, steps=(0, 3000), mpi=False),
+                 Series("servo[9]", rel=1e-8, steps=(0, 3000), mpi=False),
+                 FirstStep("servo[3]", 0.0, tol_steps=100),
+                 Mean("servo[9]", rel=0.002, steps=(6000, 8000)),
+                 Mean("servo[3]", rel=0.01, steps=(6000, 8000))]),
+
+    # ---- this repository's examples, shortened with -var ---------------------------------
+    Case("example_script_language", "in.loops", folder="examples/script_language",
+         checks=[Lines(r"^(included|step \d|immediate|single)")]),
+    Case("example_servo_staged", "in.servo_staged", folder="examples/servo_staged",
+         vars={"nsettle": 6000, "nstage": 3000},
+         checks=[Last("Atoms", rel=0.0), Mean("KinEng", rel=0.05, steps=(1, 6001))]),
+    Case("example_servo_compaction", "in.servo_compaction", folder="examples/servo_compaction",
+         vars={"nsettle": 6000, "nservo": 6000},
+         checks=[Last("Atoms", rel=0.0), Mean("KinEng", rel=0.05, steps=(1, 6001))]),
+]
