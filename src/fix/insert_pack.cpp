@@ -84,23 +84,29 @@ void InsertPack::init_style(core::Simulation& sim) {
 std::int64_t InsertPack::due(core::Simulation& sim) {
   const core::Region& region = sampler_.region();
   const core::Particles& p = sim.particles;
-  // What is in the region already (centre inside, as LIGGGHTS counts).
+  // What is in the region already: centres inside, or with all_in whole spheres inside (as
+  // LIGGGHTS counts).
   std::int64_t count_in = 0;
   double mass_in = 0, volume_in = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!region.inside(p.x[i])) continue;
+    if (!(params_.all_in ? region.contains_sphere(p.x[i], p.radius[i]) : region.inside(p.x[i])))
+      continue;
     ++count_in;
     mass_in += p.mass[i];
     volume_in += p.mass[i] / p.density[i];
   }
+  // A volume or mass target rounds the fraction of a particle at random, so repeated
+  // insertions meet it on average.
+  const auto rounded = [&](double n) {
+    return static_cast<std::int64_t>(std::floor(std::max(0.0, n) + rng_.uniform()));
+  };
   switch (params_.target) {
     case PackTarget::count:
       return static_cast<std::int64_t>(params_.target_value) - count_in;
     case PackTarget::volume_fraction:
-      return std::llround((params_.target_value * region.volume() - volume_in) /
-                          dist_->mean_volume());
+      return rounded((params_.target_value * region.volume() - volume_in) / dist_->mean_volume());
     case PackTarget::mass:
-      return std::llround((params_.target_value - mass_in) / dist_->mean_mass());
+      return rounded((params_.target_value - mass_in) / dist_->mean_mass());
   }
   return 0;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "util/error.h"
 #include "util/strings.h"
@@ -301,8 +302,20 @@ bool RegionSampler::prepare(double r, bool all_in) {
 }
 
 bool RegionSampler::sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) {
-  x = wrap_into_box(box, rng.point_in(slo_, shi_));
-  return all_in ? region_->contains_sphere(x, r) : region_->inside(x);
+  // As LIGGGHTS draws: points of the bounding box until one is in the (shrunk) region; these
+  // draws are not attempts. The cap only guards a region that fills almost none of its box.
+  for (int draw = 0; draw < 100000; ++draw) {
+    x = wrap_into_box(box, rng.point_in(slo_, shi_));
+    if (all_in ? region_->contains_sphere(x, r) : region_->inside(x)) {
+      // A centre closer than r to the box faces is a failed attempt (LIGGGHTS keeps new
+      // particles off the borders of its sub-domain).
+      if (!box.defined) return true;
+      for (int d = 0; d < 3; ++d)
+        if (x[d] - box.lo[d] < r || box.hi[d] - x[d] < r) return false;
+      return true;
+    }
+  }
+  return false;
 }
 
 // ---- the insertion base -----------------------------------------------------------------------
@@ -376,27 +389,43 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
       if (near(i)) grid.add(p.x[i], p.radius[i]);
   }
 
+  // The attempts are a budget for the whole insertion (maxattempt per particle wanted), spent
+  // largest particles first, as LIGGGHTS spends them: a particle that finds room early leaves
+  // attempts to those placed into the denser packing later.
   std::int64_t added = 0;
   double mass_added = 0;
   const auto& entries = dist_->entries();
-  for (std::size_t t = 0; t < entries.size(); ++t) {
+  const std::int64_t budget = wanted > std::numeric_limits<std::int64_t>::max() / shared_.maxattempt
+                                  ? std::numeric_limits<std::int64_t>::max()
+                                  : wanted * shared_.maxattempt;
+  std::int64_t tries = 0;
+  bool exhausted = false;
+  for (std::size_t t = 0; t < entries.size() && !exhausted; ++t) {
     const DistributionEntry& e = entries[t];
+    if (counts[t] == 0) continue;
     const bool room = where.prepare(e.radius, shared_.all_in);
-    for (std::int64_t k = 0; k < counts[t] && room; ++k) {
-      for (int attempt = 0; attempt < shared_.maxattempt; ++attempt) {
+    for (std::int64_t k = 0; k < counts[t] && room && !exhausted; ++k) {
+      bool placed = false;
+      while (!placed && !(exhausted = tries >= budget)) {
+        ++tries;
         Vec3 x;
         if (!where.sample(rng_, sim.box, e.radius, shared_.all_in, x)) continue;
         if (shared_.overlapcheck && grid.overlaps(x, e.radius)) continue;
         if (shared_.overlapcheck) grid.add(x, e.radius);
-        add_inserted_particle(sim, e, x, groupbit, shared_.velocity, shared_.omega);
+        on_placed(sim, add_inserted_particle(sim, e, x, groupbit, shared_.velocity, shared_.omega));
         ++added;
         mass_added += e.mass;
-        break;
+        placed = true;
       }
     }
   }
   progress_.inserted += added;
   progress_.mass_inserted += mass_added;
+  if (shared_.verbose)
+    sim.console.to_both(
+        fmt::format("INFO: Particle insertion {}: inserted {} particle templates (mass {:e}) at "
+                    "step {}\n - a total of {} particle templates (mass {:e}) inserted so far.\n",
+                    id, added, mass_added, sim.step, progress_.inserted, progress_.mass_inserted));
   if (added < wanted) {
     double mass_wanted = 0;
     for (std::size_t t = 0; t < entries.size(); ++t)
@@ -406,9 +435,6 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
         "inserted{})",
         me(), sim.step, added, wanted, shortfall_advice(mass_added, mass_wanted)));
   }
-  if (shared_.verbose)
-    sim.console.to_both(fmt::format("{}: inserted {} particles ({:.6g} kg) at step {}\n", me(),
-                                    added, mass_added, sim.step));
   return added;
 }
 

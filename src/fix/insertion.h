@@ -62,7 +62,7 @@ struct InsertionParams {
   int maxattempt = 50;  ///< random positions tried per particle
   Vec3 velocity;        ///< [m/s]
   Vec3 omega;           ///< [rad/s]
-  bool verbose = false;
+  bool verbose = true;  ///< print the per-insertion report line (LIGGGHTS' default)
 };
 
 /// Reads the shared keywords of one insertion style and checks the required ones.
@@ -127,7 +127,8 @@ class InsertionVolume {
   /// none fits.
   virtual bool prepare(double r, bool all_in) = 0;
   /// Draws one position into x [m] (wrapped into the box); false if it is rejected before
-  /// the overlap check (a failed attempt).
+  /// the overlap check (a failed attempt). Draws that miss the volume itself are redrawn and
+  /// are not attempts.
   virtual bool sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) = 0;
 };
 
@@ -188,6 +189,8 @@ class Insertion : public core::Fix {
   /// The end of the "less insertions than requested" warning, after "... particles inserted";
   /// mass_added and mass_wanted [kg].
   virtual std::string shortfall_advice(double mass_added, double mass_wanted) const = 0;
+  /// Called for each particle placed, with its local index (e.g. to mark it in insertion).
+  virtual void on_placed(core::Simulation&, std::size_t) {}
   /// The style's own restart state, after the shared one.
   virtual void write_style_state(core::StateWriter&) const {}
   virtual void read_style_state(core::StateReader&) {}

@@ -131,7 +131,8 @@ std::vector<ThermoBlock> thermo_blocks(const std::string& log) {
       std::vector<double> row;
       double v;
       while (w >> v) row.push_back(v);
-      blocks.back().rows.push_back(row);
+      // Messages printed during the run (insertion reports, warnings) are not rows.
+      if (row.size() == blocks.back().columns.size() && w.eof()) blocks.back().rows.push_back(row);
     }
   }
   return blocks;
@@ -151,8 +152,9 @@ std::vector<std::string> thermo_row_lines(const std::string& log) {
     } else if (in_block) {
       if (line.rfind("Loop time", 0) == 0)
         in_block = false;
-      else
-        rows.push_back(line);
+      else if (line.rfind("INFO:", 0) != 0 && line.rfind(" - a total of", 0) != 0 &&
+               line.rfind("WARNING:", 0) != 0)
+        rows.push_back(line);  // not a message printed during the run
     }
   }
   return rows;
