@@ -80,7 +80,7 @@ double FacePrism::init(const MeshSurface& face, const Vec3& velocity, double dep
         fmt::format("{}: the insertion velocity must have a non-zero component normal to face '{}'",
                     me, face_id),
         span);
-  sweep_ = velocity / std::abs(vn);
+  back_ = vn > 0 ? -1.0 * n0 : n0;
   depth_ = depth;
   return std::abs(vn);
 }
@@ -89,16 +89,17 @@ void FacePrism::bounds(Vec3& lo, Vec3& hi) const {
   lo = {1e300, 1e300, 1e300};
   hi = {-1e300, -1e300, -1e300};
   for (const Vec3& c : corners_)
-    for (const Vec3& q : {c, c - depth_ * sweep_})
+    for (const Vec3& q : {c, c + (depth_ + 2.0 * r_max_) * back_})
       for (int d = 0; d < 3; ++d) {
         lo[d] = std::min(lo[d], q[d]);
         hi[d] = std::max(hi[d], q[d]);
       }
 }
 
-bool FacePrism::prepare(double r, bool all_in) {
-  s_lo_ = all_in ? r : 0.0;
-  s_hi_ = all_in ? depth_ - r : depth_;
+bool FacePrism::prepare(double r, bool /*all_in*/) {
+  // LIGGGHTS' depths: with the overlap check a particle may reach r past the prism's back.
+  s_lo_ = r;
+  s_hi_ = overlapcheck_ ? depth_ + r : depth_ - r;
   return s_lo_ <= s_hi_;
 }
 
@@ -116,7 +117,7 @@ bool FacePrism::sample(RandomPark& rng, const core::Box& box, double /*r*/, bool
   }
   const Vec3& a = corners_[3 * tri];
   const Vec3 q = a + u * (corners_[3 * tri + 1] - a) + v * (corners_[3 * tri + 2] - a);
-  x = wrap_into_box(box, q - rng.uniform(s_lo_, s_hi_) * sweep_);
+  x = wrap_into_box(box, q + rng.uniform(s_lo_, s_hi_) * back_);
   return true;
 }
 
@@ -126,8 +127,11 @@ void InsertStream::init_style(core::Simulation& sim) {
   if (!face)
     setup_error(fmt::format("{}: mesh '{}' no longer exists", me, params_.face_id),
                 params_.face_span);
+  prism_.set_overlapcheck(params_.overlapcheck);
+  prism_.set_max_radius(dist_->max_radius());
   const double vn = prism_.init(*face, params_.velocity, params_.extrude_length, me,
                                 params_.face_id, params_.face_span);  // [m/s]
+  v_normal_ = vn * prism_.forward();
   if (period_ == 0) {
     // Fixed at the first init: insert_every, or else, as LIGGGHTS chooses it, the number of
     // steps the stream takes to cross extrude_length.
@@ -146,6 +150,81 @@ void InsertStream::init_style(core::Simulation& sim) {
                                 me),
                     params_.face_span);
     }
+  }
+}
+
+void InsertStream::on_placed(core::Simulation& sim, std::size_t i) {
+  core::Particles& p = sim.particles;
+  p.v[i] = v_normal_;
+  p.omega[i] = Vec3{};
+  // Steps to the face at v_n, as LIGGGHTS counts them (a particle at the face is released at
+  // the end of its insertion step).
+  const double steps = (prism_.depth_of(p.x[i]) + 1e-12) / (norm(v_normal_) * sim.dt);
+  flights_.push_back({p.id[i], p.x[i], sim.step,
+                      sim.step + static_cast<std::int64_t>(std::max(0.0, std::min(steps, 1e15)))});
+}
+
+void InsertStream::end_of_step(core::Simulation& sim) {
+  if (flights_.empty()) return;
+  core::Particles& p = sim.particles;
+  std::size_t kept = 0;
+  for (const StreamFlight& fl : flights_) {
+    const std::int64_t i = p.index_of(fl.id);
+    if (i < 0 || sim.step > fl.release) continue;  // lost, or released already
+    const auto k = static_cast<std::size_t>(i);
+    p.x[k] = wrap_into_box(sim.box,
+                           fl.x0 + (static_cast<double>(sim.step - fl.start) * sim.dt) * v_normal_);
+    p.f[k] = Vec3{};
+    p.torque[k] = Vec3{};
+    if (sim.step == fl.release) {
+      p.v[k] = params_.velocity;
+      p.omega[k] = params_.omega;
+      continue;
+    }
+    p.v[k] = v_normal_;
+    p.omega[k] = Vec3{};
+    flights_[kept++] = fl;
+  }
+  flights_.resize(kept);
+}
+
+void InsertStream::shift_steps(core::Simulation& sim, std::int64_t delta) {
+  // As LIGGGHTS' reset_releasedata: the flight restarts from where the particle is, its steps
+  // move with the clock.
+  for (StreamFlight& fl : flights_) {
+    const std::int64_t i = sim.particles.index_of(fl.id);
+    if (i >= 0) fl.x0 = sim.particles.x[static_cast<std::size_t>(i)];
+    fl.start += delta;
+    fl.release += delta;
+  }
+}
+
+void InsertStream::write_style_state(core::StateWriter& out) const {
+  feed_.write(out);
+  out.put_u64(flights_.size());
+  for (const StreamFlight& fl : flights_) {
+    out.put_i64(fl.id);
+    for (int d = 0; d < 3; ++d) out.put_double(fl.x0[d]);
+    out.put_i64(fl.start);
+    out.put_i64(fl.release);
+  }
+}
+
+void InsertStream::read_style_state(core::StateReader& in, int version) {
+  feed_.read(in, id);
+  flights_.clear();
+  if (version < 2) return;  // version 1 held no particles in flight
+  flights_.resize(in.get_count(48));
+  constexpr std::int64_t limit = std::int64_t{1} << 62;
+  for (StreamFlight& fl : flights_) {
+    fl.id = in.get_i64();
+    for (int d = 0; d < 3; ++d) fl.x0[d] = in.get_double();
+    fl.start = in.get_i64();
+    fl.release = in.get_i64();
+    if (fl.id < 1 || fl.id > core::kMaxParticleId || !std::isfinite(norm2(fl.x0)) ||
+        std::abs(fl.start) > limit || std::abs(fl.release) > limit || fl.release < fl.start)
+      io_error(fmt::format("{}: fix {} holds an impossible particle in flight (id {})", in.what(),
+                           id, fl.id));
   }
 }
 

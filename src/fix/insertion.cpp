@@ -325,7 +325,8 @@ Insertion::Insertion(std::string fix_id, std::string style, std::uint32_t group_
     : core::Fix(std::move(fix_id), std::move(style), group_bit),
       shared_(shared),
       rng_(shared_.seed),
-      progress_{shared_.start >= 0 ? shared_.start : step_now + 1, false, 0, 0.0, {}} {}
+      progress_{shared_.start >= 0 ? shared_.start : step_now + 1, false, 0, 0.0, {}},
+      last_step_(step_now) {}
 
 std::string Insertion::me() const { return fmt::format("fix {} {}", id, style); }
 
@@ -337,7 +338,16 @@ void Insertion::init(core::Simulation& sim) {
                 shared_.distribution_span);
   dist_->check_types(sim, me());
   init_style(sim);
-  // A schedule left behind by reset_timestep catches up with the current step.
+  // reset_timestep since the last step seen moves the schedule with the clock (LIGGGHTS'
+  // FixInsert::reset_timestep), so a restarted stream goes on inserting.
+  if (last_step_ >= 0 && last_step_ != sim.step) {
+    const std::int64_t delta = sim.step - last_step_;
+    if (!progress_.finished)
+      progress_.next_step = std::max<std::int64_t>(0, progress_.next_step + delta);
+    shift_steps(sim, delta);
+  }
+  last_step_ = sim.step;
+  // A schedule still behind the current step (a version-1 restart) catches up.
   if (!progress_.finished && progress_.next_step <= sim.step) {
     if (period_ > 0)
       progress_.next_step += ((sim.step - progress_.next_step) / period_ + 1) * period_;
@@ -347,6 +357,7 @@ void Insertion::init(core::Simulation& sim) {
 }
 
 bool Insertion::pre_exchange(core::Simulation& sim) {
+  last_step_ = sim.step;
   if (progress_.finished || sim.step != progress_.next_step) return false;
   if (period_ > 0)
     progress_.next_step += period_;
@@ -441,13 +452,21 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
 void Insertion::write_restart(core::StateWriter& out) const {
   rng_.write(out);
   progress_.write(out);
+  out.put_i64(last_step_);
   write_style_state(out);
 }
 
-void Insertion::read_restart(core::StateReader& in, int /*version*/) {
+void Insertion::read_restart(core::StateReader& in, int version) {
   rng_.read(in);
   progress_.read(in);
-  read_style_state(in);
+  last_step_ = -1;
+  if (version >= 2) {
+    last_step_ = in.get_i64();
+    if (last_step_ < -1 || last_step_ > (std::int64_t{1} << 62))
+      io_error(
+          fmt::format("{}: fix {} holds an impossible last step {}", in.what(), id, last_step_));
+  }
+  read_style_state(in, version);
 }
 
 }  // namespace servodem::fix

@@ -163,6 +163,9 @@ class Insertion : public core::Fix {
   }
 
   bool has_restart_state() const override { return true; }
+  /// 2 adds the last step seen (so a later reset_timestep shifts the schedule) and the style's
+  /// version-2 state; version 1 is still read.
+  int restart_version() const override { return 2; }
   void write_restart(core::StateWriter& out) const override;
   void read_restart(core::StateReader& in, int version) override;
 
@@ -191,15 +194,21 @@ class Insertion : public core::Fix {
   virtual std::string shortfall_advice(double mass_added, double mass_wanted) const = 0;
   /// Called for each particle placed, with its local index (e.g. to mark it in insertion).
   virtual void on_placed(core::Simulation&, std::size_t) {}
-  /// The style's own restart state, after the shared one.
+  /// Shifts the style's own step-numbered state by `delta` [steps] after reset_timestep.
+  virtual void shift_steps(core::Simulation&, std::int64_t /*delta*/) {}
+  /// The style's own restart state, after the shared one; `version` as written.
   virtual void write_style_state(core::StateWriter&) const {}
-  virtual void read_style_state(core::StateReader&) {}
+  virtual void read_style_state(core::StateReader&, int /*version*/) {}
 
   InsertionParams shared_;
   ParticleDistributionDiscrete* dist_ = nullptr;
   RandomPark rng_;
   InsertionProgress progress_;
   std::int64_t period_ = 0;  ///< steps between insertions (set by init_style); 0: once
+  /// The step the schedule last saw (creation or the last step run); a run starting at
+  /// another step follows a reset_timestep, which shifts the schedule as in LIGGGHTS. -1:
+  /// unknown (a version-1 restart).
+  std::int64_t last_step_ = -1;
 };
 
 /// An insertion style built from its params struct P: P derives from InsertionParams and names

@@ -74,8 +74,9 @@ TEST_CASE("insert/stream places new particles behind the face with the stream ve
   const auto f = scenes::parse_data(dir.read("out.data"));
   REQUIRE(f.atoms.size() == 20);
   for (const auto& s : f.atoms) {
-    CHECK(s.x[2] >= 0.08 - 1e-5);  // moved at most one step of 1 m/s towards the face
-    CHECK(s.x[2] <= 0.09);
+    // As LIGGGHTS: centres r..L+r behind the face (r 1 mm, L 10 mm), where they were placed.
+    CHECK(s.x[2] >= 0.081 - 1e-12);
+    CHECK(s.x[2] <= 0.091 + 1e-12);
     CHECK(s.v[2] == doctest::Approx(-1.0).epsilon(1e-6));
   }
 }
@@ -90,4 +91,67 @@ TEST_CASE("insert/stream needs a velocity through the face") {
   CHECK(r.exit_code == 3);
   CHECK(r.err.find("the insertion velocity must have a non-zero component normal to face 'face'") !=
         std::string::npos);
+}
+
+TEST_CASE("insert/stream carries new particles at v_n through the prism, then releases them") {
+  // As LIGGGHTS: with gravity on and vel (0.5, 0, -1), a particle behind the face moves at the
+  // normal component (0, 0, -1) without spin; at the face it gets the full vel and falls.
+  e2e::TempDir dir;
+  dir.write("face.stl", scenes::insertion_face_stl);
+  std::string script = stream_script;
+  script.replace(script.find("vel constant 0 0 -1"), 19, "vel constant 0.5 0 -1");
+  script.replace(script.find("nparticles 200"), 14, "nparticles 20");
+  script.replace(script.find("fix integr"), 0, "fix grav all gravity 9.81 vector 0 0 -1\n");
+  script.replace(script.find("run 1000"), 8, "run 1\nwrite_data first.data\nrun 600");
+  dir.write("in.stream", script);
+  const auto r = e2e::run(dir, {"-in", "in.stream"});
+  INFO(r.out, r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto first = scenes::parse_data(dir.read("first.data"));
+  REQUIRE(first.atoms.size() == 20);
+  for (const auto& s : first.atoms) {
+    CHECK(s.v[0] == 0.0);
+    CHECK(s.v[2] == -1.0);
+  }
+  const auto later = scenes::parse_data(dir.read("out.data"));
+  REQUIRE(later.atoms.size() == 20);
+  int flying = 0, released = 0;
+  for (const auto& s : later.atoms) {
+    if (s.x[2] > 0.08 + 1e-9) {
+      ++flying;
+      CHECK(s.v[0] == 0.0);
+      CHECK(s.v[2] == -1.0);
+    } else {
+      ++released;
+      CHECK(s.v[0] == doctest::Approx(0.5).epsilon(1e-3));
+      CHECK(s.v[2] < -1.0);  // gravity acts after the release
+    }
+  }
+  CHECK(flying > 0);
+  CHECK(released > 0);
+}
+
+TEST_CASE("insert/stream goes on inserting after read_restart and reset_timestep") {
+  // The tutorial in.insert_stream_reset_timestep in small: the schedule moves with the clock.
+  e2e::TempDir dir;
+  dir.write("face.stl", scenes::insertion_face_stl);
+  std::string first = stream_script;
+  first.replace(first.find("run 1000"), 8, "run 450\nwrite_restart state.rst");
+  dir.write("in.first", first);
+  const auto a = e2e::run(dir, {"-in", "in.first"});
+  INFO(a.out, a.err);
+  REQUIRE(a.exit_code == 0);
+  std::string second = stream_script;
+  second = "atom_style granular\nread_restart state.rst\n" +
+           second.substr(second.find("create_box 1 domain") + 20);
+  second.replace(second.find("run 1000"), 8,
+                 "reset_timestep 0\nreset_timestep 5000\nrun 300\nwrite_data second.data");
+  dir.write("in.second", second);
+  const auto b = e2e::run(dir, {"-in", "in.second"});
+  INFO(b.out, b.err);
+  REQUIRE(b.exit_code == 0);
+  // 5 insertions of 20 (steps 1…401) before; the next, due at 501, comes at 5051, 5151, 5251.
+  CHECK(b.out.find("ins: inserted 20 particle templates (mass 2.094395e-04) at step 5051") !=
+        std::string::npos);
+  CHECK(scenes::parse_data(dir.read("second.data")).atoms.size() == 160);
 }

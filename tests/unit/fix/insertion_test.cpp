@@ -203,7 +203,7 @@ TEST_CASE("insert/pack is deterministic and its state survives a restart") {
   Scene b;
   fix::InsertPack& ib = b.add_pack(300);
   core::StateReader r(w.bytes().data(), w.bytes().size(), "test");
-  ib.read_restart(r, 1);
+  ib.read_restart(r, ib.restart_version());
   CHECK(r.remaining() == 0);
   CHECK(ib.inserted() == 300);
   a.sim.particles = core::Particles{};
@@ -211,6 +211,55 @@ TEST_CASE("insert/pack is deterministic and its state survives a restart") {
   REQUIRE(ib.insert(b.sim) == 300);
   for (std::size_t i = 0; i < 300; ++i) CHECK(b.sim.particles.x[i] == a.sim.particles.x[i]);
   CHECK(!(a.sim.particles.x[0] == first));
+}
+
+TEST_CASE("insertion restart state: version 2 adds the last step seen, version 1 still reads") {
+  Scene a;
+  fix::InsertPack& ia = a.add_pack(30);
+  a.sim.step = 1;
+  REQUIRE(ia.pre_exchange(a.sim));
+  core::StateWriter w;
+  ia.write_restart(w);
+  CHECK(ia.restart_version() == 2);
+  // Version 1 is the same bytes without the trailing last step (insert/pack has no more).
+  std::vector<std::uint8_t> v1(w.bytes().begin(), w.bytes().end() - 8);
+  Scene b;
+  fix::InsertPack& ib = b.add_pack(30);
+  core::StateReader r(v1.data(), v1.size(), "old");
+  ib.read_restart(r, 1);
+  CHECK(r.remaining() == 0);
+  CHECK(ib.inserted() == 30);
+  CHECK(ib.next_step() == ia.next_step());
+}
+
+TEST_CASE("reset_timestep between runs moves the insertion schedule with the clock") {
+  // As LIGGGHTS' FixInsert::reset_timestep: the next insertion keeps its distance from the
+  // current step, also through a restart file.
+  Scene t;
+  fix::InsertPackParams p;
+  p.seed = 32452867;
+  p.distribution_id = "pdd";
+  p.region_id = "ins";
+  p.target = fix::PackTarget::count;
+  p.target_value = 10;
+  p.every = 25;
+  fix::InsertPack ins("ins", 1u, p, 0);
+  ins.init(t.sim);
+  for (t.sim.step = 1; t.sim.step <= 40; ++t.sim.step) ins.pre_exchange(t.sim);
+  t.sim.step = 40;
+  REQUIRE(ins.next_step() == 51);  // 1, 26, then 51
+  core::StateWriter w;
+  ins.write_restart(w);
+  fix::InsertPack back("ins", 1u, p, 0);
+  core::StateReader r(w.bytes().data(), w.bytes().size(), "test");
+  back.read_restart(r, back.restart_version());
+  t.sim.step = 1000;  // reset_timestep 0, then reset_timestep 1000
+  back.init(t.sim);
+  CHECK(back.next_step() == 1011);
+  ins.init(t.sim);  // the same in the same process
+  CHECK(ins.next_step() == 1011);
+  back.init(t.sim);  // a second run from the same step: no further shift
+  CHECK(back.next_step() == 1011);
 }
 
 TEST_CASE("insert/pack in a box periodic in x and y keeps particles apart across the boundary") {
