@@ -44,6 +44,16 @@ void Adapt::init(core::Simulation& sim) {
     setup_error(fmt::format("fix {} adapt: variable '{}' does not exist or is not atom-style", id,
                             params_.variable),
                 params_.variable_span);
+  // LIGGGHTS applies the diameters at every run's set-up too (setup_pre_force), before the
+  // set-up forces: the forces then need computing with the new radii. The set-up belongs to
+  // the run (ramp() is defined: run() has set its range), so it counts as running meanwhile.
+  struct Running {
+    core::Simulation& sim;
+    bool was;
+    ~Running() { sim.running = was; }
+  } running{sim, sim.running};
+  sim.running = true;
+  if (apply(sim)) sim.forces_current = false;
 }
 
 bool Adapt::pre_exchange(core::Simulation& sim) {

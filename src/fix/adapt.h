@@ -1,8 +1,8 @@
 #pragma once
 // `fix ID group adapt N atom diameter v_name [reset no]`: every N steps, the atom-style
-// variable gives each particle of the group its new diameter [m]; the mass follows from the
-// density, and the neighbour lists are rebuilt in the same step. This is how LIGGGHTS users
-// grow particles in place into a dense packing.
+// variable gives each particle of the group its new diameter [m], and at the set-up of every
+// run; the mass follows from the density, and the neighbour lists are rebuilt in the same step.
+// This is how LIGGGHTS users grow particles in place into a dense packing.
 
 #include <string>
 #include <vector>
@@ -33,8 +33,8 @@ class Adapt : public core::Fix {
  public:
   Adapt(std::string fix_id, std::uint32_t group_bit, AdaptParams p);
   unsigned stages() const override { return core::stage_pre_exchange; }
-  /// Checks the variable. Diameters change only on steps that are multiples of N (not at run
-  /// setup, where `ramp()` is not defined), so continued runs and restarts stay exact.
+  /// Checks the variable and applies the diameters, as LIGGGHTS does at each run's set-up
+  /// (so a run split in two grows once more than the whole, as in LIGGGHTS).
   void init(core::Simulation& sim) override;
   /// Applies the diameters on multiples of N; true when any radius changed (rebuild now).
   bool pre_exchange(core::Simulation& sim) override;

@@ -48,8 +48,12 @@ TEST_CASE("fix adapt sets diameters from the variable, mass follows the density"
   p.every = 10;
   p.variable = "d";
   fix::Adapt adapt("grow", 1u, p);
-  adapt.init(s.sim);
-  CHECK(s.sim.particles.radius[0] == 0.002);  // nothing changes at setup
+  s.vars.value = 0.0045;
+  s.sim.forces_current = true;
+  adapt.init(s.sim);  // applied at set-up, as LIGGGHTS' setup_pre_force does
+  CHECK(s.sim.particles.radius[0] == 0.00225);
+  CHECK(!s.sim.forces_current);  // the set-up forces must see the new radii
+  s.vars.value = 0.005;
   s.sim.step = 10;
   CHECK(adapt.pre_exchange(s.sim));
   for (std::size_t i = 0; i < 3; ++i) {
@@ -64,10 +68,10 @@ TEST_CASE("fix adapt sets diameters from the variable, mass follows the density"
   CHECK(adapt.pre_exchange(s.sim));
   CHECK(s.sim.particles.radius[0] == 0.003);
   CHECK(!adapt.pre_exchange(s.sim));  // unchanged diameters: no rebuild
-  // A continued run does not re-apply at init.
+  // A continued run applies again at its set-up.
   s.vars.value = 0.007;
   adapt.init(s.sim);
-  CHECK(s.sim.particles.radius[0] == 0.003);
+  CHECK(s.sim.particles.radius[0] == 0.0035);
   s.vars.value = -1;
   s.sim.step = 30;
   CHECK_THROWS_WITH(adapt.pre_exchange(s.sim),
