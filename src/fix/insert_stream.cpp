@@ -188,12 +188,11 @@ void InsertStream::end_of_step(core::Simulation& sim) {
   flights_.resize(kept);
 }
 
-void InsertStream::shift_steps(core::Simulation& sim, std::int64_t delta) {
-  // As LIGGGHTS' reset_releasedata: the flight restarts from where the particle is, its steps
-  // move with the clock.
+void InsertStream::shift_steps(core::Simulation&, std::int64_t delta) {
+  // The flights go on where they are, their steps moved with the clock. (LIGGGHTS 3.8 restarts
+  // them from the current position with a carrying velocity read past the end of its release
+  // array, which holds them still until their release step: not reproduced.)
   for (StreamFlight& fl : flights_) {
-    const std::int64_t i = sim.particles.index_of(fl.id);
-    if (i >= 0) fl.x0 = sim.particles.x[static_cast<std::size_t>(i)];
     fl.start += delta;
     fl.release += delta;
   }
