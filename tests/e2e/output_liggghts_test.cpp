@@ -198,7 +198,8 @@ run 10
   const auto r = e2e::run(dir, {"-in", "in.grow", "-log", "none"});
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
   for (const auto& [file, radius] :
-       {std::pair{"post/r1.txt", 0.0025}, std::pair{"post/r10.txt", 0.0025 * 1.01}}) {
+       // Grown at the run's set-up (as LIGGGHTS' setup_pre_force), then at step 10.
+       {std::pair{"post/r1.txt", 0.0025 * 1.01}, std::pair{"post/r10.txt", 0.0025 * 1.01 * 1.01}}) {
     const auto lines = lines_of(dir.read(file));
     REQUIRE(lines.size() == 9 + 50);
     for (std::size_t k = 9; k < lines.size(); ++k)
