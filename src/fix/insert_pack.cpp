@@ -57,6 +57,11 @@ InsertPackParams parse_insert_pack(FixArgs& a) {
       if (kw == "particles_in_region") {
         p.target = PackTarget::count;
         p.target_value = static_cast<double>(args.integer("a number of particles"));
+        if (p.target_value > static_cast<double>(kMaxInsertionCount))
+          args.fail(args.previous(),
+                    fmt::format("particles_in_region must be at most {} (LIGGGHTS counts "
+                                "particles in an int), got {:.0f}",
+                                kMaxInsertionCount, p.target_value));
       } else {
         p.target = kw == "mass_in_region" ? PackTarget::mass : PackTarget::volume_fraction;
         p.target_value = args.number(kw == "mass_in_region" ? "a mass" : "a volume fraction");

@@ -1,11 +1,13 @@
 #include "fix/insertion.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "fix/particletemplate_sphere.h"
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -130,9 +132,36 @@ std::size_t add_inserted_particle(core::Simulation& sim, const DistributionEntry
 
 bool InsertionKeywords::parse(const std::string& kw, InsertionParams& p) {
   script::ArgReader& args = a_.args;
+  p.command_span = args.command().span;
+  const bool first = first_;
+  first_ = false;
+  if (first && kw != "seed")
+    args.fail(
+        args.previous(),
+        fmt::format(
+            "{}: expecting keyword 'seed' first (LIGGGHTS reads the seed as the first keyword)",
+            style_));
+  static const std::vector<std::string> shared = {"seed",         "distributiontemplate",
+                                                  "vel",          "omega",
+                                                  "insert_every", "start",
+                                                  "overlapcheck", "all_in",
+                                                  "maxattempt",   "verbose",
+                                                  "nparticles",   "mass",
+                                                  "particlerate", "massrate"};
+  const bool is_shared = std::find(shared.begin(), shared.end(), kw) != shared.end();
+  if (!is_shared && first_style_kw_.empty()) first_style_kw_ = kw;
+  if (is_shared && !first_style_kw_.empty())
+    args.fail(args.previous(),
+              fmt::format("{}: '{}' must come before '{}': LIGGGHTS 3.8 reads the insertion "
+                          "keywords shared by all insert styles only before the style's own ({})",
+                          style_, kw, first_style_kw_,
+                          kw == "distributiontemplate" ? "have to define a 'distributiontemplate'"
+                                                       : "unknown keyword"));
   if (kw == "seed") {
     p.seed = args.integer("a seed (a prime > 10000)");
+    seed_word_ = args.previous();
     if (const std::string e = seed_error(p.seed); !e.empty()) args.fail(args.previous(), e);
+    seed_ = p.seed;
     have_seed_ = true;
   } else if (kw == "distributiontemplate") {
     const script::Word& w = args.next("a particledistribution fix ID");
@@ -145,6 +174,7 @@ bool InsertionKeywords::parse(const std::string& kw, InsertionParams& p) {
     }
     p.distribution_id = w.text;
     p.distribution_span = w.span;
+    dist_id_ = w.text;
     have_dist_ = true;
   } else if (kw == "vel" || kw == "omega") {
     args.choice(fmt::format("a {} style", kw), {"constant"});
@@ -191,6 +221,27 @@ void InsertionKeywords::require(bool have, const char* what) const {
 void InsertionKeywords::require_shared() const {
   require(have_seed_, "seed");
   require(have_dist_, "distributiontemplate");
+  // LIGGGHTS' generators would draw correlated streams from equal seeds.
+  const auto* dist = dynamic_cast<const ParticleDistributionDiscrete*>(a_.sim.find_fix(dist_id_));
+  if (!dist) return;
+  std::vector<std::int64_t> seeds = {dist->seed()};
+  for (const DistributionEntry& e : dist->entries())
+    if (const auto* t = dynamic_cast<const ParticleTemplateSphere*>(a_.sim.find_fix(e.template_id)))
+      seeds.push_back(t->params().seed);
+  if (std::find(seeds.begin(), seeds.end(), seed_) == seeds.end()) return;
+  std::vector<std::int64_t> valid;
+  for (long long q : primes_above(10000, 64))
+    if (std::find(seeds.begin(), seeds.end(), q) == seeds.end() && valid.size() < 5)
+      valid.push_back(q);
+  a_.args.fail(
+      seed_word_,
+      fmt::format("Random number generation: It is required that all the random seeds of this fix "
+                  "{}, the random seed of particle distribution fix (id {}) and all random seeds "
+                  "of the particletemplate fixes it uses are different; seed {} is also used by "
+                  "{}; different seeds would be {}",
+                  style_, dist_id_, seed_,
+                  seeds.front() == seed_ ? "the distribution" : "a template",
+                  fmt::join(valid, ", ")));
 }
 
 // ---- progress and feed rate -----------------------------------------------------------------
@@ -230,6 +281,11 @@ bool FeedRate::parse(script::ArgReader& args, const std::string& kw) {
     total = kw == "nparticles" ? static_cast<double>(args.integer("a number of particles"))
                                : args.number("a mass");
     if (total < 0) args.fail(args.previous(), fmt::format("{} must be >= 0", kw));
+    if (kw == "nparticles" && total > static_cast<double>(kMaxInsertionCount))
+      args.fail(args.previous(),
+                fmt::format("nparticles must be at most {} (LIGGGHTS counts particles in an int), "
+                            "got {:.0f}",
+                            kMaxInsertionCount, total));
     if ((kw == "mass") != by_mass && rate >= 0)
       args.fail(args.previous(), "use nparticles with particlerate and mass with massrate");
     by_mass = kw == "mass";
@@ -369,6 +425,11 @@ bool Insertion::pre_exchange(core::Simulation& sim) {
 std::int64_t Insertion::insert(core::Simulation& sim) {
   const std::int64_t wanted = due(sim);
   if (wanted <= 0) return 0;
+  if (wanted > kMaxInsertionCount)
+    setup_error(fmt::format("{}: {} particles due at step {}, more than the {} one insertion may "
+                            "place (LIGGGHTS counts them in an int): lower the target or the rate",
+                            me(), wanted, sim.step, kMaxInsertionCount),
+                shared_.command_span);
   const std::vector<std::int64_t> counts = dist_->split(wanted, progress_.per_template);
   core::Particles& p = sim.particles;
   InsertionVolume& where = volume();
@@ -394,8 +455,9 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
     };
     std::size_t nearby = 0;
     for (std::size_t i = 0; i < p.size(); ++i) nearby += near(i);
+    // Sized for what is wanted, up to a million more: a larger wish rarely all fits.
     grid.reset(sim.box, lo, hi, r_new + std::max(r_old, r_new),
-               nearby + static_cast<std::size_t>(wanted));
+               nearby + static_cast<std::size_t>(std::min<std::int64_t>(wanted, 1 << 20)));
     for (std::size_t i = 0; i < p.size(); ++i)
       if (near(i)) grid.add(p.x[i], p.radius[i]);
   }

@@ -58,11 +58,12 @@ struct InsertionParams {
   std::int64_t every = 0;   ///< insertion period [steps]; 0 = the style's default
   std::int64_t start = -1;  ///< first insertion step; -1 = the next step
   bool overlapcheck = true;
-  bool all_in = false;  ///< keep whole particles inside the sampled volume
-  int maxattempt = 50;  ///< random positions tried per particle
-  Vec3 velocity;        ///< [m/s]
-  Vec3 omega;           ///< [rad/s]
-  bool verbose = true;  ///< print the per-insertion report line (LIGGGHTS' default)
+  bool all_in = false;      ///< keep whole particles inside the sampled volume
+  int maxattempt = 50;      ///< random positions tried per particle
+  Vec3 velocity;            ///< [m/s]
+  Vec3 omega;               ///< [rad/s]
+  SourceSpan command_span;  ///< the fix command, for errors found at insertion time
+  bool verbose = true;      ///< print the per-insertion report line (LIGGGHTS' default)
 };
 
 /// Reads the shared keywords of one insertion style and checks the required ones.
@@ -72,11 +73,13 @@ class InsertionKeywords {
   /// `insert_every once` (stored as every = 0).
   InsertionKeywords(FixArgs& a, std::string style, bool every_once)
       : a_(a), style_(std::move(style)), every_once_(every_once) {}
-  /// Reads the value of `kw` into p if it is a shared keyword; false if it is not one.
+  /// Reads the value of `kw` into p if it is a shared keyword; false if it is not one. As in
+  /// LIGGGHTS, `seed` comes first and the shared keywords before the style's own.
   bool parse(const std::string& kw, InsertionParams& p);
   /// Fails at the command with "STYLE: missing 'what'" unless `have`.
   void require(bool have, const char* what) const;
-  /// Fails unless seed and distributiontemplate were given.
+  /// Fails unless seed and distributiontemplate were given, and unless the seed differs from
+  /// the distribution's and its templates' (LIGGGHTS' rule).
   void require_shared() const;
 
  private:
@@ -84,7 +87,15 @@ class InsertionKeywords {
   std::string style_;
   bool every_once_;
   bool have_seed_ = false, have_dist_ = false;
+  script::Word seed_word_;
+  std::int64_t seed_ = 0;
+  std::string dist_id_, first_style_kw_;
+  bool first_ = true;
 };
+
+/// The most particles one insertion fix may insert in total or at once: LIGGGHTS holds the
+/// counts in an int.
+inline constexpr std::int64_t kMaxInsertionCount = 2147483647;
 
 /// What every insertion fix carries from one insertion to the next, and into restart files.
 struct InsertionProgress {

@@ -39,6 +39,7 @@ class ParticleDistributionDiscrete : public core::Fix {
  public:
   ParticleDistributionDiscrete(std::string fix_id, std::uint32_t group_bit, DistributionParams p);
   const std::vector<DistributionEntry>& entries() const { return params_.entries; }
+  std::int64_t seed() const { return params_.seed; }
   double max_radius() const;   ///< [m]
   double mean_mass() const;    ///< number-weighted [kg]
   double mean_volume() const;  ///< number-weighted [m^3]

@@ -1,0 +1,104 @@
+// Insertion scripts LIGGGHTS 3.8 rejects are rejected here too, with located errors: the seed
+// not first, a shared keyword after the style's own, a seed shared with the distribution or
+// its templates, and counts beyond LIGGGHTS' int.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "e2e_support.h"
+
+namespace {
+
+const std::string head = R"(atom_style granular
+atom_modify map array
+boundary m m m
+newton off
+communicate single vel yes
+units si
+region reg block -0.05 0.05 -0.05 0.05 -0.01 0.15 units box
+create_box 1 reg
+neighbor 0.002 bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype 5.e6
+fix m2 all property/global poissonsRatio peratomtype 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.3
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 0.00001
+region ins block -0.04 0.04 -0.04 0.04 0.0 0.1 units box
+fix pts1 all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.003
+fix pts2 all particletemplate/sphere 15485867 atom_type 1 density constant 2500 radius constant 0.005
+fix pdd1 all particledistribution/discrete 32452843 2 pts1 0.3 pts2 0.7
+)";
+
+// "in.bad:22:COL: error: " where COL is where `word` starts in `line` (line 22).
+std::string at(const std::string& line, const std::string& word) {
+  return "in.bad:22:" + std::to_string(line.find(word) + 1) + ": error: ";
+}
+
+// Runs `head` + the insertion line (line 22) + a short run; returns the result.
+e2e::RunResult run_line(const std::string& line) {
+  e2e::TempDir dir;
+  dir.write("in.bad", head + line + "\nfix integr all nve/sphere\nrun 1\n");
+  return e2e::run(dir, {"-in", "in.bad", "-log", "none"});
+}
+
+}  // namespace
+
+TEST_CASE("insert/pack: distributiontemplate after region is rejected, as LIGGGHTS does") {
+  const std::string line =
+      "fix ins all insert/pack seed 32452867 insert_every once region ins "
+      "volumefraction_region 0.3 distributiontemplate pdd1";
+  const auto r = run_line(line);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find(at(line, "distributiontemplate") +
+                   "insert/pack: 'distributiontemplate' must come before 'region'") !=
+        std::string::npos);
+  const auto v = run_line(
+      "fix ins all insert/pack seed 32452867 distributiontemplate pdd1 region ins "
+      "volumefraction_region 0.3 all_in yes");
+  CHECK(v.exit_code == 2);
+  CHECK(v.err.find("insert/pack: 'all_in' must come before 'region'") != std::string::npos);
+}
+
+TEST_CASE("insertion: the seed comes first, as LIGGGHTS reads it") {
+  const std::string line =
+      "fix ins all insert/pack distributiontemplate pdd1 seed 32452867 region ins "
+      "volumefraction_region 0.3";
+  const auto r = run_line(line);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find(at(line, "distributiontemplate") +
+                   "insert/pack: expecting keyword 'seed' first") != std::string::npos);
+}
+
+TEST_CASE("insertion: a seed equal to the distribution's or a template's is rejected") {
+  for (const char* seed : {"15485863", "32452843"}) {
+    const std::string line = std::string("fix ins all insert/pack seed ") + seed +
+                             " distributiontemplate pdd1 region ins volumefraction_region 0.3";
+    const auto r = run_line(line);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find(at(line, seed) +
+                     "Random number generation: It is required that all "
+                     "the random seeds of this fix insert/pack, the random seed of particle "
+                     "distribution fix (id pdd1)") != std::string::npos);
+  }
+}
+
+TEST_CASE("insertion: counts beyond LIGGGHTS' int are located input errors, not exit 70") {
+  const std::string line =
+      "fix ins all insert/pack seed 32452867 distributiontemplate pdd1 region ins "
+      "particles_in_region 100000000000";
+  const auto r = run_line(line);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find(at(line, "100000000000") + "particles_in_region must be at most 2147483647") !=
+        std::string::npos);
+  // A mass target worth more particles than that is found at the insertion, still located.
+  const auto m = run_line(
+      "fix ins all insert/pack seed 32452867 distributiontemplate pdd1 overlapcheck no "
+      "region ins mass_in_region 1e12");
+  CHECK(m.exit_code == 3);
+  CHECK(m.err.find("in.bad:22:1: error: fix ins insert/pack: ") != std::string::npos);
+  CHECK(m.err.find("more than the 2147483647 one insertion may place") != std::string::npos);
+}
