@@ -1,0 +1,50 @@
+#pragma once
+// `fix ID group insert/rate/region seed S distributiontemplate D nparticles N | mass M
+// particlerate R | massrate R insert_every N [vel constant vx vy vz] [omega constant wx wy wz]
+// [overlapcheck yes|no] [all_in yes|no] [maxattempt n] [start step] [verbose yes|no]
+// region R [ntry_mc n]`: a steady feed into a region. Every N steps it places rate·N·dt
+// particles (fractions carry over) at random non-overlapping positions in the region, larger
+// ones first, until the total is reached: insert/pack's placement at insert/stream's rate.
+// As in LIGGGHTS 3.8, insert_every is required and may not be `once`, and the shared keywords
+// come before `region` and `ntry_mc`.
+
+#include <string>
+
+#include "fix/fix_args.h"
+#include "fix/insertion.h"
+
+namespace servodem::fix {
+
+/// The shared keywords, the feed and the region.
+struct InsertRateRegionParams : InsertionParams {
+  static constexpr const char* style_name = "insert/rate/region";
+  std::string region_id;
+  SourceSpan region_span;
+  FeedRate feed;  ///< total and rate
+};
+
+InsertRateRegionParams parse_insert_rate_region(FixArgs& a);
+
+/// Inserts into the region, every period, what the feed rate owes.
+class InsertRateRegion : public InsertionStyle<InsertRateRegionParams> {
+ public:
+  using InsertionStyle::InsertionStyle;
+
+ private:
+  void init_style(core::Simulation& sim) override;
+  std::int64_t due(core::Simulation& sim) override {
+    return feed_.due(sim.dt, period_, dist_->mean_mass(), progress_);
+  }
+  InsertionVolume& volume() override { return sampler_; }
+  std::string shortfall_advice(double mass_added, double mass_wanted) const override;
+  // The feed's carry follows the shared restart state.
+  void write_style_state(core::StateWriter& out) const override { feed_.write(out); }
+  void read_style_state(core::StateReader& in, int) override { feed_.read(in, id); }
+
+  FeedRate feed_ = params_.feed;  // the feed with its carry
+  RegionSampler sampler_;
+};
+
+std::unique_ptr<core::Fix> make_insert_rate_region(FixArgs& a);
+
+}  // namespace servodem::fix
