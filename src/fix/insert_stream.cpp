@@ -103,8 +103,7 @@ bool FacePrism::prepare(double r, bool /*all_in*/) {
   return s_lo_ <= s_hi_;
 }
 
-bool FacePrism::sample(RandomPark& rng, const core::Box& box, double /*r*/, bool /*all_in*/,
-                       Vec3& x) {
+bool FacePrism::sample(RandomPark& rng, const core::Box& box, double r, bool /*all_in*/, Vec3& x) {
   const double pick = rng.uniform() * cumulative_area_.back();
   const std::size_t tri = static_cast<std::size_t>(std::min<std::ptrdiff_t>(
       std::lower_bound(cumulative_area_.begin(), cumulative_area_.end(), pick) -
@@ -118,6 +117,10 @@ bool FacePrism::sample(RandomPark& rng, const core::Box& box, double /*r*/, bool
   const Vec3& a = corners_[3 * tri];
   const Vec3 q = a + u * (corners_[3 * tri + 1] - a) + v * (corners_[3 * tri + 2] - a);
   x = wrap_into_box(box, q + rng.uniform(s_lo_, s_hi_) * back_);
+  // As LIGGGHTS: a centre outside the box or closer than r to its faces is a failed attempt.
+  if (box.defined)
+    for (int d = 0; d < 3; ++d)
+      if (x[d] - box.lo[d] < r || box.hi[d] - x[d] < r) return false;
   return true;
 }
 
