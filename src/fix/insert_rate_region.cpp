@@ -70,6 +70,7 @@ InsertRateRegionParams parse_insert_rate_region(FixArgs& a) {
 }
 
 void InsertRateRegion::init_style(core::Simulation& sim) {
+  feed_.check_total(dist_->mean_mass(), me(), params_.command_span);
   sampler_.init(sim, params_.region_id, params_.region_span, me());
   period_ = params_.every;
 }

@@ -130,6 +130,7 @@ void InsertStream::init_style(core::Simulation& sim) {
   if (!face)
     setup_error(fmt::format("{}: mesh '{}' no longer exists", me, params_.face_id),
                 params_.face_span);
+  feed_.check_total(dist_->mean_mass(), me, params_.command_span);
   prism_.set_overlapcheck(params_.overlapcheck);
   prism_.set_max_radius(dist_->max_radius());
   const double vn = prism_.init(*face, params_.velocity, params_.extrude_length, me,

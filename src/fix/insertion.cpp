@@ -313,13 +313,28 @@ std::int64_t FeedRate::due(double dt, std::int64_t every, double mean_mass,
   const double unit = by_mass ? mean_mass : 1.0;
   std::int64_t wanted = static_cast<std::int64_t>(std::floor(amount / unit));
   carry = amount - static_cast<double>(wanted) * unit;
-  const double done = by_mass ? progress.mass_inserted : static_cast<double>(progress.inserted);
-  const std::int64_t left = static_cast<std::int64_t>(std::ceil((total - done) / unit - 1e-9));
+  // The total is a particle count, as in LIGGGHTS: a mass gives floor(mass / mean mass)
+  // particles, whatever the masses of those inserted add up to.
+  const std::int64_t left = total_count(mean_mass) - progress.inserted;
   if (wanted >= left) {
     wanted = std::max<std::int64_t>(0, left);
     progress.finished = true;
   }
   return wanted;
+}
+
+void FeedRate::check_total(double mean_mass, const std::string& me, const SourceSpan& span) const {
+  if (by_mass && !(total / mean_mass <= static_cast<double>(kMaxInsertionCount)))
+    setup_error(fmt::format("{}: mass {:g} kg is {:.3g} particles, more than the {} an insertion "
+                            "fix may insert (LIGGGHTS counts them in an int)",
+                            me, total, total / mean_mass, kMaxInsertionCount),
+                span);
+}
+
+std::int64_t FeedRate::total_count(double mean_mass) const {
+  if (!by_mass) return static_cast<std::int64_t>(total);
+  const double n = std::floor(total / mean_mass * (1.0 + 1e-12));
+  return static_cast<std::int64_t>(std::min(n, static_cast<double>(kMaxInsertionCount)));
 }
 
 void FeedRate::write(core::StateWriter& out) const { out.put_double(carry); }

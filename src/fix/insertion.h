@@ -123,6 +123,10 @@ struct FeedRate {
   /// Particles due for an insertion `every` steps of `dt` [s] after the last; marks
   /// `progress` finished when the total is reached. mean_mass [kg].
   std::int64_t due(double dt, std::int64_t every, double mean_mass, InsertionProgress& progress);
+  /// The total as a particle count (LIGGGHTS' ninsert): `mass` gives floor(mass / mean_mass).
+  std::int64_t total_count(double mean_mass) const;
+  /// Fails at `span` when a mass total is more particles than kMaxInsertionCount.
+  void check_total(double mean_mass, const std::string& me, const SourceSpan& span) const;
   void write(core::StateWriter& out) const;
   /// Reads the carry; `fix_id` names the fix in the error for an impossible one.
   void read(core::StateReader& in, const std::string& fix_id);

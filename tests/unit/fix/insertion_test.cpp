@@ -329,6 +329,31 @@ TEST_CASE(
   CHECK(insertions == 92);  // ceil(500 / 5.4439)
 }
 
+TEST_CASE("FeedRate: a mass total is floor(mass / mean mass) particles, as LIGGGHTS counts") {
+  fix::FeedRate feed;
+  feed.by_mass = true;
+  feed.total = 1.0;  // kg: 3 particles of mean mass 0.3 kg, however heavy those placed are
+  feed.rate = 0.45;  // kg/s: 1.5 particles per second
+  CHECK(feed.total_count(0.3) == 3);
+  fix::InsertionProgress progress;
+  const std::int64_t first = feed.due(1.0, 1, 0.3, progress);  // 1.5 owed: 1, 0.5 carried
+  CHECK(first == 1);
+  progress.inserted += first;
+  progress.mass_inserted += 0.1;  // light ones: the count, not the mass, ends the feed
+  const std::int64_t second = feed.due(1.0, 2, 0.3, progress);  // 0.5 + 3 owed, 2 left
+  CHECK(second == 2);
+  CHECK(progress.finished);
+  CHECK_THROWS_WITH(
+      [] {
+        fix::FeedRate huge;
+        huge.by_mass = true;
+        huge.total = 1e30;
+        huge.check_total(1e-6, "fix ins insert/stream", {});
+      }(),
+      doctest::Contains("fix ins insert/stream: mass 1e+30 kg is 1e+36 particles, more than the "
+                        "2147483647"));
+}
+
 TEST_CASE("RegionSampler draws inside the region, and refuses spheres too large for all_in") {
   Scene s;
   fix::RegionSampler sampler;
