@@ -36,6 +36,9 @@ class InsertRateRegion : public InsertionStyle<InsertRateRegionParams> {
     return feed_.due(sim.dt, period_, dist_->mean_mass(), progress_);
   }
   InsertionVolume& volume() override { return sampler_; }
+  std::string start_report(const core::Simulation& sim) const override {
+    return feed_.start_report(id, period_, sim.dt, dist_->mean_mass());
+  }
   std::string shortfall_advice(double mass_added, double mass_wanted) const override;
   // The feed's carry follows the shared restart state.
   void write_style_state(core::StateWriter& out) const override { feed_.write(out); }

@@ -99,6 +99,9 @@ class InsertStream : public InsertionStyle<InsertStreamParams> {
   // The feed's carry, then (version 2) the particles in flight.
   void write_style_state(core::StateWriter& out) const override;
   void read_style_state(core::StateReader& in, int version) override;
+  std::string start_report(const core::Simulation& sim) const override {
+    return feed_.start_report(id, period_, sim.dt, dist_->mean_mass());
+  }
   std::string shortfall_advice(double, double) const override;
 
   FeedRate feed_ = params_.feed;  // the feed with its carry

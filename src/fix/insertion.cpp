@@ -337,6 +337,21 @@ std::int64_t FeedRate::total_count(double mean_mass) const {
   return static_cast<std::int64_t>(std::min(n, static_cast<double>(kMaxInsertionCount)));
 }
 
+std::string FeedRate::start_report(const std::string& fix_id, std::int64_t every, double dt,
+                                   double mean_mass) const {
+  // LIGGGHTS' numbers: the rate in particles/s and kg/s, particles per insertion, the total
+  // count and its mass, and the steps from the first insertion to the last.
+  const double prate = by_mass ? rate / mean_mass : rate;
+  const double per = prate * static_cast<double>(every) * dt;
+  const std::int64_t n = total_count(mean_mass);
+  const double span =
+      static_cast<double>(n) <= per ? 0.0 : std::floor(static_cast<double>(n) / per) * every;
+  return fmt::format(
+      "INFO: Particle insertion {}: {:f} particles every {} steps - particle rate {:f}  (mass "
+      "rate {:e})\n      {} particles (mass {:e}) within {:.0f} steps",
+      fix_id, per, every, prate, prate * mean_mass, n, static_cast<double>(n) * mean_mass, span);
+}
+
 void FeedRate::write(core::StateWriter& out) const { out.put_double(carry); }
 
 void FeedRate::read(core::StateReader& in, const std::string& fix_id) {
@@ -418,6 +433,9 @@ void Insertion::init(core::Simulation& sim) {
     shift_steps(sim, delta);
   }
   last_step_ = sim.step;
+  // LIGGGHTS' report of what the fix will insert, once per fix (its setup_flag).
+  if (!start_reported_ && shared_.verbose) sim.console.to_both(start_report(sim) + "\n");
+  start_reported_ = true;
   // A schedule still behind the current step (a version-1 restart) catches up.
   if (!progress_.finished && progress_.next_step <= sim.step) {
     if (period_ > 0)

@@ -125,6 +125,10 @@ struct FeedRate {
   std::int64_t due(double dt, std::int64_t every, double mean_mass, InsertionProgress& progress);
   /// The total as a particle count (LIGGGHTS' ninsert): `mass` gives floor(mass / mean_mass).
   std::int64_t total_count(double mean_mass) const;
+  /// LIGGGHTS' run-start report of a feed inserting every `every` steps of `dt` [s];
+  /// mean_mass [kg].
+  std::string start_report(const std::string& fix_id, std::int64_t every, double dt,
+                           double mean_mass) const;
   /// Fails at `span` when a mass total is more particles than kMaxInsertionCount.
   void check_total(double mean_mass, const std::string& me, const SourceSpan& span) const;
   void write(core::StateWriter& out) const;
@@ -207,6 +211,12 @@ class Insertion : public core::Fix {
   /// The end of the "less insertions than requested" warning, after "... particles inserted";
   /// mass_added and mass_wanted [kg].
   virtual std::string shortfall_advice(double mass_added, double mass_wanted) const = 0;
+  /// The line printed at the first run set-up (LIGGGHTS' print_stats_start); insert/pack's
+  /// by default.
+  virtual std::string start_report(const core::Simulation&) const {
+    return "INFO: Particle insertion " + id + ": inserting every " + std::to_string(period_) +
+           " steps";
+  }
   /// Called for each particle placed, with its local index (e.g. to mark it in insertion).
   virtual void on_placed(core::Simulation&, std::size_t) {}
   /// Shifts the style's own step-numbered state by `delta` [steps] after reset_timestep.
@@ -224,6 +234,7 @@ class Insertion : public core::Fix {
   /// another step follows a reset_timestep, which shifts the schedule as in LIGGGHTS. -1:
   /// unknown (a version-1 restart).
   std::int64_t last_step_ = -1;
+  bool start_reported_ = false;
 };
 
 /// An insertion style built from its params struct P: P derives from InsertionParams and names

@@ -97,6 +97,8 @@ TEST_CASE("insert/pack prints LIGGGHTS' per-insertion report, and verbose no sil
  - a total of 766 particle templates \(mass \d\.\d{6}e-01\) inserted so far\.
 )")));
   CHECK(r.log.find(report) != std::string::npos);
+  // At the run's set-up, as LIGGGHTS' print_stats_start.
+  CHECK(r.out.find("INFO: Particle insertion ins: inserting every 0 steps\n") < at);
 
   std::string quiet = pack_script(block, "no", 0.3);
   quiet.replace(quiet.find("overlapcheck yes"), 16, "overlapcheck yes verbose no");

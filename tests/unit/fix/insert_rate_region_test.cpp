@@ -116,6 +116,12 @@ TEST_CASE("insert/rate/region feeds rate x insert_every x dt particles per inser
   CHECK(s.sim.particles.size() == 250);  // the total stops the feed
   CHECK(f.inserted() == 250);
   const std::string out = s.screen_text();
+  // LIGGGHTS' run-start report, printed by init.
+  CHECK(out.rfind("INFO: Particle insertion ins: 100.000000 particles every 1000 steps - particle "
+                  "rate 10000.000000  (mass rate ",
+                  0) == 0);
+  CHECK(out.find(")\n      250 particles (mass ") != std::string::npos);
+  CHECK(out.find(") within 2000 steps\n") != std::string::npos);
   CHECK(out.find("INFO: Particle insertion ins: inserted 100 particle templates (mass ") !=
         std::string::npos);
   CHECK(out.find(") at step 1001\n - a total of 200 particle templates (mass ") !=
