@@ -434,7 +434,7 @@ void Insertion::init(core::Simulation& sim) {
   }
   last_step_ = sim.step;
   // LIGGGHTS' report of what the fix will insert, once per fix (its setup_flag).
-  if (!start_reported_ && shared_.verbose) sim.console.to_both(start_report(sim) + "\n");
+  if (!start_reported_) sim.console.to_both(start_report(sim) + "\n");
   start_reported_ = true;
   // A schedule still behind the current step (a version-1 restart) catches up.
   if (!progress_.finished && progress_.next_step <= sim.step) {

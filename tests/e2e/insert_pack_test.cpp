@@ -82,7 +82,7 @@ TEST_CASE("insert/pack places as many as LIGGGHTS 3.8 where the target does not 
   CHECK(c <= 283);
 }
 
-TEST_CASE("insert/pack prints LIGGGHTS' per-insertion report, and verbose no silences it") {
+TEST_CASE("insert/pack prints LIGGGHTS' reports, and verbose no silences the per-insertion one") {
   e2e::TempDir dir;
   dir.write("in.pack", pack_script(block, "no", 0.3));
   const auto r = e2e::run(dir, {"-in", "in.pack"});
@@ -105,5 +105,7 @@ TEST_CASE("insert/pack prints LIGGGHTS' per-insertion report, and verbose no sil
   dir.write("in.quiet", quiet);
   const auto q = e2e::run(dir, {"-in", "in.quiet"});
   REQUIRE(q.exit_code == 0);
-  CHECK(q.out.find("INFO: Particle insertion") == std::string::npos);
+  CHECK(q.out.find("INFO: Particle insertion ins: inserted") == std::string::npos);
+  // LIGGGHTS prints its run-start line whatever verbose says.
+  CHECK(q.out.find("INFO: Particle insertion ins: inserting every 0 steps") != std::string::npos);
 }
