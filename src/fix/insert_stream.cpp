@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include "fix/mesh_surface.h"
 #include "util/error.h"
@@ -58,6 +61,8 @@ double FacePrism::init(const MeshSurface& face, const Vec3& velocity, double dep
     setup_error(fmt::format("{}: insertion face '{}' has no triangles", me, face_id), span);
   corners_.clear();
   cumulative_area_.clear();
+  // The rim: edges of one triangle only.
+  std::map<std::pair<std::array<double, 3>, std::array<double, 3>>, int> edge_count;
   double area = 0;
   Vec3 n0;
   for (int t = 0; t < m.size(); ++t) {
@@ -71,6 +76,10 @@ double FacePrism::init(const MeshSurface& face, const Vec3& velocity, double dep
                               me, face_id, t + 1),
                   span);
     corners_.insert(corners_.end(), {a, b, c});
+    for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
+      const auto key = std::minmax(std::array{p.x, p.y, p.z}, std::array{q.x, q.y, q.z});
+      ++edge_count[{key.first, key.second}];
+    }
     area += 0.5 * len;
     cumulative_area_.push_back(area);
   }
@@ -80,6 +89,10 @@ double FacePrism::init(const MeshSurface& face, const Vec3& velocity, double dep
         fmt::format("{}: the insertion velocity must have a non-zero component normal to face '{}'",
                     me, face_id),
         span);
+  rim_.clear();
+  for (const auto& [edge, count] : edge_count)
+    if (count == 1)
+      for (const auto& e : {edge.first, edge.second}) rim_.push_back(Vec3{e[0], e[1], e[2]});
   back_ = vn > 0 ? -1.0 * n0 : n0;
   depth_ = depth;
   return std::abs(vn);
@@ -103,7 +116,7 @@ bool FacePrism::prepare(double r, bool /*all_in*/) {
   return s_lo_ <= s_hi_;
 }
 
-bool FacePrism::sample(RandomPark& rng, const core::Box& box, double r, bool /*all_in*/, Vec3& x) {
+Vec3 FacePrism::face_point(RandomPark& rng) const {
   const double pick = rng.uniform() * cumulative_area_.back();
   const std::size_t tri = static_cast<std::size_t>(std::min<std::ptrdiff_t>(
       std::lower_bound(cumulative_area_.begin(), cumulative_area_.end(), pick) -
@@ -115,7 +128,25 @@ bool FacePrism::sample(RandomPark& rng, const core::Box& box, double r, bool /*a
     v = 1.0 - v;
   }
   const Vec3& a = corners_[3 * tri];
-  const Vec3 q = a + u * (corners_[3 * tri + 1] - a) + v * (corners_[3 * tri + 2] - a);
+  return a + u * (corners_[3 * tri + 1] - a) + v * (corners_[3 * tri + 2] - a);
+}
+
+bool FacePrism::within(const Vec3& q, double r) const {
+  for (std::size_t k = 0; k + 1 < rim_.size(); k += 2) {
+    const Vec3 e = rim_[k + 1] - rim_[k];
+    const double t = std::clamp(dot(q - rim_[k], e) / norm2(e), 0.0, 1.0);
+    if (norm2(q - (rim_[k] + t * e)) < r * r) return false;
+  }
+  return true;
+}
+
+bool FacePrism::sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) {
+  Vec3 q = face_point(rng);
+  // all_in: as LIGGGHTS, points of the face at least r from its rim, redrawn (not attempts).
+  for (int draw = 0; all_in && !within(q, r); ++draw) {
+    if (draw == 100000) return false;
+    q = face_point(rng);
+  }
   x = wrap_into_box(box, q + rng.uniform(s_lo_, s_hi_) * back_);
   // As LIGGGHTS: a centre outside the box or closer than r to its faces is a failed attempt.
   if (box.defined)

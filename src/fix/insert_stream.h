@@ -1,9 +1,10 @@
 #pragma once
 // `fix ID group insert/stream seed S distributiontemplate D nparticles N | mass M
-// particlerate R | massrate R [insert_every N] insertion_face MESH extrude_length L
-// [vel constant vx vy vz] [omega constant wx wy wz] [overlapcheck yes|no] [all_in yes|no]
-// [maxattempt n] [start step] [verbose yes|no]`: a steady stream of particles entering
-// through a planar mesh face.
+// particlerate R | massrate R [insert_every N] [vel constant vx vy vz]
+// [omega constant wx wy wz] [overlapcheck yes|no] [all_in yes|no] [maxattempt n] [start step]
+// [verbose yes|no] insertion_face MESH extrude_length L`: a steady stream of particles entering
+// through a planar mesh face (seed first, the shared keywords before insertion_face, as
+// LIGGGHTS reads them). all_in keeps the centres r inside the face's rim.
 //
 // Every N steps it places rate·N·dt particles (fractions carry over) in the right prism behind
 // the face, depths r..L+r along its normal (r..L-r without overlapcheck). Without insert_every,
@@ -43,12 +44,17 @@ class FacePrism final : public InsertionVolume {
   double depth_of(const Vec3& x) const { return dot(x - corners_.front(), back_); }
   /// The unit normal pointing through the face in the direction of the stream.
   Vec3 forward() const { return -1.0 * back_; }
+  /// With all_in, only points of the face at least r from its rim (LIGGGHTS' "within").
   bool sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) override;
 
  private:
   // Triangle corners, cumulative areas for area-weighted sampling, and the unit normal
   // pointing back into the prism.
+  Vec3 face_point(RandomPark& rng) const;
+  bool within(const Vec3& q, double r) const;  // q at least r from the rim
+
   std::vector<Vec3> corners_;
+  std::vector<Vec3> rim_;  // boundary edges, two ends each
   std::vector<double> cumulative_area_;
   Vec3 back_;
   double depth_ = 0;  // [m]

@@ -155,3 +155,22 @@ TEST_CASE("insert/stream goes on inserting after read_restart and reset_timestep
         std::string::npos);
   CHECK(scenes::parse_data(dir.read("second.data")).atoms.size() == 160);
 }
+
+TEST_CASE("insert/stream all_in yes keeps the particles r inside the face's rim") {
+  e2e::TempDir dir;
+  dir.write("face.stl", scenes::insertion_face_stl);
+  std::string script = stream_script;
+  script.replace(script.find("overlapcheck yes"), 16, "overlapcheck yes all_in yes");
+  script.replace(script.find("run 1000"), 8, "run 1");
+  dir.write("in.stream", script);
+  const auto r = e2e::run(dir, {"-in", "in.stream"});
+  INFO(r.out, r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto f = scenes::parse_data(dir.read("out.data"));
+  REQUIRE(f.atoms.size() == 20);
+  for (const auto& s : f.atoms)
+    for (int d = 0; d < 2; ++d) {  // the face is the square 0..0.05 m; r 1 mm
+      CHECK(s.x[d] >= 0.001);
+      CHECK(s.x[d] <= 0.049);
+    }
+}
