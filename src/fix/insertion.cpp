@@ -1,10 +1,13 @@
 #include "fix/insertion.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "fix/particletemplate_sphere.h"
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -129,9 +132,36 @@ std::size_t add_inserted_particle(core::Simulation& sim, const DistributionEntry
 
 bool InsertionKeywords::parse(const std::string& kw, InsertionParams& p) {
   script::ArgReader& args = a_.args;
+  p.command_span = args.command().span;
+  const bool first = first_;
+  first_ = false;
+  if (first && kw != "seed")
+    args.fail(
+        args.previous(),
+        fmt::format(
+            "{}: expecting keyword 'seed' first (LIGGGHTS reads the seed as the first keyword)",
+            style_));
+  static const std::vector<std::string> shared = {"seed",         "distributiontemplate",
+                                                  "vel",          "omega",
+                                                  "insert_every", "start",
+                                                  "overlapcheck", "all_in",
+                                                  "maxattempt",   "verbose",
+                                                  "nparticles",   "mass",
+                                                  "particlerate", "massrate"};
+  const bool is_shared = std::find(shared.begin(), shared.end(), kw) != shared.end();
+  if (!is_shared && first_style_kw_.empty()) first_style_kw_ = kw;
+  if (is_shared && !first_style_kw_.empty())
+    args.fail(args.previous(),
+              fmt::format("{}: '{}' must come before '{}': LIGGGHTS 3.8 reads the insertion "
+                          "keywords shared by all insert styles only before the style's own ({})",
+                          style_, kw, first_style_kw_,
+                          kw == "distributiontemplate" ? "have to define a 'distributiontemplate'"
+                                                       : "unknown keyword"));
   if (kw == "seed") {
     p.seed = args.integer("a seed (a prime > 10000)");
+    seed_word_ = args.previous();
     if (const std::string e = seed_error(p.seed); !e.empty()) args.fail(args.previous(), e);
+    seed_ = p.seed;
     have_seed_ = true;
   } else if (kw == "distributiontemplate") {
     const script::Word& w = args.next("a particledistribution fix ID");
@@ -144,6 +174,7 @@ bool InsertionKeywords::parse(const std::string& kw, InsertionParams& p) {
     }
     p.distribution_id = w.text;
     p.distribution_span = w.span;
+    dist_id_ = w.text;
     have_dist_ = true;
   } else if (kw == "vel" || kw == "omega") {
     args.choice(fmt::format("a {} style", kw), {"constant"});
@@ -190,6 +221,27 @@ void InsertionKeywords::require(bool have, const char* what) const {
 void InsertionKeywords::require_shared() const {
   require(have_seed_, "seed");
   require(have_dist_, "distributiontemplate");
+  // LIGGGHTS' generators would draw correlated streams from equal seeds.
+  const auto* dist = dynamic_cast<const ParticleDistributionDiscrete*>(a_.sim.find_fix(dist_id_));
+  if (!dist) return;
+  std::vector<std::int64_t> seeds = {dist->seed()};
+  for (const DistributionEntry& e : dist->entries())
+    if (const auto* t = dynamic_cast<const ParticleTemplateSphere*>(a_.sim.find_fix(e.template_id)))
+      seeds.push_back(t->params().seed);
+  if (std::find(seeds.begin(), seeds.end(), seed_) == seeds.end()) return;
+  std::vector<std::int64_t> valid;
+  for (long long q : primes_above(10000, 64))
+    if (std::find(seeds.begin(), seeds.end(), q) == seeds.end() && valid.size() < 5)
+      valid.push_back(q);
+  a_.args.fail(
+      seed_word_,
+      fmt::format("Random number generation: It is required that all the random seeds of this fix "
+                  "{}, the random seed of particle distribution fix (id {}) and all random seeds "
+                  "of the particletemplate fixes it uses are different; seed {} is also used by "
+                  "{}; different seeds would be {}",
+                  style_, dist_id_, seed_,
+                  seeds.front() == seed_ ? "the distribution" : "a template",
+                  fmt::join(valid, ", ")));
 }
 
 // ---- progress and feed rate -----------------------------------------------------------------
@@ -229,6 +281,11 @@ bool FeedRate::parse(script::ArgReader& args, const std::string& kw) {
     total = kw == "nparticles" ? static_cast<double>(args.integer("a number of particles"))
                                : args.number("a mass");
     if (total < 0) args.fail(args.previous(), fmt::format("{} must be >= 0", kw));
+    if (kw == "nparticles" && total > static_cast<double>(kMaxInsertionCount))
+      args.fail(args.previous(),
+                fmt::format("nparticles must be at most {} (LIGGGHTS counts particles in an int), "
+                            "got {:.0f}",
+                            kMaxInsertionCount, total));
     if ((kw == "mass") != by_mass && rate >= 0)
       args.fail(args.previous(), "use nparticles with particlerate and mass with massrate");
     by_mass = kw == "mass";
@@ -256,13 +313,43 @@ std::int64_t FeedRate::due(double dt, std::int64_t every, double mean_mass,
   const double unit = by_mass ? mean_mass : 1.0;
   std::int64_t wanted = static_cast<std::int64_t>(std::floor(amount / unit));
   carry = amount - static_cast<double>(wanted) * unit;
-  const double done = by_mass ? progress.mass_inserted : static_cast<double>(progress.inserted);
-  const std::int64_t left = static_cast<std::int64_t>(std::ceil((total - done) / unit - 1e-9));
+  // The total is a particle count, as in LIGGGHTS: a mass gives floor(mass / mean mass)
+  // particles, whatever the masses of those inserted add up to.
+  const std::int64_t left = total_count(mean_mass) - progress.inserted;
   if (wanted >= left) {
     wanted = std::max<std::int64_t>(0, left);
     progress.finished = true;
   }
   return wanted;
+}
+
+void FeedRate::check_total(double mean_mass, const std::string& me, const SourceSpan& span) const {
+  if (by_mass && !(total / mean_mass <= static_cast<double>(kMaxInsertionCount)))
+    setup_error(fmt::format("{}: mass {:g} kg is {:.3g} particles, more than the {} an insertion "
+                            "fix may insert (LIGGGHTS counts them in an int)",
+                            me, total, total / mean_mass, kMaxInsertionCount),
+                span);
+}
+
+std::int64_t FeedRate::total_count(double mean_mass) const {
+  if (!by_mass) return static_cast<std::int64_t>(total);
+  const double n = std::floor(total / mean_mass * (1.0 + 1e-12));
+  return static_cast<std::int64_t>(std::min(n, static_cast<double>(kMaxInsertionCount)));
+}
+
+std::string FeedRate::start_report(const std::string& fix_id, std::int64_t every, double dt,
+                                   double mean_mass) const {
+  // LIGGGHTS' numbers: the rate in particles/s and kg/s, particles per insertion, the total
+  // count and its mass, and the steps from the first insertion to the last.
+  const double prate = by_mass ? rate / mean_mass : rate;
+  const double per = prate * static_cast<double>(every) * dt;
+  const std::int64_t n = total_count(mean_mass);
+  const double span =
+      static_cast<double>(n) <= per ? 0.0 : std::floor(static_cast<double>(n) / per) * every;
+  return fmt::format(
+      "INFO: Particle insertion {}: {:f} particles every {} steps - particle rate {:f}  (mass "
+      "rate {:e})\n      {} particles (mass {:e}) within {:.0f} steps",
+      fix_id, per, every, prate, prate * mean_mass, n, static_cast<double>(n) * mean_mass, span);
 }
 
 void FeedRate::write(core::StateWriter& out) const { out.put_double(carry); }
@@ -301,8 +388,20 @@ bool RegionSampler::prepare(double r, bool all_in) {
 }
 
 bool RegionSampler::sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) {
-  x = wrap_into_box(box, rng.point_in(slo_, shi_));
-  return all_in ? region_->contains_sphere(x, r) : region_->inside(x);
+  // As LIGGGHTS draws: points of the bounding box until one is in the (shrunk) region; these
+  // draws are not attempts. The cap only guards a region that fills almost none of its box.
+  for (int draw = 0; draw < 100000; ++draw) {
+    x = wrap_into_box(box, rng.point_in(slo_, shi_));
+    if (all_in ? region_->contains_sphere(x, r) : region_->inside(x)) {
+      // A centre closer than r to the box faces is a failed attempt (LIGGGHTS keeps new
+      // particles off the borders of its sub-domain).
+      if (!box.defined) return true;
+      for (int d = 0; d < 3; ++d)
+        if (x[d] - box.lo[d] < r || box.hi[d] - x[d] < r) return false;
+      return true;
+    }
+  }
+  return false;
 }
 
 // ---- the insertion base -----------------------------------------------------------------------
@@ -312,7 +411,8 @@ Insertion::Insertion(std::string fix_id, std::string style, std::uint32_t group_
     : core::Fix(std::move(fix_id), std::move(style), group_bit),
       shared_(shared),
       rng_(shared_.seed),
-      progress_{shared_.start >= 0 ? shared_.start : step_now + 1, false, 0, 0.0, {}} {}
+      progress_{shared_.start >= 0 ? shared_.start : step_now + 1, false, 0, 0.0, {}},
+      last_step_(step_now) {}
 
 std::string Insertion::me() const { return fmt::format("fix {} {}", id, style); }
 
@@ -324,7 +424,19 @@ void Insertion::init(core::Simulation& sim) {
                 shared_.distribution_span);
   dist_->check_types(sim, me());
   init_style(sim);
-  // A schedule left behind by reset_timestep catches up with the current step.
+  // reset_timestep since the last step seen moves the schedule with the clock (LIGGGHTS'
+  // FixInsert::reset_timestep), so a restarted stream goes on inserting.
+  if (last_step_ >= 0 && last_step_ != sim.step) {
+    const std::int64_t delta = sim.step - last_step_;
+    if (!progress_.finished)
+      progress_.next_step = std::max<std::int64_t>(0, progress_.next_step + delta);
+    shift_steps(sim, delta);
+  }
+  last_step_ = sim.step;
+  // LIGGGHTS' report of what the fix will insert, once per fix (its setup_flag).
+  if (!start_reported_) sim.console.to_both(start_report(sim) + "\n");
+  start_reported_ = true;
+  // A schedule still behind the current step (a version-1 restart) catches up.
   if (!progress_.finished && progress_.next_step <= sim.step) {
     if (period_ > 0)
       progress_.next_step += ((sim.step - progress_.next_step) / period_ + 1) * period_;
@@ -334,6 +446,7 @@ void Insertion::init(core::Simulation& sim) {
 }
 
 bool Insertion::pre_exchange(core::Simulation& sim) {
+  last_step_ = sim.step;
   if (progress_.finished || sim.step != progress_.next_step) return false;
   if (period_ > 0)
     progress_.next_step += period_;
@@ -345,6 +458,11 @@ bool Insertion::pre_exchange(core::Simulation& sim) {
 std::int64_t Insertion::insert(core::Simulation& sim) {
   const std::int64_t wanted = due(sim);
   if (wanted <= 0) return 0;
+  if (wanted > kMaxInsertionCount)
+    setup_error(fmt::format("{}: {} particles due at step {}, more than the {} one insertion may "
+                            "place (LIGGGHTS counts them in an int): lower the target or the rate",
+                            me(), wanted, sim.step, kMaxInsertionCount),
+                shared_.command_span);
   const std::vector<std::int64_t> counts = dist_->split(wanted, progress_.per_template);
   core::Particles& p = sim.particles;
   InsertionVolume& where = volume();
@@ -370,33 +488,50 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
     };
     std::size_t nearby = 0;
     for (std::size_t i = 0; i < p.size(); ++i) nearby += near(i);
+    // Sized for what is wanted, up to a million more: a larger wish rarely all fits.
     grid.reset(sim.box, lo, hi, r_new + std::max(r_old, r_new),
-               nearby + static_cast<std::size_t>(wanted));
+               nearby + static_cast<std::size_t>(std::min<std::int64_t>(wanted, 1 << 20)));
     for (std::size_t i = 0; i < p.size(); ++i)
       if (near(i)) grid.add(p.x[i], p.radius[i]);
   }
 
+  // The attempts are a budget for the whole insertion (maxattempt per particle wanted), spent
+  // largest particles first, as LIGGGHTS spends them: a particle that finds room early leaves
+  // attempts to those placed into the denser packing later.
   std::int64_t added = 0;
   double mass_added = 0;
   const auto& entries = dist_->entries();
-  for (std::size_t t = 0; t < entries.size(); ++t) {
+  const std::int64_t budget = wanted > std::numeric_limits<std::int64_t>::max() / shared_.maxattempt
+                                  ? std::numeric_limits<std::int64_t>::max()
+                                  : wanted * shared_.maxattempt;
+  std::int64_t tries = 0;
+  bool exhausted = false;
+  for (std::size_t t = 0; t < entries.size() && !exhausted; ++t) {
     const DistributionEntry& e = entries[t];
+    if (counts[t] == 0) continue;
     const bool room = where.prepare(e.radius, shared_.all_in);
-    for (std::int64_t k = 0; k < counts[t] && room; ++k) {
-      for (int attempt = 0; attempt < shared_.maxattempt; ++attempt) {
+    for (std::int64_t k = 0; k < counts[t] && room && !exhausted; ++k) {
+      bool placed = false;
+      while (!placed && !(exhausted = tries >= budget)) {
+        ++tries;
         Vec3 x;
         if (!where.sample(rng_, sim.box, e.radius, shared_.all_in, x)) continue;
         if (shared_.overlapcheck && grid.overlaps(x, e.radius)) continue;
         if (shared_.overlapcheck) grid.add(x, e.radius);
-        add_inserted_particle(sim, e, x, groupbit, shared_.velocity, shared_.omega);
+        on_placed(sim, add_inserted_particle(sim, e, x, groupbit, shared_.velocity, shared_.omega));
         ++added;
         mass_added += e.mass;
-        break;
+        placed = true;
       }
     }
   }
   progress_.inserted += added;
   progress_.mass_inserted += mass_added;
+  if (shared_.verbose)
+    sim.console.to_both(
+        fmt::format("INFO: Particle insertion {}: inserted {} particle templates (mass {:e}) at "
+                    "step {}\n - a total of {} particle templates (mass {:e}) inserted so far.\n",
+                    id, added, mass_added, sim.step, progress_.inserted, progress_.mass_inserted));
   if (added < wanted) {
     double mass_wanted = 0;
     for (std::size_t t = 0; t < entries.size(); ++t)
@@ -406,22 +541,27 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
         "inserted{})",
         me(), sim.step, added, wanted, shortfall_advice(mass_added, mass_wanted)));
   }
-  if (shared_.verbose)
-    sim.console.to_both(fmt::format("{}: inserted {} particles ({:.6g} kg) at step {}\n", me(),
-                                    added, mass_added, sim.step));
   return added;
 }
 
 void Insertion::write_restart(core::StateWriter& out) const {
   rng_.write(out);
   progress_.write(out);
+  out.put_i64(last_step_);
   write_style_state(out);
 }
 
-void Insertion::read_restart(core::StateReader& in, int /*version*/) {
+void Insertion::read_restart(core::StateReader& in, int version) {
   rng_.read(in);
   progress_.read(in);
-  read_style_state(in);
+  last_step_ = -1;
+  if (version >= 2) {
+    last_step_ = in.get_i64();
+    if (last_step_ < -1 || last_step_ > (std::int64_t{1} << 62))
+      io_error(
+          fmt::format("{}: fix {} holds an impossible last step {}", in.what(), id, last_step_));
+  }
+  read_style_state(in, version);
 }
 
 }  // namespace servodem::fix

@@ -58,11 +58,12 @@ struct InsertionParams {
   std::int64_t every = 0;   ///< insertion period [steps]; 0 = the style's default
   std::int64_t start = -1;  ///< first insertion step; -1 = the next step
   bool overlapcheck = true;
-  bool all_in = false;  ///< keep whole particles inside the sampled volume
-  int maxattempt = 50;  ///< random positions tried per particle
-  Vec3 velocity;        ///< [m/s]
-  Vec3 omega;           ///< [rad/s]
-  bool verbose = false;
+  bool all_in = false;      ///< keep whole particles inside the sampled volume
+  int maxattempt = 50;      ///< random positions tried per particle
+  Vec3 velocity;            ///< [m/s]
+  Vec3 omega;               ///< [rad/s]
+  SourceSpan command_span;  ///< the fix command, for errors found at insertion time
+  bool verbose = true;      ///< print the per-insertion report line (LIGGGHTS' default)
 };
 
 /// Reads the shared keywords of one insertion style and checks the required ones.
@@ -72,11 +73,13 @@ class InsertionKeywords {
   /// `insert_every once` (stored as every = 0).
   InsertionKeywords(FixArgs& a, std::string style, bool every_once)
       : a_(a), style_(std::move(style)), every_once_(every_once) {}
-  /// Reads the value of `kw` into p if it is a shared keyword; false if it is not one.
+  /// Reads the value of `kw` into p if it is a shared keyword; false if it is not one. As in
+  /// LIGGGHTS, `seed` comes first and the shared keywords before the style's own.
   bool parse(const std::string& kw, InsertionParams& p);
   /// Fails at the command with "STYLE: missing 'what'" unless `have`.
   void require(bool have, const char* what) const;
-  /// Fails unless seed and distributiontemplate were given.
+  /// Fails unless seed and distributiontemplate were given, and unless the seed differs from
+  /// the distribution's and its templates' (LIGGGHTS' rule).
   void require_shared() const;
 
  private:
@@ -84,7 +87,15 @@ class InsertionKeywords {
   std::string style_;
   bool every_once_;
   bool have_seed_ = false, have_dist_ = false;
+  script::Word seed_word_;
+  std::int64_t seed_ = 0;
+  std::string dist_id_, first_style_kw_;
+  bool first_ = true;
 };
+
+/// The most particles one insertion fix may insert in total or at once: LIGGGHTS holds the
+/// counts in an int.
+inline constexpr std::int64_t kMaxInsertionCount = 2147483647;
 
 /// What every insertion fix carries from one insertion to the next, and into restart files.
 struct InsertionProgress {
@@ -112,6 +123,14 @@ struct FeedRate {
   /// Particles due for an insertion `every` steps of `dt` [s] after the last; marks
   /// `progress` finished when the total is reached. mean_mass [kg].
   std::int64_t due(double dt, std::int64_t every, double mean_mass, InsertionProgress& progress);
+  /// The total as a particle count (LIGGGHTS' ninsert): `mass` gives floor(mass / mean_mass).
+  std::int64_t total_count(double mean_mass) const;
+  /// LIGGGHTS' run-start report of a feed inserting every `every` steps of `dt` [s];
+  /// mean_mass [kg].
+  std::string start_report(const std::string& fix_id, std::int64_t every, double dt,
+                           double mean_mass) const;
+  /// Fails at `span` when a mass total is more particles than kMaxInsertionCount.
+  void check_total(double mean_mass, const std::string& me, const SourceSpan& span) const;
   void write(core::StateWriter& out) const;
   /// Reads the carry; `fix_id` names the fix in the error for an impossible one.
   void read(core::StateReader& in, const std::string& fix_id);
@@ -127,7 +146,8 @@ class InsertionVolume {
   /// none fits.
   virtual bool prepare(double r, bool all_in) = 0;
   /// Draws one position into x [m] (wrapped into the box); false if it is rejected before
-  /// the overlap check (a failed attempt).
+  /// the overlap check (a failed attempt). Draws that miss the volume itself are redrawn and
+  /// are not attempts.
   virtual bool sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) = 0;
 };
 
@@ -162,6 +182,9 @@ class Insertion : public core::Fix {
   }
 
   bool has_restart_state() const override { return true; }
+  /// 2 adds the last step seen (so a later reset_timestep shifts the schedule) and the style's
+  /// version-2 state; version 1 is still read.
+  int restart_version() const override { return 2; }
   void write_restart(core::StateWriter& out) const override;
   void read_restart(core::StateReader& in, int version) override;
 
@@ -188,15 +211,30 @@ class Insertion : public core::Fix {
   /// The end of the "less insertions than requested" warning, after "... particles inserted";
   /// mass_added and mass_wanted [kg].
   virtual std::string shortfall_advice(double mass_added, double mass_wanted) const = 0;
-  /// The style's own restart state, after the shared one.
+  /// The line printed at the first run set-up (LIGGGHTS' print_stats_start); insert/pack's
+  /// by default.
+  virtual std::string start_report(const core::Simulation&) const {
+    return "INFO: Particle insertion " + id + ": inserting every " + std::to_string(period_) +
+           " steps";
+  }
+  /// Called for each particle placed, with its local index (e.g. to mark it in insertion).
+  virtual void on_placed(core::Simulation&, std::size_t) {}
+  /// Shifts the style's own step-numbered state by `delta` [steps] after reset_timestep.
+  virtual void shift_steps(core::Simulation&, std::int64_t /*delta*/) {}
+  /// The style's own restart state, after the shared one; `version` as written.
   virtual void write_style_state(core::StateWriter&) const {}
-  virtual void read_style_state(core::StateReader&) {}
+  virtual void read_style_state(core::StateReader&, int /*version*/) {}
 
   InsertionParams shared_;
   ParticleDistributionDiscrete* dist_ = nullptr;
   RandomPark rng_;
   InsertionProgress progress_;
   std::int64_t period_ = 0;  ///< steps between insertions (set by init_style); 0: once
+  /// The step the schedule last saw (creation or the last step run); a run starting at
+  /// another step follows a reset_timestep, which shifts the schedule as in LIGGGHTS. -1:
+  /// unknown (a version-1 restart).
+  std::int64_t last_step_ = -1;
+  bool start_reported_ = false;
 };
 
 /// An insertion style built from its params struct P: P derives from InsertionParams and names

@@ -203,7 +203,7 @@ TEST_CASE("insert/pack is deterministic and its state survives a restart") {
   Scene b;
   fix::InsertPack& ib = b.add_pack(300);
   core::StateReader r(w.bytes().data(), w.bytes().size(), "test");
-  ib.read_restart(r, 1);
+  ib.read_restart(r, ib.restart_version());
   CHECK(r.remaining() == 0);
   CHECK(ib.inserted() == 300);
   a.sim.particles = core::Particles{};
@@ -211,6 +211,55 @@ TEST_CASE("insert/pack is deterministic and its state survives a restart") {
   REQUIRE(ib.insert(b.sim) == 300);
   for (std::size_t i = 0; i < 300; ++i) CHECK(b.sim.particles.x[i] == a.sim.particles.x[i]);
   CHECK(!(a.sim.particles.x[0] == first));
+}
+
+TEST_CASE("insertion restart state: version 2 adds the last step seen, version 1 still reads") {
+  Scene a;
+  fix::InsertPack& ia = a.add_pack(30);
+  a.sim.step = 1;
+  REQUIRE(ia.pre_exchange(a.sim));
+  core::StateWriter w;
+  ia.write_restart(w);
+  CHECK(ia.restart_version() == 2);
+  // Version 1 is the same bytes without the trailing last step (insert/pack has no more).
+  std::vector<std::uint8_t> v1(w.bytes().begin(), w.bytes().end() - 8);
+  Scene b;
+  fix::InsertPack& ib = b.add_pack(30);
+  core::StateReader r(v1.data(), v1.size(), "old");
+  ib.read_restart(r, 1);
+  CHECK(r.remaining() == 0);
+  CHECK(ib.inserted() == 30);
+  CHECK(ib.next_step() == ia.next_step());
+}
+
+TEST_CASE("reset_timestep between runs moves the insertion schedule with the clock") {
+  // As LIGGGHTS' FixInsert::reset_timestep: the next insertion keeps its distance from the
+  // current step, also through a restart file.
+  Scene t;
+  fix::InsertPackParams p;
+  p.seed = 32452867;
+  p.distribution_id = "pdd";
+  p.region_id = "ins";
+  p.target = fix::PackTarget::count;
+  p.target_value = 10;
+  p.every = 25;
+  fix::InsertPack ins("ins", 1u, p, 0);
+  ins.init(t.sim);
+  for (t.sim.step = 1; t.sim.step <= 40; ++t.sim.step) ins.pre_exchange(t.sim);
+  t.sim.step = 40;
+  REQUIRE(ins.next_step() == 51);  // 1, 26, then 51
+  core::StateWriter w;
+  ins.write_restart(w);
+  fix::InsertPack back("ins", 1u, p, 0);
+  core::StateReader r(w.bytes().data(), w.bytes().size(), "test");
+  back.read_restart(r, back.restart_version());
+  t.sim.step = 1000;  // reset_timestep 0, then reset_timestep 1000
+  back.init(t.sim);
+  CHECK(back.next_step() == 1011);
+  ins.init(t.sim);  // the same in the same process
+  CHECK(ins.next_step() == 1011);
+  back.init(t.sim);  // a second run from the same step: no further shift
+  CHECK(back.next_step() == 1011);
 }
 
 TEST_CASE("insert/pack in a box periodic in x and y keeps particles apart across the boundary") {
@@ -278,6 +327,31 @@ TEST_CASE(
   CHECK(progress.finished);
   CHECK(sum == 500);
   CHECK(insertions == 92);  // ceil(500 / 5.4439)
+}
+
+TEST_CASE("FeedRate: a mass total is floor(mass / mean mass) particles, as LIGGGHTS counts") {
+  fix::FeedRate feed;
+  feed.by_mass = true;
+  feed.total = 1.0;  // kg: 3 particles of mean mass 0.3 kg, however heavy those placed are
+  feed.rate = 0.45;  // kg/s: 1.5 particles per second
+  CHECK(feed.total_count(0.3) == 3);
+  fix::InsertionProgress progress;
+  const std::int64_t first = feed.due(1.0, 1, 0.3, progress);  // 1.5 owed: 1, 0.5 carried
+  CHECK(first == 1);
+  progress.inserted += first;
+  progress.mass_inserted += 0.1;  // light ones: the count, not the mass, ends the feed
+  const std::int64_t second = feed.due(1.0, 2, 0.3, progress);  // 0.5 + 3 owed, 2 left
+  CHECK(second == 2);
+  CHECK(progress.finished);
+  CHECK_THROWS_WITH(
+      [] {
+        fix::FeedRate huge;
+        huge.by_mass = true;
+        huge.total = 1e30;
+        huge.check_total(1e-6, "fix ins insert/stream", {});
+      }(),
+      doctest::Contains("fix ins insert/stream: mass 1e+30 kg is 1e+36 particles, more than the "
+                        "2147483647"));
 }
 
 TEST_CASE("RegionSampler draws inside the region, and refuses spheres too large for all_in") {
