@@ -81,10 +81,10 @@ MaterialTable MaterialTable::build(const MaterialProperties& props, const ModelS
       setup_error("youngsModulus > 0 required (type " + std::to_string(t) + " has " + num(y) + ")");
     if (props.si_units && y < 5e6 && !props.soft_particles)
       setup_error("youngsModulus >= 5e6 required for SI units (type " + std::to_string(t) +
-                  " has " + num(y) + "; use keyword 'soft_particles yes' to override)");
+                  " has " + num(y) + "; use command 'soft_particles yes' to override)");
     if (props.si_units && y > 1e9 && !props.hard_particles)
       setup_error("youngsModulus <= 1e9 required for SI units (type " + std::to_string(t) +
-                  " has " + num(y) + "; use keyword 'hard_particles yes' to override)");
+                  " has " + num(y) + "; use command 'hard_particles yes' to override)");
     if (!(nu >= 0.0 && nu <= 0.5))
       setup_error("0 <= poissonsRatio <= 0.5 required (type " + std::to_string(t) + " has " +
                   num(nu) + ")");

@@ -114,6 +114,10 @@ class Simulation {
   double atime = 0;  ///< simulation time at step `atimestep` [s]
   std::int64_t atimestep = 0;
   bool newton_pair = true;
+  /// `hard_particles yes` / `soft_particles yes` (LIGGGHTS' top-level commands): allow
+  /// Young's moduli above 1e9 Pa / below 5e6 Pa in si units.
+  bool hard_particles = false;
+  bool soft_particles = false;
   bool ghost_velocities = false;  ///< `communicate … vel yes` (recorded for compatibility)
   LostPolicy lost_policy = LostPolicy::ignore;
   std::int64_t lost_particles = 0;

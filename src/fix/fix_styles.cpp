@@ -4,6 +4,7 @@
 #include "fix/check_timestep_gran.h"
 #include "fix/gravity.h"
 #include "fix/insert_pack.h"
+#include "fix/insert_rate_region.h"
 #include "fix/insert_stream.h"
 #include "fix/mesh_surface.h"
 #include "fix/mesh_surface_stress_servo.h"
@@ -27,6 +28,7 @@ FixStyles fix_styles() {
       {"particledistribution/discrete/numberbased", make_particledistribution_discrete_numberbased},
       {"insert/pack", make_insert_pack},
       {"insert/stream", make_insert_stream},
+      {"insert/rate/region", make_insert_rate_region},
       {"check/timestep/gran", make_check_timestep_gran},
       {"adapt", make_adapt},
       {"wall/gran", make_wall_gran},
@@ -53,7 +55,6 @@ const std::vector<std::string>& liggghts_only_fix_styles() {
                                                  "freeze",
                                                  "heat/gran",
                                                  "heat/gran/conduction",
-                                                 "insert/rate/region",
                                                  "lineforce",
                                                  "massflow/mesh",
                                                  "momentum",

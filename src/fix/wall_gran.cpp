@@ -18,7 +18,7 @@ WallGranParams parse_wall_gran(FixArgs& a) {
   p.settings = pair::parse_model_words(args);
   bool have_wall = false;
   while (!args.done()) {
-    if (pair::parse_model_settings(args, p.settings) > 0) continue;
+    if (pair::parse_model_settings(args, p.settings, &p.legacy_words) > 0) continue;
     const script::Word& w = args.peek();
     if (w.text == "primitive") {
       args.next("primitive");
@@ -119,6 +119,9 @@ WallGran::WallGran(FixArgs& a, WallGranParams params)
 }
 
 void WallGran::init(core::Simulation& sim) {
+  for (const script::Word& w : params_.legacy_words)
+    sim.console.to_both(pair::legacy_hardness_note(w));
+  params_.legacy_words.clear();  // said once
   at_location(defined_at, [&] {
     materials_ = pair::build_materials(sim, params_.settings, fmt::format("fix {} wall/gran", id));
   });

@@ -32,6 +32,7 @@ struct WallGranParams {
   // mesh
   std::vector<std::string> mesh_ids;
   std::vector<SourceSpan> mesh_spans;
+  std::vector<script::Word> legacy_words;  ///< soft_/hard_particles on the line (deprecated)
 };
 
 WallGranParams parse_wall_gran(FixArgs& a);

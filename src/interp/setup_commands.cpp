@@ -82,6 +82,14 @@ void SimulationSession::cmd_newton(Command& c) {
   c.args.expect_end();
 }
 
+void SimulationSession::cmd_hard_particles(Command& c) {
+  // LIGGGHTS' top-level switches for Young's moduli outside 5e6..1e9 Pa (si), read at run
+  // start by every contact law.
+  const bool on = c.args.choice("'yes' or 'no'", {"yes", "no"}) == "yes";
+  c.args.expect_end();
+  (c.name.text == "hard_particles" ? sim_.hard_particles : sim_.soft_particles) = on;
+}
+
 void SimulationSession::cmd_communicate(Command& c) {
   // Only matters in parallel; `vel yes` is recorded for LIGGGHTS' pair gran check.
   while (!c.args.done()) {

@@ -64,6 +64,8 @@ void SimulationSession::register_commands() {
       {"atom_modify", &SimulationSession::cmd_atom_modify, true},
       {"boundary", &SimulationSession::cmd_boundary, false},
       {"newton", &SimulationSession::cmd_newton, true},
+      {"hard_particles", &SimulationSession::cmd_hard_particles, true},
+      {"soft_particles", &SimulationSession::cmd_hard_particles, true},
       {"communicate", &SimulationSession::cmd_communicate, true},
       {"comm_modify", &SimulationSession::cmd_communicate, true},
       {"region", &SimulationSession::cmd_region, true},

@@ -49,6 +49,7 @@ class SimulationSession {
   void cmd_atom_modify(Command& c);
   void cmd_boundary(Command& c);
   void cmd_newton(Command& c);
+  void cmd_hard_particles(Command& c);  // and soft_particles
   void cmd_communicate(Command& c);
   void cmd_region(Command& c);
   void cmd_create_box(Command& c);

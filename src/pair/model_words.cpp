@@ -78,11 +78,14 @@ const std::vector<std::string>& model_setting_names() {
   return names;
 }
 
-int parse_model_settings(script::ArgReader& args, ModelSettings& s) {
+int parse_model_settings(script::ArgReader& args, ModelSettings& s,
+                         std::vector<script::Word>* legacy_words) {
   int count = 0;
   while (!args.done()) {
     bool* target = nullptr;
     const std::string& word = args.peek().text;
+    if (legacy_words && (word == "soft_particles" || word == "hard_particles"))
+      legacy_words->push_back(args.peek());
     if (word == "tangential_damping")
       target = &s.tangential_damping;
     else if (word == "limitForce")
@@ -183,10 +186,17 @@ contact::MaterialTable build_materials(const core::Simulation& sim, const ModelS
     props.has_characteristic_velocity = true;
     props.characteristic_velocity = v->values.empty() ? 0.0 : v->values[0];
   }
-  props.soft_particles = settings.soft_particles;
-  props.hard_particles = settings.hard_particles;
+  props.soft_particles = settings.soft_particles || sim.soft_particles;
+  props.hard_particles = settings.hard_particles || sim.hard_particles;
   props.si_units = sim.units == "si";
   return contact::MaterialTable::build(props, settings, ntypes, caller);
+}
+
+std::string legacy_hardness_note(const script::Word& word) {
+  return fmt::format(
+      "{}: warning: servodem extension: LIGGGHTS 3.8 rejects '{}' on this line; write the "
+      "command '{} yes' on a line of its own (before the run), which both programs read\n{}",
+      location_string(word.span), word.text, word.text, caret_excerpt(word.span));
 }
 
 }  // namespace servodem::pair

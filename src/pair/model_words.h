@@ -16,7 +16,12 @@ contact::ModelSettings parse_model_words(script::ArgReader& args);
 
 /// Reads `setting on|off` pairs (tangential_damping, limitForce, ktToKnUser, torsionTorque,
 /// tangential_reduce) while the next word is one; returns how many were read.
-int parse_model_settings(script::ArgReader& args, contact::ModelSettings& settings);
+/// `soft_particles`/`hard_particles` words on the line are servodem's older spelling of the
+/// top-level commands: their words go to `legacy_words` when given, for a note at run start.
+int parse_model_settings(script::ArgReader& args, contact::ModelSettings& settings,
+                         std::vector<script::Word>* legacy_words = nullptr);
+/// The note for such words: LIGGGHTS 3.8 rejects them there and wants the command.
+std::string legacy_hardness_note(const script::Word& word);
 
 /// The names parse_model_settings() knows (for "did you mean" in callers).
 const std::vector<std::string>& model_setting_names();

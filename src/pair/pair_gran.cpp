@@ -13,7 +13,7 @@ namespace servodem::pair {
 PairGranParams parse_pair_gran(script::ArgReader& args) {
   PairGranParams p;
   p.settings = parse_model_words(args);
-  parse_model_settings(args, p.settings);
+  parse_model_settings(args, p.settings, &p.legacy_words);
   if (!args.done()) {
     const auto& w = args.peek();
     std::vector<std::string> known = model_setting_names();
@@ -30,6 +30,8 @@ std::unique_ptr<core::PairStyle> make_pair_gran(script::ArgReader& args) {
 }
 
 void PairGran::init(core::Simulation& sim) {
+  for (const script::Word& w : params_.legacy_words) sim.console.to_both(legacy_hardness_note(w));
+  params_.legacy_words.clear();  // said once
   // Point at the pair_style line that asked for the materials, if nothing more precise.
   at_location(defined_at,
               [&] { materials_ = build_materials(sim, params_.settings, "pair_style gran"); });

@@ -10,6 +10,7 @@ namespace servodem::pair {
 
 struct PairGranParams {
   contact::ModelSettings settings;
+  std::vector<script::Word> legacy_words;  ///< soft_/hard_particles on the line (deprecated)
 };
 
 /// Parses the words after `pair_style gran`.

@@ -89,7 +89,7 @@ TEST_CASE("material range checks and their messages") {
   MaterialProperties m = two_types();
   m.youngs_modulus[0] = 1e6;
   CHECK(build_error(m, s) ==
-        "youngsModulus >= 5e6 required for SI units (type 1 has 1e+06; use keyword "
+        "youngsModulus >= 5e6 required for SI units (type 1 has 1e+06; use command "
         "'soft_particles yes' to override)");
   m.soft_particles = true;
   CHECK(build_error(m, s) == "no error");
@@ -97,7 +97,7 @@ TEST_CASE("material range checks and their messages") {
   m = two_types();
   m.youngs_modulus[1] = 48e9;
   CHECK(build_error(m, s) ==
-        "youngsModulus <= 1e9 required for SI units (type 2 has 4.8e+10; use keyword "
+        "youngsModulus <= 1e9 required for SI units (type 2 has 4.8e+10; use command "
         "'hard_particles yes' to override)");
   m.hard_particles = true;
   CHECK(build_error(m, s) == "no error");
