@@ -218,7 +218,7 @@ TEST_CASE("dumps, VTK, thermo_log and fix print on the servo_plate scene") {
       CHECK(vtk.points[k][0] == doctest::Approx(a.x).epsilon(1e-15));
       CHECK(vtk.points[k][2] == doctest::Approx(a.z).epsilon(1e-15));
     }
-    const std::string box = dir.read("post/x_200_boundingBox.vtk");
+    const std::string box = dir.read("post/x_boundingBox_200.vtk");
     CHECK(box.find(
               "DATASET RECTILINEAR_GRID\nDIMENSIONS 2 2 2\nX_COORDINATES 2 double\n-0.05 0.05\n") !=
           std::string::npos);

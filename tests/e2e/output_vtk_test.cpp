@@ -119,7 +119,7 @@ TEST_CASE("VTK's own readers load the particle, box and mesh VTK files") {
   const std::string cmd =
       "cd '" + dir.path().string() + "' && " + py +
       " check.py post/l_800.vtk:vtkPolyData:200:200:id/1,type/1,i/3,v/3,f/3,omega/3,radius/1 "
-      "post/l_800_boundingBox.vtk:vtkRectilinearGrid:8:1: "
+      "post/l_boundingBox_800.vtk:vtkRectilinearGrid:8:1: "
       "post/x_800.vtp:vtkPolyData:200:200:id/1,type/1,v/3,radius/1 "
       "post/m_800.vtk:vtkUnstructuredGrid:6:2:pressure/1,shearstress/1,area/1,v/3 "
       "> vtk.txt 2> vtk.err";

@@ -80,8 +80,8 @@ TEST_CASE("every output file is where the script says, and there is no other") {
       // outlines, mesh/stl every 20
       "out/dump/d.0.txt", "out/dump/d.10.txt", "out/dump/d.20.txt", "out/dump/d.30.txt",
       "out/vtk/p_0.vtk", "out/vtk/p_10.vtk", "out/vtk/p_20.vtk", "out/vtk/p_30.vtk",
-      "out/vtk/p.vtk.series", "out/vtk/p_0_boundingBox.vtk", "out/vtk/p_10_boundingBox.vtk",
-      "out/vtk/p_20_boundingBox.vtk", "out/vtk/p_30_boundingBox.vtk",  // as LIGGGHTS writes them
+      "out/vtk/p.vtk.series", "out/vtk/p_boundingBox_0.vtk", "out/vtk/p_boundingBox_10.vtk",
+      "out/vtk/p_boundingBox_20.vtk", "out/vtk/p_boundingBox_30.vtk",  // as LIGGGHTS writes them
       "out/mesh/lid0.stl", "out/mesh/lid20.stl",
       // print, fix print, thermo_log
       "out/print.txt", "out/fixprint.txt", "out/thermo.csv",
