@@ -191,7 +191,8 @@ void Simulation::rebuild_neighbors(bool drop_separated_history, bool restart_ski
     neighbor.ids_at_build = particles.id;  // the list's order, for the next transfer
   order_changed_ = false;
   rebuild_requested_ = false;
-  ++run_neighbor_builds;
+  // Counted as LIGGGHTS counts them: rebuilds inside the run, not the set-up or a sort's.
+  if (running && restart_skin_check) ++run_neighbor_builds;
 }
 
 void Simulation::compute_forces(bool update_history) {

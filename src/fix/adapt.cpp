@@ -1,6 +1,7 @@
 #include "fix/adapt.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 
 #include <cmath>
 
@@ -58,7 +59,17 @@ void Adapt::init(core::Simulation& sim) {
 
 bool Adapt::pre_exchange(core::Simulation& sim) {
   if (sim.step % params_.every != 0) return false;
-  return apply(sim);
+  if (!apply(sim)) return false;
+  const core::Particles& p = sim.particles;
+  if (radius_at_build_.size() != p.size()) return true;
+  double growth = 0;  // [m]
+  for (std::size_t i = 0; i < p.size(); ++i)
+    growth = std::max(growth, p.radius[i] - radius_at_build_[i]);
+  return growth > 0.25 * sim.neighbor.settings.skin;
+}
+
+void Adapt::after_rebuild(core::Simulation& sim, const core::IndexRemap&) {
+  radius_at_build_ = sim.particles.radius;
 }
 
 bool Adapt::apply(core::Simulation& sim) {
@@ -80,7 +91,6 @@ bool Adapt::apply(core::Simulation& sim) {
     p.update_mass(i);
     changed = true;
   }
-  if (changed) sim.request_rebuild();
   return changed;
 }
 

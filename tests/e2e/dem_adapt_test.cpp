@@ -46,3 +46,44 @@ write_data out.data
   const double gap = f.atoms[1].x[0] - f.atoms[0].x[0];
   CHECK(gap > 0.0036 + 1e-5);
 }
+
+TEST_CASE("fix adapt rebuilds the lists only when radii grew by more than a quarter skin") {
+  // LIGGGHTS rebuilds on motion alone, so growth does not move its rebuild steps (nor, with
+  // them, where separated pairs lose their history); servodem adds a rebuild only when a
+  // radius has grown by a quarter skin since the last build, so no contact is missed.
+  const auto builds = [](const std::string& final_diameter) {
+    e2e::TempDir dir;
+    dir.write("in.grow", R"(atom_style granular
+atom_modify map array
+boundary f f f
+units si
+region domain block 0 0.02 0 0.02 0 0.02 units box
+create_box 1 domain
+neighbor 0.0005 bin
+neigh_modify delay 0
+)" + scenes::contact_block() +
+                             R"(timestep 1e-5
+create_atoms 1 single 0.0082 0.01 0.01
+create_atoms 1 single 0.0118 0.01 0.01
+set atom 1 diameter 0.002 density 2500
+set atom 2 diameter 0.002 density 2500
+variable d atom ramp(0.002,)" +
+                             final_diameter + R"()
+fix grow all adapt 10 atom diameter v_d
+fix integr all nve/sphere
+run 1000
+)");
+    const auto r = e2e::run(dir, {"-in", "in.grow"});
+    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+    const auto at = r.log.find("Neighbor list builds = ");
+    REQUIRE(at != std::string::npos);
+    return std::stoi(r.log.substr(at + 23));
+  };
+  // Radius +0.05 mm in all, less than a quarter skin (0.125 mm): no rebuild in the run (the
+  // count, as LIGGGHTS', leaves out the set-up build and the sort's at step 1000).
+  CHECK(builds("0.0021") == 0);
+  // Radius +1 mm: a rebuild each 0.125 mm of growth (8), plus what the push apart moves.
+  const int grown = builds("0.004");
+  CHECK(grown >= 7);
+  CHECK(grown <= 12);
+}
