@@ -38,6 +38,27 @@ void Console::warning(std::string_view text) {
   to_both(fmt::format("WARNING: {}\n", text));
 }
 
+bool Console::note_once(std::string_view kind, const SourceSpan& where, std::string_view text) {
+  if (noted_.find(kind) != noted_.end()) return false;
+  noted_.emplace(kind);
+  const std::string at = location_string(where);
+  to_both(at.empty() ? fmt::format("note: {}\n", text) : fmt::format("{}: note: {}\n", at, text));
+  return true;
+}
+
+bool Console::extension_note(std::string_view kind, const SourceSpan& where) {
+  return note_once(kind, where,
+                   fmt::format("servodem extension: LIGGGHTS 3.8 rejects this ({})", kind));
+}
+
+std::string located_text(const SourceSpan& where, std::string_view text) {
+  const std::string at = location_string(where);
+  if (at.empty()) return std::string(text);
+  std::string out = fmt::format("{}: {}\n{}", at, text, caret_excerpt(where));
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  return out;
+}
+
 void Console::flush_deferred() {
   for (const auto& w : deferred_) warning(w);
   deferred_.clear();

@@ -4,11 +4,18 @@
 // uniformly, and so a failing run still leaves a flushed log.
 
 #include <cstdio>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "util/source.h"
+
 namespace servodem {
+
+/// `text` located at `where`: "file:line:col: text", then the source line and a caret line
+/// (no trailing newline); `text` alone when the span has no file.
+std::string located_text(const SourceSpan& where, std::string_view text);
 
 class Console {
  public:
@@ -34,6 +41,17 @@ class Console {
   /// "WARNING: …" to both, as LIGGGHTS prints warnings; also counted.
   void warning(std::string_view text);
   int warning_count() const { return warnings_; }
+  /// A warning about a script word: "WARNING: file:line:col: text", the line and a caret.
+  void warning_at(const SourceSpan& where, std::string_view text) {
+    warning(located_text(where, text));
+  }
+  /// A note printed at the first use of `kind` only ("file:line:col: note: text", one line,
+  /// to both); later uses of the same kind print nothing. Not counted as a warning. Returns
+  /// whether it printed.
+  bool note_once(std::string_view kind, const SourceSpan& where, std::string_view text);
+  /// The note for servodem-only syntax, once per kind (e.g. "mode adaptive", "f_ID[13..16]"):
+  /// "file:line:col: note: servodem extension: LIGGGHTS 3.8 rejects this (kind)".
+  bool extension_note(std::string_view kind, const SourceSpan& where);
   /// A warning that must not interrupt a thermo block: kept until flush_deferred().
   void deferred_warning(std::string text) { deferred_.push_back(std::move(text)); }
   /// Prints the deferred warnings (between thermo blocks).
@@ -46,6 +64,7 @@ class Console {
   std::string log_path_;
   int warnings_ = 0;
   std::vector<std::string> deferred_;
+  std::set<std::string, std::less<>> noted_;  // kinds that note_once printed
 };
 
 }  // namespace servodem
