@@ -112,7 +112,6 @@ void check_servo_params(const FixArgs& a, const ServoParams& params) {
   if (!p.has_com) missing("com", "the wall centre, e.g. 'com 0 0 0.04'");
   if (!p.has_ctrl) missing("ctrlPV", "'ctrlPV force' or 'ctrlPV torque'");
   if (!p.has_axis) missing("axis", "e.g. 'axis 0 0 1'");
-  if (!p.has_target) missing("target_val", "the desired force or torque, e.g. 'target_val -20'");
   if (!p.has_vel_max) missing("vel_max", "the largest wall speed, e.g. 'vel_max 0.5'");
   bool all_numbers = true;
   double len2 = 0;
@@ -141,6 +140,15 @@ MeshSurfaceStressServo::MeshSurfaceStressServo(FixArgs& a, MeshParams mesh_param
     state_.axis = Vec3{servo_.axis[0].value, servo_.axis[1].value, servo_.axis[2].value};
     state_.axis /= norm(state_.axis);
   }
+  // LIGGGHTS 3.8 accepts a servo without a target: its controller output stays 0, so the wall
+  // stands still and measures. Users rely on that; accept it and say what it means.
+  if (!servo_.has_target)
+    a.sim.warn(located_text(
+        a.style.span,
+        fmt::format("fix {} mesh/surface/stress/servo has no 'target_val': this wall never moves "
+                    "(as in LIGGGHTS 3.8); f_{}[1..6] still report the force and torque on it. "
+                    "Add 'target_val V' (or 'fix_modify {} target_val V') to servo it",
+                    id, id, id)));
   if (params_.verbose && !params_.transforms.empty())
     a.sim.console.warning(
         fmt::format("fix {}: 'com' refers to the mesh after scale/move/rotate", id));
@@ -162,6 +170,7 @@ Vec3 MeshSurfaceStressServo::evaluate_axis(core::Simulation& sim) const {
 }
 
 double MeshSurfaceStressServo::evaluate_target(core::Simulation& sim) const {
+  if (!servo_.has_target) return 0.0;  // a measuring wall
   if (!servo_.target.is_variable()) return servo_.target.value;
   const double t = sim.variables->evaluate_equal(servo_.target.variable);
   if (t == 0.0 || !std::isfinite(t))
@@ -245,7 +254,7 @@ void MeshSurfaceStressServo::setup(core::Simulation& sim) {
 }
 
 void MeshSurfaceStressServo::check_loop_gain(core::Simulation& sim) {
-  if (servo_.mode != ServoMode::pid || contact_count() == 0) return;
+  if (servo_.mode != ServoMode::pid || contact_count() == 0 || !servo_.has_target) return;
   const double target = std::abs(evaluate_target(sim));
   // Contacts under the wall act in parallel: K = Σ kn, projected on the wall's motion
   // [N/m, torque mode N m/rad]; out_max_ is vel_max [m/s] or vel_max/r_max [rad/s].
@@ -307,7 +316,7 @@ std::string MeshSurfaceStressServo::out_of_box_consequence(core::Simulation& sim
 }
 
 void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
-  if (!state_.integrating) {
+  if (!state_.integrating || !servo_.has_target) {
     state_.velocity = 0;
     set_node_velocities();
     return;

@@ -80,14 +80,6 @@ fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 axis 0 0
 fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 ctrlPV force target_val -20 vel_max 0.5
           ^~~~~~~~~~~~~~~~~~~~~~~~~
 )X"},
-    {"missing target_val",
-     R"X(fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 ctrlPV force axis 0 0 1 vel_max 0.5
-)X",
-     2,
-     R"X(in.bad:17:11: error: fix s mesh/surface/stress/servo: missing 'target_val' (the desired force or torque, e.g. 'target_val -20')
-fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 ctrlPV force axis 0 0 1 vel_max 0.5
-          ^~~~~~~~~~~~~~~~~~~~~~~~~
-)X"},
     {"missing vel_max",
      R"X(fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 ctrlPV force axis 0 0 1 target_val -20
 )X",
