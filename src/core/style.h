@@ -61,6 +61,9 @@ class Fix {
   /// Whether `thermo_modify norm yes` divides the vector by the atom count (LIGGGHTS: yes for
   /// extensive values).
   virtual bool vector_extensive() const { return false; }
+  /// Whether vector element `i` (0-based) is servodem's own, which LIGGGHTS 3.8 rejects (the
+  /// servo's f_ID[13..16]): the reference's resolver prints Console::extension_note for it.
+  virtual bool is_extension_column(int /*i*/) const { return false; }
 
   // Restart: each fix with state writes one section keyed by (id, style).
   virtual bool has_restart_state() const { return false; }

@@ -69,7 +69,7 @@ bool parse_servo_setting(script::ArgReader& args, std::string_view keyword, Serv
   } else if (keyword == "mode") {
     args.next("mode");
     s.mode_span = w.span;
-    // `adaptive` is servodem's own; LIGGGHTS knows only `auto`.
+    // `adaptive` is servodem's own (LIGGGHTS 3.8 aborts on it); the fix notes it once.
     s.mode = args.choice("a servo mode", {"auto", "adaptive"}) == "auto" ? ServoMode::automatic
                                                                          : ServoMode::adaptive;
   } else if (keyword == "ratio") {
@@ -149,6 +149,8 @@ MeshSurfaceStressServo::MeshSurfaceStressServo(FixArgs& a, MeshParams mesh_param
                     "(as in LIGGGHTS 3.8); f_{}[1..6] still report the force and torque on it. "
                     "Add 'target_val V' (or 'fix_modify {} target_val V') to servo it",
                     id, id, id)));
+  if (servo_.mode == ServoMode::adaptive)
+    a.sim.console.extension_note("mode adaptive", servo_.mode_span);
   if (params_.verbose && !params_.transforms.empty())
     a.sim.console.warning(
         fmt::format("fix {}: 'com' refers to the mesh after scale/move/rotate", id));

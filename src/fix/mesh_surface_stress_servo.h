@@ -120,6 +120,11 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   void final_integrate(core::Simulation& sim) override;
   int vector_size() const override { return servo_column_count; }
   double vector(core::Simulation& sim, int i) override;
+  /// f_ID[13..16] are servodem's (LIGGGHTS 3.8 has 12: "Thermo fix vector is accessed
+  /// out-of-range").
+  bool is_extension_column(int i) const override {
+    return i >= static_cast<int>(ServoColumn::velocity);
+  }
 
   bool modify_option(script::ArgReader& args) override;
   std::vector<std::string> modify_option_names() const override;

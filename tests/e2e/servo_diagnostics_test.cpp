@@ -73,3 +73,22 @@ fix servo all mesh/surface/stress/servo file plate.stl type 1 move 0 0 -0.0205 c
   for (double zz : z) CHECK(zz == 0.0085);
   CHECK(scenes::max_abs(v) == 0.0);
 }
+
+TEST_CASE("servodem extensions: 'mode adaptive' gets one located note at its first use") {
+  e2e::TempDir dir;
+  const std::string servo =
+      "fix NAME all mesh/surface/stress/servo file plate.stl type 1 move 0 0 -0.0205 com 0 0 "
+      "0.0085 ctrlPV force axis 0 0 1 target_val -2 vel_max 0.05 mode adaptive\n";
+  std::string two = servo;
+  two.replace(two.find("NAME"), 4, "servo");
+  std::string again = servo;
+  again.replace(again.find("NAME"), 4, "other");
+  const auto r = run_scene(dir, three_spheres() + two + again);
+  REQUIRE(r.exit_code == 0);
+  const std::string note =
+      "in.s:22:146: note: servodem extension: LIGGGHTS 3.8 rejects this (mode adaptive)\n";
+  CHECK(has(r.log, note));
+  CHECK(r.log.find(note) == r.log.rfind(note));  // once per kind
+  CHECK_FALSE(has(r.log, "in.s:23:146: note"));
+  CHECK_FALSE(has(r.log, "WARNING"));
+}

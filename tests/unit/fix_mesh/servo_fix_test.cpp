@@ -166,6 +166,8 @@ TEST_CASE("servo fix: the named output columns") {
   CHECK(column(ServoColumn::integrating) == 1.0);
   modify(servo, "integrate stop");
   CHECK(column(ServoColumn::integrating) == 0.0);
+  // LIGGGHTS 3.8 numbers 12 columns; [13..16] are servodem's.
+  for (int i = 0; i < 16; ++i) CHECK(servo.is_extension_column(i) == (i >= 12));
 }
 
 TEST_CASE("servo fix: what write_restart writes, read_restart restores and writes again") {
