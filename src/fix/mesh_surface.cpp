@@ -1,6 +1,7 @@
 #include "fix/mesh_surface.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 
 #include "fix/move_mesh.h"
@@ -130,26 +131,88 @@ bool parse_stress_keyword(script::ArgReader& args, StressParams& p) {
   return true;
 }
 
-void MeshSurface::check_inside_box(const core::Simulation& sim,
-                                   const std::function<std::string()>& consequence) const {
-  static constexpr const char* side_name[3][2] = {{"xlo", "xhi"}, {"ylo", "yhi"}, {"zlo", "zhi"}};
-  const core::Box& box = sim.box;
+namespace {
+
+constexpr const char* side_name[3][2] = {{"xlo", "xhi"}, {"ylo", "yhi"}, {"zlo", "zhi"}};
+
+// The first triangle whose centroid is beyond a fixed boundary of the box.
+struct OutsideTriangle {
+  int triangle = -1;  ///< 0-based; -1: none
+  int dim = 0, side = 0;
+  double bound = 0;  ///< [m]
+  Vec3 centroid;     ///< [m]
+};
+
+OutsideTriangle first_outside(const mesh::TriMesh& mesh, const core::Box& box) {
   for (int d = 0; d < 3; ++d)
     for (int side = 0; side < 2; ++side) {
       if (box.boundary[d][side] != core::BoundaryStyle::fixed) continue;
       const double bound = side == 0 ? box.lo[d] : box.hi[d];
-      for (int t = 0; t < mesh_.size(); ++t) {
-        const double c = (mesh_.node(t, 0)[d] + mesh_.node(t, 1)[d] + mesh_.node(t, 2)[d]) / 3.0;
+      for (int t = 0; t < mesh.size(); ++t) {
+        const double c = (mesh.node(t, 0)[d] + mesh.node(t, 1)[d] + mesh.node(t, 2)[d]) / 3.0;
         if (side == 0 ? c >= bound : c <= bound) continue;
-        const Vec3 centroid = (mesh_.node(t, 0) + mesh_.node(t, 1) + mesh_.node(t, 2)) / 3.0;
-        runtime_error(fmt::format(
-            "fix {}: triangle {} of '{}' left the box through the fixed boundary {} = {} m at step "
-            "{} "
-            "(its centroid is at ({:.9g}, {:.9g}, {:.9g}) m){}",
-            id, mesh_.file_index(t), params_.file, side_name[d][side], bound, sim.step, centroid.x,
-            centroid.y, centroid.z, consequence ? consequence() : std::string{}));
+        return {t, d, side, bound, (mesh.node(t, 0) + mesh.node(t, 1) + mesh.node(t, 2)) / 3.0};
       }
     }
+  return {};
+}
+
+}  // namespace
+
+void MeshSurface::check_inside_box(const core::Simulation& sim,
+                                   const std::function<std::string()>& consequence) const {
+  const OutsideTriangle o = first_outside(mesh_, sim.box);
+  if (o.triangle < 0) return;
+  runtime_error(fmt::format(
+      "fix {}: triangle {} of '{}' left the box through the fixed boundary {} = {} m at step {} "
+      "(its centroid is at ({:.9g}, {:.9g}, {:.9g}) m){}",
+      id, mesh_.file_index(o.triangle), params_.file, side_name[o.dim][o.side], o.bound, sim.step,
+      o.centroid.x, o.centroid.y, o.centroid.z, consequence ? consequence() : std::string{}));
+}
+
+void MeshSurface::check_placement(const core::Simulation& sim) const {
+  if (mesh_.size() == 0) return;
+  static constexpr const char* axis_name = "xyz";
+  const core::Box& box = sim.box;
+  const mesh::Box3& m = mesh_.bounding_box();
+  const Vec3 mesh_size = m.hi - m.lo, box_size = box.lengths();
+  const double mesh_side = std::max({mesh_size.x, mesh_size.y, mesh_size.z});
+  const double box_side = std::max({box_size.x, box_size.y, box_size.z});
+  const std::string name = fmt::format("fix {} {}: the mesh in '{}'", id, style, params_.file);
+  // A file written in mm (cm) is 1000 (100) times too large: the commonest misplacement.
+  if (box_side > 0 && mesh_side >= 5.0 * box_side) {
+    const double ratio = mesh_side / box_side;
+    const int decades = std::clamp(static_cast<int>(std::lround(std::log10(ratio))), 1, 3);
+    setup_error(
+        fmt::format("{} spans {:.4g} m, {:.3g} times the box's largest side ({:.4g} m): is the "
+                    "file in mm or cm? add 'scale {}' to the fix line",
+                    name, mesh_side, ratio, box_side,
+                    decades == 3 ? "0.001" : (decades == 2 ? "0.01" : "0.1")),
+        params_.file_span);
+  }
+  // Along a shrink-wrapped side the box follows the mesh; elsewhere nothing outside is touched.
+  for (int d = 0; d < 3; ++d) {
+    if (box.shrink_wrapped(d, 0) || box.shrink_wrapped(d, 1)) continue;
+    if (m.hi[d] >= box.lo[d] && m.lo[d] <= box.hi[d]) continue;
+    setup_error(fmt::format("{} lies entirely outside the box: its {} range {:.6g}..{:.6g} m does "
+                            "not meet the box's {:.6g}..{:.6g} m, so no particle can touch it; "
+                            "place it with 'move dx dy dz' (or check the file's units)",
+                            name, axis_name[d], m.lo[d], m.hi[d], box.lo[d], box.hi[d]),
+                params_.file_span);
+  }
+  if (!moving()) return;
+  // A moving mesh is stopped when a triangle crosses a fixed boundary; one that starts beyond
+  // it would stop the run at step 1, so say it now, as a placement error.
+  const OutsideTriangle o = first_outside(mesh_, box);
+  if (o.triangle >= 0)
+    setup_error(
+        fmt::format("fix {} {}: triangle {} of '{}' starts outside the box, beyond the "
+                    "fixed boundary {} = {} m (its centroid is at ({:.9g}, {:.9g}, {:.9g}) "
+                    "m); a moving mesh must start inside: place it with 'move dx dy dz' "
+                    "or widen the box",
+                    id, style, mesh_.file_index(o.triangle), params_.file, side_name[o.dim][o.side],
+                    o.bound, o.centroid.x, o.centroid.y, o.centroid.z),
+        params_.file_span);
 }
 
 void check_mesh_params(const FixArgs& a, const MeshParams& p, const script::Word& style_word) {
@@ -229,6 +292,7 @@ void MeshSurface::init(core::Simulation& sim) {
   const bool moved = moving();
   count_movers(sim);
   if (moved && !moving()) mesh_.zero_velocities();
+  check_placement(sim);
   if (used_by_wall.empty() && !used_as_insertion_face)
     sim.console.warning(fmt::format(
         "fix {}: the mesh is not used by any fix wall/gran, so nothing touches it", id));

@@ -150,6 +150,10 @@ class MeshSurface : public core::Fix {
   /// `consequence` is called only then (building text every step would cost time).
   void check_inside_box(const core::Simulation& sim,
                         const std::function<std::string()>& consequence = {}) const;
+  /// Run start (exit 3, before step 1): a mesh many times larger than the box (a file in mm or
+  /// cm: suggests the `scale`), a mesh entirely outside the box, and a moving mesh with a
+  /// triangle beyond a fixed boundary (it would stop the run at step 1).
+  void check_placement(const core::Simulation& sim) const;
   /// Called by the wall fix after it rebuilt its candidates.
   void record_build() { nodes_at_build_.assign(mesh_.nodes().begin(), mesh_.nodes().end()); }
 

@@ -1,6 +1,7 @@
 #include "fix/mesh_surface_stress_servo.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 #include <string_view>
 #include <type_traits>
@@ -149,11 +150,29 @@ MeshSurfaceStressServo::MeshSurfaceStressServo(FixArgs& a, MeshParams mesh_param
                     "(as in LIGGGHTS 3.8); f_{}[1..6] still report the force and torque on it. "
                     "Add 'target_val V' (or 'fix_modify {} target_val V') to servo it",
                     id, id, id)));
+  warn_far_com(a.sim);
   if (servo_.mode == ServoMode::adaptive)
     a.sim.console.extension_note("mode adaptive", servo_.mode_span);
   if (params_.verbose && !params_.transforms.empty())
     a.sim.console.warning(
         fmt::format("fix {}: 'com' refers to the mesh after scale/move/rotate", id));
+}
+
+void MeshSurfaceStressServo::warn_far_com(core::Simulation& sim) const {
+  if (mesh_.size() == 0) return;
+  const mesh::Box3& m = mesh_.bounding_box();
+  const Vec3 gap{std::max({m.lo.x - servo_.com.x, 0.0, servo_.com.x - m.hi.x}),
+                 std::max({m.lo.y - servo_.com.y, 0.0, servo_.com.y - m.hi.y}),
+                 std::max({m.lo.z - servo_.com.z, 0.0, servo_.com.z - m.hi.z})};
+  const double distance = norm(gap), size = norm(m.hi - m.lo);
+  if (!(distance > size)) return;
+  sim.warn(located_text(
+      servo_.com_span,
+      fmt::format("fix {}: com ({:g}, {:g}, {:g}) is {:.4g} m from the mesh, farther than the "
+                  "mesh's size ({:.4g} m). com is the wall's reference point (the torque is taken "
+                  "about it, f_{}[7..9] report it, torque mode turns about it); it does not move "
+                  "the mesh: place the mesh with 'move dx dy dz' and give com inside it",
+                  id, servo_.com.x, servo_.com.y, servo_.com.z, distance, size, id)));
 }
 
 Vec3 MeshSurfaceStressServo::evaluate_axis(core::Simulation& sim) const {
@@ -199,6 +218,7 @@ void MeshSurfaceStressServo::init(core::Simulation& sim) {
                             "with moving mesh fixes",
                             name),
                 defined_at);
+  check_placement(sim);
   auto check_variable = [&](const script::NumberOrVariable& v) {
     if (v.is_variable() && (!sim.variables || !sim.variables->is_equal_style(v.variable)))
       setup_error(

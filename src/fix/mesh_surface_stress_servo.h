@@ -144,6 +144,8 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   Vec3 evaluate_axis(core::Simulation& sim) const;
   double evaluate_target(core::Simulation& sim) const;
   void set_node_velocities();
+  /// A com farther from the mesh than the mesh's size: a warning that com does not move it.
+  void warn_far_com(core::Simulation& sim) const;
   void check_loop_gain(core::Simulation& sim);
   void watch_chatter(core::Simulation& sim);
   /// The end of the message when the wall leaves the box: why, and what to change.

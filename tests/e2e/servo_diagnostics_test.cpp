@@ -92,3 +92,91 @@ TEST_CASE("servodem extensions: 'mode adaptive' gets one located note at its fir
   CHECK_FALSE(has(r.log, "in.s:23:146: note"));
   CHECK_FALSE(has(r.log, "WARNING"));
 }
+
+namespace {
+
+// The servo bed's plate written in another length unit: `unit` = "mm" or "cm".
+std::string plate_in(const std::string& unit) {
+  std::string stl = scenes::servo_bed_plate_stl;
+  const std::string side = unit == "mm" ? "19" : "1.9", height = unit == "mm" ? "29" : "2.9";
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"0.019", side},
+                                 std::pair<std::string, std::string>{"0.029", height}})
+    for (auto at = stl.find(from); at != std::string::npos; at = stl.find(from, at + to.size()))
+      stl.replace(at, from.size(), to);
+  return stl;
+}
+
+struct PlacementCase {
+  const char* what;
+  const char* tail;     ///< lines after three_spheres()
+  const char* message;  ///< standard error, exactly (exit 3, before step 1)
+};
+
+const PlacementCase placement_cases[] = {
+    {"a servo mesh in mm",
+     R"X(fix servo all mesh/surface/stress/servo file plate_mm.stl type 1 com 0 0 0.029 ctrlPV force axis 0 0 1 target_val -2 vel_max 0.5
+fix servowall all wall/gran model hertz tangential history mesh n_meshes 1 meshes servo
+run 10
+)X",
+     R"X(in.s:22:46: error: fix servo mesh/surface/stress/servo: the mesh in 'plate_mm.stl' spans 38 m, 633 times the box's largest side (0.06 m): is the file in mm or cm? add 'scale 0.001' to the fix line
+fix servo all mesh/surface/stress/servo file plate_mm.stl type 1 com 0 0 0.029 ctrlPV force axis 0 0 1 target_val -2 vel_max 0.5
+                                             ^~~~~~~~~~~~
+)X"},
+    {"a plain mesh in cm",
+     R"X(fix floor all mesh/surface file plate_cm.stl type 1
+fix fw all wall/gran model hertz tangential history mesh n_meshes 1 meshes floor
+run 10
+)X",
+     R"X(in.s:22:33: error: fix floor mesh/surface: the mesh in 'plate_cm.stl' spans 3.8 m, 63.3 times the box's largest side (0.06 m): is the file in mm or cm? add 'scale 0.01' to the fix line
+fix floor all mesh/surface file plate_cm.stl type 1
+                                ^~~~~~~~~~~~
+)X"},
+    {"a mesh entirely outside the box",
+     R"X(fix floor all mesh/surface file plate.stl type 1 move 0.05 0 0
+fix fw all wall/gran model hertz tangential history mesh n_meshes 1 meshes floor
+run 10
+)X",
+     R"X(in.s:22:33: error: fix floor mesh/surface: the mesh in 'plate.stl' lies entirely outside the box: its x range 0.031..0.069 m does not meet the box's -0.02..0.02 m, so no particle can touch it; place it with 'move dx dy dz' (or check the file's units)
+fix floor all mesh/surface file plate.stl type 1 move 0.05 0 0
+                                ^~~~~~~~~
+)X"},
+    {"a servo mesh that starts beyond a fixed boundary",
+     R"X(fix servo all mesh/surface/stress/servo file plate.stl type 1 move 0.015 0 -0.0205 com 0.015 0 0.0085 ctrlPV force axis 0 0 1 target_val -2 vel_max 0.5
+fix servowall all wall/gran model hertz tangential history mesh n_meshes 1 meshes servo
+run 10
+)X",
+     R"X(in.s:22:46: error: fix servo mesh/surface/stress/servo: triangle 1 of 'plate.stl' starts outside the box, beyond the fixed boundary xhi = 0.02 m (its centroid is at (0.0213333333, -0.00633333333, 0.0085) m); a moving mesh must start inside: place it with 'move dx dy dz' or widen the box
+fix servo all mesh/surface/stress/servo file plate.stl type 1 move 0.015 0 -0.0205 com 0.015 0 0.0085 ctrlPV force axis 0 0 1 target_val -2 vel_max 0.5
+                                             ^~~~~~~~~
+)X"},
+};
+
+}  // namespace
+
+TEST_CASE("mesh placement: a mesh in mm or cm, outside the box or starting outside stops at set-up") {
+  for (const PlacementCase& c : placement_cases) {
+    CAPTURE(c.what);
+    e2e::TempDir dir;
+    dir.write("plate_mm.stl", plate_in("mm"));
+    dir.write("plate_cm.stl", plate_in("cm"));
+    const auto r = run_scene(dir, three_spheres() + c.tail);
+    CHECK(r.exit_code == 3);
+    CHECK(r.err == c.message);
+    CHECK_FALSE(has(r.log, "Step"));  // before step 1: no thermo block
+  }
+}
+
+TEST_CASE("servo: a com far from its mesh gets a located warning that com does not move it") {
+  e2e::TempDir dir;
+  const auto r = run_scene(
+      dir, three_spheres() +
+               "fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.5 ctrlPV "
+               "force axis 0 0 1 target_val -2 vel_max 0.5\n" +
+               scenes::servo_wall + "run 10\n");
+  CHECK(r.exit_code == 0);
+  CHECK(has(r.log,
+            R"X(WARNING: in.s:22:63: fix servo: com (0, 0, 0.5) is 0.471 m from the mesh, farther than the mesh's size (0.05374 m). com is the wall's reference point (the torque is taken about it, f_servo[7..9] report it, torque mode turns about it); it does not move the mesh: place the mesh with 'move dx dy dz' and give com inside it
+fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.5 ctrlPV force axis 0 0 1 target_val -2 vel_max 0.5
+                                                              ^~~
+)X"));
+}
