@@ -402,6 +402,7 @@ void Simulation::run(const RunOptions& options) {
   try {
     // SIGINT, SIGTERM or -timeout: stop after a complete step (util/stop_request.h).
     while (step < run_last_step && !stop_requested()) one_step();
+    for (const auto& f : fixes) f->run_end(*this);
   } catch (...) {
     running = false;
     throw;

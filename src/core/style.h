@@ -44,6 +44,9 @@ class Fix {
   virtual void post_force(Simulation&) {}
   virtual void final_integrate(Simulation&) {}
   virtual void end_of_step(Simulation&) {}
+  /// After the last step of each run (also one stopped early), before the run summary; its
+  /// warnings go through Simulation::warn, so they follow the thermo block.
+  virtual void run_end(Simulation&) {}
   /// Whether the fix needs a neighbour rebuild now (a mesh that moved beyond half the skin).
   virtual bool needs_rebuild(const Simulation&) const { return false; }
   /// After a neighbour rebuild; `remap` tells how local indices changed since the last one.

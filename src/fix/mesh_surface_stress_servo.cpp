@@ -158,23 +158,6 @@ MeshSurfaceStressServo::MeshSurfaceStressServo(FixArgs& a, MeshParams mesh_param
         fmt::format("fix {}: 'com' refers to the mesh after scale/move/rotate", id));
 }
 
-void MeshSurfaceStressServo::warn_far_com(core::Simulation& sim) const {
-  if (mesh_.size() == 0) return;
-  const mesh::Box3& m = mesh_.bounding_box();
-  const Vec3 gap{std::max({m.lo.x - servo_.com.x, 0.0, servo_.com.x - m.hi.x}),
-                 std::max({m.lo.y - servo_.com.y, 0.0, servo_.com.y - m.hi.y}),
-                 std::max({m.lo.z - servo_.com.z, 0.0, servo_.com.z - m.hi.z})};
-  const double distance = norm(gap), size = norm(m.hi - m.lo);
-  if (!(distance > size)) return;
-  sim.warn(located_text(
-      servo_.com_span,
-      fmt::format("fix {}: com ({:g}, {:g}, {:g}) is {:.4g} m from the mesh, farther than the "
-                  "mesh's size ({:.4g} m). com is the wall's reference point (the torque is taken "
-                  "about it, f_{}[7..9] report it, torque mode turns about it); it does not move "
-                  "the mesh: place the mesh with 'move dx dy dz' and give com inside it",
-                  id, servo_.com.x, servo_.com.y, servo_.com.z, distance, size, id)));
-}
-
 Vec3 MeshSurfaceStressServo::evaluate_axis(core::Simulation& sim) const {
   Vec3 a;
   for (int k = 0; k < 3; ++k) {
@@ -219,6 +202,10 @@ void MeshSurfaceStressServo::init(core::Simulation& sim) {
                             name),
                 defined_at);
   check_placement(sim);
+  run_updates_ = 0;
+  run_touched_ = false;
+  run_start_centre_ = state_.centre;
+  run_start_angle_ = state_.angle;
   auto check_variable = [&](const script::NumberOrVariable& v) {
     if (v.is_variable() && (!sim.variables || !sim.variables->is_equal_style(v.variable)))
       setup_error(
@@ -275,25 +262,6 @@ void MeshSurfaceStressServo::setup(core::Simulation& sim) {
   check_loop_gain(sim);
 }
 
-void MeshSurfaceStressServo::check_loop_gain(core::Simulation& sim) {
-  if (servo_.mode != ServoMode::pid || contact_count() == 0 || !servo_.has_target) return;
-  const double target = std::abs(evaluate_target(sim));
-  // Contacts under the wall act in parallel: K = Σ kn, projected on the wall's motion
-  // [N/m, torque mode N m/rad]; out_max_ is vel_max [m/s] or vel_max/r_max [rad/s].
-  const double stiffness = stiffness_sum();
-  const double gain = controller_.gains.kp * out_max_ * stiffness * sim.dt / target;
-  const bool torque = servo_.quantity == ServoQuantity::torque;
-  if (gain > 1.0)
-    sim.console.warning(fmt::format(
-        "fix {}: the servo loop gain kp*{}*K*dt/|target| = {:.3g} (kp {}, {} {:.4g} {}, bed "
-        "stiffness K ~ {:.3g} {} from {} wall contacts, dt {} s) is above 1: expect oscillation; "
-        "a monotone approach needs kp < {:.3g}",
-        id, torque ? "omega_max" : "vel_max", gain, controller_.gains.kp,
-        torque ? "omega_max = vel_max/r_max" : "vel_max", out_max_, torque ? "rad/s" : "m/s",
-        stiffness, torque ? "N m/rad" : "N/m", contact_count(), sim.dt,
-        controller_.gains.kp / gain));
-}
-
 void MeshSurfaceStressServo::set_node_velocities() {
   mesh_.zero_velocities();
   if (!state_.integrating || state_.velocity == 0.0) return;
@@ -321,22 +289,6 @@ void MeshSurfaceStressServo::initial_integrate(core::Simulation& sim) {
   check_inside_box(sim, [this, &sim] { return out_of_box_consequence(sim); });
 }
 
-std::string MeshSurfaceStressServo::out_of_box_consequence(core::Simulation& sim) const {
-  if (contact_count() == 0)
-    return fmt::format(
-        ". No particle touches the servo wall, so it moved towards target_val {:g} "
-        "at up to vel_max; check the target's sign (a negative target moves the "
-        "wall along -axis)",
-        evaluate_target(sim));
-  return fmt::format(
-      ". The servo did not reach target_val {:g}: the {} on the wall along its axis was {:.6g} at "
-      "the last step. The bed cannot carry this target with this contact model (particles are "
-      "pushed through the wall or out of the box: {} lost so far); lower the target or stop the "
-      "wall at a position",
-      evaluate_target(sim), servo_.quantity == ServoQuantity::force ? "force [N]" : "torque [N m]",
-      state_.last_pv, sim.lost_particles);
-}
-
 void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
   if (!state_.integrating || !servo_.has_target) {
     state_.velocity = 0;
@@ -347,6 +299,8 @@ void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
       (servo_.axis[0].is_variable() || servo_.axis[1].is_variable() || servo_.axis[2].is_variable())
           ? evaluate_axis(sim)
           : state_.axis;
+  ++run_updates_;
+  run_touched_ = run_touched_ || contact_count() > 0;
   const double set_point = -evaluate_target(sim);
   const double pv =
       dot(servo_.quantity == ServoQuantity::force ? total_force_ : total_torque_, axis_now);
@@ -372,25 +326,6 @@ void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
   state_.velocity = u;
   state_.last_pv = pv;
   set_node_velocities();
-}
-
-void MeshSurfaceStressServo::watch_chatter(core::Simulation& sim) {
-  const double u = controller_.state.output;
-  const bool reversal = u * state_.velocity < 0 && std::abs(u) >= 0.99 * out_max_;
-  state_.reversal_run = reversal ? state_.reversal_run + 1 : 0;
-  if (state_.reversal_run >= 20 && !state_.chatter_warned) {
-    state_.chatter_warned = true;
-    sim.console.deferred_warning(fmt::format(
-        "fix {}: the servo wall reverses at ±vel_max on every step since step {} (chatter): the "
-        "force alternates and "
-        "never settles. Gains kp {} ki {} kd {} with vel_max {} are too high for this bed; lower "
-        "kp·vel_max (a "
-        "stable range is kp·vel_max·K·dt/|target| < 1, here K ~ {:.3g} {}) or use 'mode "
-        "adaptive'",
-        id, sim.step - state_.reversal_run, controller_.gains.kp, controller_.gains.ki,
-        controller_.gains.kd, servo_.vel_max, stiffness_sum(),
-        servo_.quantity == ServoQuantity::torque ? "N m/rad" : "N/m"));
-  }
 }
 
 double MeshSurfaceStressServo::vector(core::Simulation& sim, int i) {

@@ -118,6 +118,8 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   void setup(core::Simulation& sim) override;
   void initial_integrate(core::Simulation& sim) override;
   void final_integrate(core::Simulation& sim) override;
+  /// Warns when the wall touched no particle in the whole run and so missed its target.
+  void run_end(core::Simulation& sim) override;
   int vector_size() const override { return servo_column_count; }
   double vector(core::Simulation& sim, int i) override;
   /// f_ID[13..16] are servodem's (LIGGGHTS 3.8 has 12: "Thermo fix vector is accessed
@@ -157,6 +159,12 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   double out_max_ = 0;                   ///< clamp [m/s] or [rad/s]
   double v_min_ = 0;                     ///< auto: in-contact clamp [m/s] or [rad/s]
   double r_max_ = 0;                     ///< farthest node from the axis [m]
+  // This run, for run_end: controller updates, whether the wall touched a particle, and the
+  // wall at the run start.
+  std::int64_t run_updates_ = 0;
+  bool run_touched_ = false;
+  Vec3 run_start_centre_;
+  double run_start_angle_ = 0;
 };
 
 std::unique_ptr<core::Fix> make_mesh_surface_stress_servo(FixArgs& a);

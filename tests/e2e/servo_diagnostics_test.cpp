@@ -180,3 +180,31 @@ fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.5 ctrlPV
                                                               ^~~
 )X"));
 }
+
+TEST_CASE("servo: a run whose wall touched no particle ends with a warning that says why") {
+  e2e::TempDir dir;
+  const auto r = run_scene(
+      dir, three_spheres() +
+               "fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 "
+               "ctrlPV force axis 0 0 1 target_val -2 vel_max 1e-9\n" +
+               scenes::servo_wall + "thermo 500\nrun 1000\n");
+  REQUIRE(r.exit_code == 0);
+  const std::string warning =
+      R"X(WARNING: in.s:22:1: fix servo: the servo wall touched no particle in this run, so it never reached target_val -2: it moved -2.01e-13 m along the axis (vel_max 1e-09 m/s allows at most 2e-11 m in 1000 steps); without contact the PID drives it at kp*vel_max = 1e-11 m/s plus the ki term. Raise vel_max, place the wall nearer the particles ('move dx dy dz' on the fix line), or check the target's sign (a negative target moves the wall along -axis)
+fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 ctrlPV force axis 0 0 1 target_val -2 vel_max 1e-9
+^~~
+)X";
+  CHECK(has(r.log, warning));
+  // After the run summary, never inside the thermo block.
+  CHECK(r.log.find(warning) > r.log.find("Loop time of"));
+
+  // A wall that reaches the bed says nothing.
+  e2e::TempDir near;
+  const auto ok = run_scene(
+      near, three_spheres() +
+                "fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 "
+                "ctrlPV force axis 0 0 1 target_val -2 vel_max 0.5 kp 1\n" +
+                scenes::servo_wall + "thermo 500\nrun 3000\n");  // contact after ~2000 steps
+  REQUIRE(ok.exit_code == 0);
+  CHECK_FALSE(has(ok.log, "touched no particle"));
+}

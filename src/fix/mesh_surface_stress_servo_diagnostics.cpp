@@ -1,0 +1,113 @@
+// The servo wall's diagnoses: what a run or its set-up shows about the servo's settings, each
+// saying what happened and what to change (servodem-script(7), "mesh/surface/stress/servo").
+#include <fmt/format.h>
+#include <algorithm>
+#include <cmath>
+
+#include "fix/mesh_surface_stress_servo.h"
+#include "util/error.h"
+
+namespace servodem::fix {
+
+void MeshSurfaceStressServo::warn_far_com(core::Simulation& sim) const {
+  if (mesh_.size() == 0) return;
+  const mesh::Box3& m = mesh_.bounding_box();
+  const Vec3 gap{std::max({m.lo.x - servo_.com.x, 0.0, servo_.com.x - m.hi.x}),
+                 std::max({m.lo.y - servo_.com.y, 0.0, servo_.com.y - m.hi.y}),
+                 std::max({m.lo.z - servo_.com.z, 0.0, servo_.com.z - m.hi.z})};
+  const double distance = norm(gap), size = norm(m.hi - m.lo);
+  if (!(distance > size)) return;
+  sim.warn(located_text(
+      servo_.com_span,
+      fmt::format("fix {}: com ({:g}, {:g}, {:g}) is {:.4g} m from the mesh, farther than the "
+                  "mesh's size ({:.4g} m). com is the wall's reference point (the torque is taken "
+                  "about it, f_{}[7..9] report it, torque mode turns about it); it does not move "
+                  "the mesh: place the mesh with 'move dx dy dz' and give com inside it",
+                  id, servo_.com.x, servo_.com.y, servo_.com.z, distance, size, id)));
+}
+
+void MeshSurfaceStressServo::check_loop_gain(core::Simulation& sim) {
+  if (servo_.mode != ServoMode::pid || contact_count() == 0 || !servo_.has_target) return;
+  const double target = std::abs(evaluate_target(sim));
+  // Contacts under the wall act in parallel: K = Σ kn, projected on the wall's motion
+  // [N/m, torque mode N m/rad]; out_max_ is vel_max [m/s] or vel_max/r_max [rad/s].
+  const double stiffness = stiffness_sum();
+  const double gain = controller_.gains.kp * out_max_ * stiffness * sim.dt / target;
+  const bool torque = servo_.quantity == ServoQuantity::torque;
+  if (gain > 1.0)
+    sim.console.warning(fmt::format(
+        "fix {}: the servo loop gain kp*{}*K*dt/|target| = {:.3g} (kp {}, {} {:.4g} {}, bed "
+        "stiffness K ~ {:.3g} {} from {} wall contacts, dt {} s) is above 1: expect oscillation; "
+        "a monotone approach needs kp < {:.3g}",
+        id, torque ? "omega_max" : "vel_max", gain, controller_.gains.kp,
+        torque ? "omega_max = vel_max/r_max" : "vel_max", out_max_, torque ? "rad/s" : "m/s",
+        stiffness, torque ? "N m/rad" : "N/m", contact_count(), sim.dt,
+        controller_.gains.kp / gain));
+}
+
+std::string MeshSurfaceStressServo::out_of_box_consequence(core::Simulation& sim) const {
+  if (contact_count() == 0)
+    return fmt::format(
+        ". No particle touches the servo wall, so it moved towards target_val {:g} "
+        "at up to vel_max; check the target's sign (a negative target moves the "
+        "wall along -axis)",
+        evaluate_target(sim));
+  return fmt::format(
+      ". The servo did not reach target_val {:g}: the {} on the wall along its axis was {:.6g} at "
+      "the last step. The bed cannot carry this target with this contact model (particles are "
+      "pushed through the wall or out of the box: {} lost so far); lower the target or stop the "
+      "wall at a position",
+      evaluate_target(sim), servo_.quantity == ServoQuantity::force ? "force [N]" : "torque [N m]",
+      state_.last_pv, sim.lost_particles);
+}
+
+void MeshSurfaceStressServo::watch_chatter(core::Simulation& sim) {
+  const double u = controller_.state.output;
+  const bool reversal = u * state_.velocity < 0 && std::abs(u) >= 0.99 * out_max_;
+  state_.reversal_run = reversal ? state_.reversal_run + 1 : 0;
+  if (state_.reversal_run >= 20 && !state_.chatter_warned) {
+    state_.chatter_warned = true;
+    sim.console.deferred_warning(fmt::format(
+        "fix {}: the servo wall reverses at ±vel_max on every step since step {} (chatter): the "
+        "force alternates and "
+        "never settles. Gains kp {} ki {} kd {} with vel_max {} are too high for this bed; lower "
+        "kp·vel_max (a "
+        "stable range is kp·vel_max·K·dt/|target| < 1, here K ~ {:.3g} {}) or use 'mode "
+        "adaptive'",
+        id, sim.step - state_.reversal_run, controller_.gains.kp, controller_.gains.ki,
+        controller_.gains.kd, servo_.vel_max, stiffness_sum(),
+        servo_.quantity == ServoQuantity::torque ? "N m/rad" : "N/m"));
+  }
+}
+
+void MeshSurfaceStressServo::run_end(core::Simulation& sim) {
+  if (run_updates_ == 0 || run_touched_ || !servo_.has_target) return;
+  const bool torque = servo_.quantity == ServoQuantity::torque;
+  const double moved = torque ? state_.angle - run_start_angle_
+                              : dot(state_.centre - run_start_centre_, state_.axis);
+  // The farthest the clamp lets the wall go in this run [m] (torque mode [rad]).
+  const double reach = out_max_ * static_cast<double>(run_updates_) * sim.dt;
+  const std::string motion =
+      torque ? fmt::format(
+                   "turned {:.4g} rad (vel_max/r_max = {:.4g} rad/s allows at most {:.4g} "
+                   "rad in {} steps)",
+                   moved, out_max_, reach, run_updates_)
+             : fmt::format(
+                   "moved {:.4g} m along the axis (vel_max {:g} m/s allows at most {:.4g} m "
+                   "in {} steps)",
+                   moved, servo_.vel_max, reach, run_updates_) +
+                   (servo_.mode == ServoMode::pid
+                        ? fmt::format("; without contact the PID drives it at kp*vel_max = {:.4g} "
+                                      "m/s plus the ki term",
+                                      controller_.gains.kp * servo_.vel_max)
+                        : std::string());
+  sim.warn(located_text(
+      defined_at,
+      fmt::format("fix {}: the servo wall touched no particle in this run, so it never reached "
+                  "target_val {:g}: it {}. Raise vel_max, place the wall nearer the particles "
+                  "('move dx dy dz' on the fix line), or check the target's sign (a negative "
+                  "target moves the wall along -axis)",
+                  id, evaluate_target(sim), motion)));
+}
+
+}  // namespace servodem::fix
