@@ -5,6 +5,12 @@
 
 namespace servodem::contact {
 
+ServoLoopGain servo_loop_gain(double kp, double out_max, double stiffness, double damping,
+                              double dt, double set_point) {
+  const double g = kp * out_max / std::abs(set_point);
+  return {g * stiffness * dt, g * damping};
+}
+
 double auto_mode_gain(double error_normalised, double v_min_in_contact) {
   const double abs_e = std::fabs(error_normalised);
   if (abs_e <= 0.9) return 0.1 * v_min_in_contact;

@@ -62,6 +62,22 @@ class ServoController {
   ServoControllerState state;
 };
 
+/// The P loop on a spring-damper bed, as `mode adaptive` models it: pv' = pv − K·u·dt −
+/// γ·(u − u_old). With u = −g·e, g = kp·out_max/|s|, the error obeys e' = (1 − a − b)·e + b·e_old,
+/// a = g·K·dt, b = g·γ. Both roots of z² − (1 − a − b)·z − b lie inside the unit circle (Jury)
+/// iff a + 2b < 2 (b < 1 follows): the loop index a + 2b below 2 settles, above it the error
+/// grows until the clamp holds it at ±out_max every step (chatter).
+struct ServoLoopGain {
+  double stiffness_term = 0;  ///< a = kp·out_max·K·dt/|s| [-]
+  double damping_term = 0;    ///< b = kp·out_max·γ/|s| [-]
+  /// a + 2b [-]: the loop is stable below 2.
+  double index() const { return stiffness_term + 2.0 * damping_term; }
+};
+/// The loop terms for gain kp [-], clamp out_max [m/s or rad/s], bed stiffness K [N/m or
+/// N m/rad], damping γ [kg/s or kg m²/(s rad)], dt [s] and set point s [N or N m] (≠ 0).
+ServoLoopGain servo_loop_gain(double kp, double out_max, double stiffness, double damping,
+                              double dt, double set_point);
+
 /// The auto-mode gain for a normalised error e_n [-] and in-contact speed v_min [m/s]:
 /// 0.1·v_min for |e_n| ≤ 0.9, v_min for |e_n| ≥ 1, linear between.
 double auto_mode_gain(double error_normalised, double v_min_in_contact);

@@ -149,6 +149,8 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   /// A com farther from the mesh than the mesh's size: a warning that com does not move it.
   void warn_far_com(core::Simulation& sim) const;
   void check_loop_gain(core::Simulation& sim);
+  /// The stability rule of the P loop with this step's bed and the gain that fits.
+  std::string loop_rule(core::Simulation& sim) const;
   void watch_chatter(core::Simulation& sim);
   /// The end of the message when the wall leaves the box: why, and what to change.
   std::string out_of_box_consequence(core::Simulation& sim) const;

@@ -26,23 +26,48 @@ void MeshSurfaceStressServo::warn_far_com(core::Simulation& sim) const {
                   id, servo_.com.x, servo_.com.y, servo_.com.z, distance, size, id)));
 }
 
+std::string MeshSurfaceStressServo::loop_rule(core::Simulation& sim) const {
+  // Contacts under the wall act in parallel: K = Σ kn and γ = Σ γn, projected on the wall's
+  // motion; out_max_ is vel_max [m/s] or vel_max/r_max [rad/s]. The P gain kp·out_max/|s| of
+  // PID mode; auto mode in contact at most v_min/|s| (its schedule tops out at v_min).
+  const bool torque = servo_.quantity == ServoQuantity::torque;
+  const bool automatic = servo_.mode == ServoMode::automatic;
+  const double target = evaluate_target(sim);
+  const double kp = automatic ? 1.0 : controller_.gains.kp;
+  const double speed = automatic ? v_min_ : out_max_;
+  const contact::ServoLoopGain g =
+      contact::servo_loop_gain(kp, speed, stiffness_sum(), damping_sum(), sim.dt, target);
+  const std::string gain_name = automatic ? "v_min" : (torque ? "kp*vel_max/r_max" : "kp*vel_max");
+  const std::string values =
+      automatic
+          ? fmt::format("v_min = ratio*r_min/dt = {:.4g} {}", v_min_, torque ? "rad/s" : "m/s")
+          : fmt::format("kp {}, {} {:.4g} {}", controller_.gains.kp,
+                        torque ? "vel_max/r_max" : "vel_max", out_max_, torque ? "rad/s" : "m/s");
+  std::string rule = fmt::format(
+      "the P loop on this bed settles only while {}*(K*dt + 2*gamma)/|target| < 2; here {}, K ~ "
+      "{:.3g} {}, gamma ~ {:.3g} {} ({} wall contacts), dt {} s, |target| {:g} give {:.3g} + "
+      "2*{:.3g} = {:.3g}",
+      gain_name, values, stiffness_sum(), torque ? "N m/rad" : "N/m", damping_sum(),
+      torque ? "kg m^2/(s rad)" : "kg/s", contact_count(), sim.dt, std::abs(target),
+      g.stiffness_term, g.damping_term, g.index());
+  if (!(g.index() > 0)) return rule;
+  // The loop index is proportional to the gain: this gain makes it 1, half the limit.
+  if (automatic)
+    rule += fmt::format("; ratio {:.3g} makes it 1", servo_.ratio / g.index());
+  else
+    rule += fmt::format("; kp {:.3g} makes it 1", controller_.gains.kp / g.index());
+  return rule;
+}
+
 void MeshSurfaceStressServo::check_loop_gain(core::Simulation& sim) {
   if (servo_.mode != ServoMode::pid || contact_count() == 0 || !servo_.has_target) return;
-  const double target = std::abs(evaluate_target(sim));
-  // Contacts under the wall act in parallel: K = Σ kn, projected on the wall's motion
-  // [N/m, torque mode N m/rad]; out_max_ is vel_max [m/s] or vel_max/r_max [rad/s].
-  const double stiffness = stiffness_sum();
-  const double gain = controller_.gains.kp * out_max_ * stiffness * sim.dt / target;
-  const bool torque = servo_.quantity == ServoQuantity::torque;
-  if (gain > 1.0)
-    sim.console.warning(fmt::format(
-        "fix {}: the servo loop gain kp*{}*K*dt/|target| = {:.3g} (kp {}, {} {:.4g} {}, bed "
-        "stiffness K ~ {:.3g} {} from {} wall contacts, dt {} s) is above 1: expect oscillation; "
-        "a monotone approach needs kp < {:.3g}",
-        id, torque ? "omega_max" : "vel_max", gain, controller_.gains.kp,
-        torque ? "omega_max = vel_max/r_max" : "vel_max", out_max_, torque ? "rad/s" : "m/s",
-        stiffness, torque ? "N m/rad" : "N/m", contact_count(), sim.dt,
-        controller_.gains.kp / gain));
+  const contact::ServoLoopGain g = contact::servo_loop_gain(
+      controller_.gains.kp, out_max_, stiffness_sum(), damping_sum(), sim.dt, evaluate_target(sim));
+  // Between 1 and 2 the step-rate ringing dies out within tens of steps: not worth a warning.
+  if (g.index() < 2.0) return;
+  sim.console.warning_at(
+      defined_at, fmt::format("fix {}: expect chatter at ±vel_max (the loop is unstable): {}", id,
+                              loop_rule(sim)));
 }
 
 std::string MeshSurfaceStressServo::out_of_box_consequence(core::Simulation& sim) const {
@@ -67,16 +92,18 @@ void MeshSurfaceStressServo::watch_chatter(core::Simulation& sim) {
   state_.reversal_run = reversal ? state_.reversal_run + 1 : 0;
   if (state_.reversal_run >= 20 && !state_.chatter_warned) {
     state_.chatter_warned = true;
-    sim.console.deferred_warning(fmt::format(
-        "fix {}: the servo wall reverses at ±vel_max on every step since step {} (chatter): the "
-        "force alternates and "
-        "never settles. Gains kp {} ki {} kd {} with vel_max {} are too high for this bed; lower "
-        "kp·vel_max (a "
-        "stable range is kp·vel_max·K·dt/|target| < 1, here K ~ {:.3g} {}) or use 'mode "
-        "adaptive'",
-        id, sim.step - state_.reversal_run, controller_.gains.kp, controller_.gains.ki,
-        controller_.gains.kd, servo_.vel_max, stiffness_sum(),
-        servo_.quantity == ServoQuantity::torque ? "N m/rad" : "N/m"));
+    sim.console.deferred_warning(located_text(
+        defined_at,
+        fmt::format(
+            "fix {}: the servo wall reverses at ±vel_max on every step since step {} (chatter): "
+            "the "
+            "force alternates and never settles. {}{}; lower the gain or use 'mode adaptive'",
+            id, sim.step - state_.reversal_run,
+            servo_.mode == ServoMode::pid
+                ? fmt::format("Gains kp {} ki {} kd {}: ", controller_.gains.kp,
+                              controller_.gains.ki, controller_.gains.kd)
+                : std::string(),
+            loop_rule(sim))));
   }
 }
 

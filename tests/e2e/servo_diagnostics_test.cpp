@@ -208,3 +208,47 @@ fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.029 ctrl
   REQUIRE(ok.exit_code == 0);
   CHECK_FALSE(has(ok.log, "touched no particle"));
 }
+
+namespace {
+
+// The plate pressed on the three spheres from the start (K and γ measured at set-up), P mode
+// with gain `kp` towards 5 N, 2000 steps.
+e2e::RunResult pressed_plate(const e2e::TempDir& dir, const std::string& kp) {
+  return run_scene(
+      dir, three_spheres() +
+               "fix servo all mesh/surface/stress/servo file plate.stl type 1 move 0 0 -0.0205 "
+               "com 0 0 0.0085 ctrlPV force axis 0 0 1 target_val -5 vel_max 0.5 kp " +
+               kp + "\n" + scenes::servo_wall +
+               "thermo_style custom step f_servo[3] f_servo[13]\nthermo 10\nrun 2000\n");
+}
+
+}  // namespace
+
+TEST_CASE("servo loop rule: kp*vel_max*(K*dt + 2*gamma)/|target| < 2, printed with the kp that fits") {
+  // kp 3: a = 0.16 alone (the old rule kp*vel_max*K*dt/|target| < 1 called this stable), but the
+  // damping term makes the index 3.44: the warning fires and the wall chatters.
+  e2e::TempDir high;
+  const auto r = pressed_plate(high, "3");
+  REQUIRE(r.exit_code == 0);
+  CHECK(has(r.log,
+            R"X(WARNING: in.s:22:1: fix servo: expect chatter at ±vel_max (the loop is unstable): the P loop on this bed settles only while kp*vel_max*(K*dt + 2*gamma)/|target| < 2; here kp 3, vel_max 0.5 m/s, K ~ 2.66e+04 N/m, gamma ~ 5.46 kg/s (3 wall contacts), dt 2e-05 s, |target| 5 give 0.16 + 2*1.64 = 3.44; kp 0.873 makes it 1
+fix servo all mesh/surface/stress/servo file plate.stl type 1 move 0 0 -0.0205 com 0 0 0.0085 ctrlPV force axis 0 0 1 target_val -5 vel_max 0.5 kp 3
+^~~
+)X"));
+  CHECK(has(r.log, "WARNING: in.s:22:1: fix servo: the servo wall reverses at ±vel_max on every "
+                   "step since step 103 (chatter): the force alternates and never settles. Gains "
+                   "kp 3 ki 0 kd 0: the P loop on this bed settles only while "
+                   "kp*vel_max*(K*dt + 2*gamma)/|target| < 2; here kp 3"));
+  const auto u = scenes::column(scenes::single_block(r), "f_servo[13]");
+  REQUIRE(u.size() > 150);
+  for (std::size_t k = 150; k < u.size(); ++k) CHECK(std::abs(u[k]) == doctest::Approx(0.5));
+
+  // kp 0.3: index 0.34, no warning, and the force settles on the target.
+  e2e::TempDir low;
+  const auto ok = pressed_plate(low, "0.3");
+  REQUIRE(ok.exit_code == 0);
+  CHECK_FALSE(has(ok.log, "WARNING"));
+  const auto f = scenes::column(scenes::single_block(ok), "f_servo[3]");
+  REQUIRE_FALSE(f.empty());
+  CHECK(f.back() == doctest::Approx(5.0).epsilon(1e-4));
+}

@@ -1,6 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "contact/servo_controller.h"
 
@@ -197,4 +199,57 @@ TEST_CASE("adaptive mode: the damping term, the clamp, free flight and what it s
     CHECK(c.state.saturated == before.saturated);
     CHECK(c.gains.kp == 1.0);
   }
+}
+
+namespace {
+
+// The P controller closed on a linear spring-damper bed, pv' = pv − K·u·dt − γ·(u − u_old),
+// for `steps` steps from pv = 0: the largest |e| over the last 20 steps over |s|, and whether
+// the wall ended reversing at ±out_max on every one of them (chatter).
+struct LoopRun {
+  double late_error = 0;
+  bool chatter = true;
+};
+LoopRun close_loop(double kp, double out_max, double K, double gamma, double dt, double s) {
+  ServoController c = pid(kp, 0, 0);
+  double pv = 0, u_old = 0;
+  LoopRun r;
+  for (int step = 0; step < 400; ++step) {
+    const double u = c.update_pid(pv, s, out_max, dt);
+    if (step >= 380) {
+      r.late_error = std::max(r.late_error, std::abs(s - pv) / std::abs(s));
+      r.chatter = r.chatter && u * u_old < 0 && std::abs(u) >= 0.99 * out_max;
+    }
+    pv += -K * u * dt - gamma * (u - u_old);
+    u_old = u;
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("the servo loop index a + 2b < 2 separates settling from chatter") {
+  // A bed of K = 2e5 N/m, γ = 1 kg/s under a 20 N target with vel_max 0.5 m/s, dt 2e-5 s.
+  const double K = 2e5, gamma = 1.0, dt = 2e-5, s = 20.0, out_max = 0.5;
+  const ServoLoopGain unit = servo_loop_gain(1.0, out_max, K, gamma, dt, s);
+  CHECK(unit.stiffness_term == doctest::Approx(0.1));  // kp·vmax·K·dt/|s|
+  CHECK(unit.damping_term == doctest::Approx(0.025));  // kp·vmax·γ/|s|
+  const double kp_limit = 2.0 / unit.index();           // index 2
+  for (double f : {0.5, 0.9}) {
+    CAPTURE(f);
+    const LoopRun r = close_loop(f * kp_limit, out_max, K, gamma, dt, s);
+    CHECK(r.late_error < 1e-6);
+    CHECK_FALSE(r.chatter);
+  }
+  for (double f : {1.1, 2.0}) {
+    CAPTURE(f);
+    const LoopRun r = close_loop(f * kp_limit, out_max, K, gamma, dt, s);
+    CHECK(r.chatter);
+  }
+  // Without damping the old rule a < 1 is the monotone bound and a < 2 the stable one; the
+  // damping term is what makes a bed with a = 0.33 chatter.
+  const ServoLoopGain damped = servo_loop_gain(1.0, out_max, K, 3.0 * gamma * 20, dt, s);
+  CHECK(damped.stiffness_term < 1.0);
+  CHECK(damped.index() > 2.0);
+  CHECK(close_loop(1.0, out_max, K, 3.0 * gamma * 20, dt, s).chatter);
 }
