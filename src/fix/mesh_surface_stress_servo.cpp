@@ -201,6 +201,8 @@ void MeshSurfaceStressServo::init(core::Simulation& sim) {
                             "with moving mesh fixes",
                             name),
                 defined_at);
+  for (std::string& w : pending_warnings_) sim.warn(std::move(w));
+  pending_warnings_.clear();
   check_placement(sim);
   run_updates_ = 0;
   run_touched_ = false;
@@ -365,6 +367,7 @@ std::vector<std::string> MeshSurfaceStressServo::modify_option_names() const {
 bool MeshSurfaceStressServo::modify_option(script::ArgReader& args) {
   if (args.done()) return false;
   std::string option = args.peek().text;
+  const SourceSpan option_span = args.peek().span;
   if (option.rfind("servo/", 0) == 0) option = option.substr(6);
   if (option == "integrate") {
     args.next("integrate");
@@ -381,13 +384,17 @@ bool MeshSurfaceStressServo::modify_option(script::ArgReader& args) {
     g.kd = read_gain(args, "kd", "kd");
     check_gains(servo_.mode, g, args.previous().span);
     controller_.gains = g;
+    note_integral_reset("ctrlParam", option_span);
     controller_.reset_integral();
   } else if (option == "target_val" || option == "vel_max" || option == "ratio") {
     // The fix line's reader and checks; the settings change only once the value passed them.
     ServoSettings changed = servo_;
     parse_servo_setting(args, option, changed);
     servo_ = std::move(changed);
-    if (option == "target_val") controller_.reset_integral();
+    if (option == "target_val") {
+      note_integral_reset("target_val", option_span);
+      controller_.reset_integral();
+    }
   } else {
     return false;
   }
@@ -514,6 +521,7 @@ void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
     if (!sane3(node))
       io_error(fmt::format("{}: fix {} holds a non-finite or impossible mesh node ({}, {}, {})",
                            in.what(), id, node.x, node.y, node.z));
+  note_replaced_placement(s);  // before the nodes move into the restored mesh
   mesh::TriMesh restored(std::move(s.nodes_orig), mesh_.precision(), mesh_.curvature_cos());
   const ServoState& st = s.servo;
   const contact::ServoControllerState& c = s.controller;
@@ -523,6 +531,9 @@ void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
       !sane(s.stiffness_sum) || !sane(s.damping_sum))
     io_error(fmt::format("{}: fix {} holds a non-finite or impossible servo state", in.what(), id));
   // Every check passed: only now does the fix take the state.
+  restored_ = true;
+  restored_integral_ = c.integral;
+  restored_from_ = in.what();
   mesh_ = std::move(restored);
   state_ = st;
   controller_.state = c;

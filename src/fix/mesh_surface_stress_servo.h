@@ -152,6 +152,10 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   /// The stability rule of the P loop with this step's bed and the gain that fits.
   std::string loop_rule(core::Simulation& sim) const;
   void watch_chatter(core::Simulation& sim);
+  /// After read_restart: a line whose com or mesh placement differs from the file's state.
+  void note_replaced_placement(const ServoSection& s);
+  /// fix_modify `option` (at `where`) reset the integral the restart file restored.
+  void note_integral_reset(const std::string& option, const SourceSpan& where);
   /// The end of the message when the wall leaves the box: why, and what to change.
   std::string out_of_box_consequence(core::Simulation& sim) const;
 
@@ -163,6 +167,14 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   double r_max_ = 0;                     ///< farthest node from the axis [m]
   // This run, for run_end: controller updates, whether the wall touched a particle, and the
   // wall at the run start.
+  // After read_restart: the file's integral [N s] (torque mode [N m s]) and its name, and the
+  // warnings the restart and a later fix_modify leave for the next run start (neither
+  // read_restart nor fix_modify sees the console).
+  bool restored_ = false;
+  double restored_integral_ = 0;
+  std::string restored_from_;
+  bool reset_warned_ = false;
+  std::vector<std::string> pending_warnings_;
   std::int64_t run_updates_ = 0;
   bool run_touched_ = false;
   Vec3 run_start_centre_;

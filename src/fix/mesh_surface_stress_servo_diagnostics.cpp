@@ -137,4 +137,48 @@ void MeshSurfaceStressServo::run_end(core::Simulation& sim) {
                   id, evaluate_target(sim), motion)));
 }
 
+void MeshSurfaceStressServo::note_replaced_placement(const ServoSection& s) {
+  // The line's com and mesh (file and transforms) against the file's run-start state.
+  const bool com_differs = norm(servo_.com - s.servo.centre_origin) > params_.precision;
+  bool mesh_differs = s.nodes_orig.size() != static_cast<std::size_t>(mesh_.size()) * 3;
+  for (int t = 0; t < mesh_.size() && !mesh_differs; ++t)
+    for (int k = 0; k < 3 && !mesh_differs; ++k)
+      mesh_differs = norm(mesh_.node_orig(t, k) -
+                          s.nodes_orig[static_cast<std::size_t>(t * 3 + k)]) > params_.precision;
+  if (!com_differs && !mesh_differs) return;
+  const Vec3& c = s.servo.centre;
+  std::string what;
+  if (com_differs)
+    what = fmt::format("com ({:g}, {:g}, {:g}; the file's run began at ({:g}, {:g}, {:g}))",
+                       servo_.com.x, servo_.com.y, servo_.com.z, s.servo.centre_origin.x,
+                       s.servo.centre_origin.y, s.servo.centre_origin.z);
+  if (mesh_differs)
+    what += std::string(what.empty() ? "" : " and ") +
+            "mesh placement (the file or its scale/move/rotate)";
+  pending_warnings_.push_back(located_text(
+      com_differs ? servo_.com_span : params_.file_span,
+      fmt::format("fix {}: this line's {} differ from the state the restart file holds; the "
+                  "file's state replaces them: the wall continues at centre ({:.6g}, {:.6g}, "
+                  "{:.6g}) with its nodes from the file. To start a wall at the new place, "
+                  "give the fix another ID",
+                  id, what, c.x, c.y, c.z)));
+}
+
+void MeshSurfaceStressServo::note_integral_reset(const std::string& option,
+                                                 const SourceSpan& where) {
+  // With ki = 0 the integral does not reach the output: the reset changes nothing.
+  if (!restored_ || reset_warned_ || controller_.state.integral == 0.0 ||
+      controller_.gains.ki == 0.0)
+    return;
+  reset_warned_ = true;
+  pending_warnings_.push_back(located_text(
+      where,
+      fmt::format("fix {}: fix_modify {} resets the integral I = {:.6g} {} that {} restored (as "
+                  "LIGGGHTS does), so this run departs from the uninterrupted one. To continue "
+                  "exactly, write the {} on the fix line after read_restart instead",
+                  id, option, controller_.state.integral,
+                  servo_.quantity == ServoQuantity::torque ? "N m s" : "N s", restored_from_,
+                  option == "ctrlParam" ? "gains (kp ki kd)" : "target_val")));
+}
+
 }  // namespace servodem::fix

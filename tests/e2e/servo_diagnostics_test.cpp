@@ -252,3 +252,42 @@ fix servo all mesh/surface/stress/servo file plate.stl type 1 move 0 0 -0.0205 c
   REQUIRE_FALSE(f.empty());
   CHECK(f.back() == doctest::Approx(5.0).epsilon(1e-4));
 }
+
+TEST_CASE("servo after read_restart: another com or move, and a fix_modify that resets I, say so") {
+  e2e::TempDir dir;
+  if (!scenes::copy_scene(dir)) {
+    MESSAGE("shared/ not found: restart scene test skipped");
+    return;
+  }
+  const std::string physics = scenes::physics("ki 1");
+  dir.write("in.first", scenes::head(physics) + "run 300\nwrite_restart st.rst\n");
+  REQUIRE(e2e::run(dir, {"-in", "in.first", "-log", "none", "-screen", "none"}).exit_code == 0);
+
+  // The redefinition moves the plate and its com: the file's state wins, and a warning says so.
+  std::string moved = physics;
+  moved.replace(moved.find("com 0. 0. 0.0335"), 16, "com 0. 0. 0.04");
+  moved.replace(moved.find("move 0. 0. -0.0065"), 18, "move 0. 0. -0.006");
+  dir.write("in.moved", scenes::tail("st.rst", moved) + "run 10\n");
+  const auto r = e2e::run(dir, {"-in", "in.moved", "-screen", "none"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(has(r.log,
+            R"X(WARNING: in.moved:19:81: fix servo: this line's com (0, 0, 0.04; the file's run began at (0, 0, 0.0335)) and mesh placement (the file or its scale/move/rotate) differ from the state the restart file holds; the file's state replaces them: the wall continues at centre (0, 0, 0.0325974) with its nodes from the file. To start a wall at the new place, give the fix another ID
+fix servo all mesh/surface/stress/servo file plate.stl type 1 move 0. 0. -0.006 com 0. 0. 0.04 ctrlPV force axis 0. 0. 1. target_val -20 vel_max 0.5 kp 0.3 ki 1
+                                                                                ^~~
+)X"));
+
+  // fix_modify ctrlParam (twice) resets the restored integral: one warning, at the first.
+  dir.write("in.modify", scenes::tail("st.rst", physics) +
+                             "fix_modify servo ctrlParam 0.3 1 0\n"
+                             "fix_modify servo target_val -20\nrun 10\n");
+  const auto m = e2e::run(dir, {"-in", "in.modify", "-screen", "none"});
+  REQUIRE(m.exit_code == 0);
+  const std::string reset =
+      R"X(WARNING: in.modify:24:18: fix servo: fix_modify ctrlParam resets the integral I = 0.119549 N s that restart file 'st.rst', section 9 (fix servo mesh/surface/stress/servo) restored (as LIGGGHTS does), so this run departs from the uninterrupted one. To continue exactly, write the gains (kp ki kd) on the fix line after read_restart instead
+fix_modify servo ctrlParam 0.3 1 0
+                 ^~~~~~~~~
+)X";
+  CHECK(has(m.log, reset));
+  CHECK(m.log.find("resets the integral") == m.log.rfind("resets the integral"));
+  CHECK_FALSE(has(m.log, "this line's com"));
+}
