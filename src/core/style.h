@@ -67,6 +67,9 @@ class Fix {
   /// Whether vector element `i` (0-based) is servodem's own, which LIGGGHTS 3.8 rejects (the
   /// servo's f_ID[13..16]): the reference's resolver prints Console::extension_note for it.
   virtual bool is_extension_column(int /*i*/) const { return false; }
+  /// Why the vector is shorter than a script asked ("" if nothing to add): appended to the
+  /// "accessed out of range" error (a plain mesh/surface: "use mesh/surface/stress").
+  virtual std::string vector_hint() const { return {}; }
 
   // Restart: each fix with state writes one section keyed by (id, style).
   virtual bool has_restart_state() const { return false; }

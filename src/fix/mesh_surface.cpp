@@ -331,6 +331,14 @@ double MeshSurface::vector(core::Simulation&, int i) {
   return reference_point_[i - 6];
 }
 
+std::string MeshSurface::vector_hint() const {
+  if (stress_.stress) return {};
+  return fmt::format(
+      "fix {} ({}) computes no force: its f_{}[1..9] (force, torque, reference "
+      "point) need 'fix {} … mesh/surface/stress' (or 'stress on')",
+      id, style, id, id);
+}
+
 void MeshSurface::write_restart(core::StateWriter& out) const {
   out.put_i32(mesh_.size());
   out.put_vec3(total_force_);

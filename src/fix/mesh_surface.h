@@ -67,6 +67,7 @@ class MeshSurface : public core::Fix {
   int vector_size() const override { return stress_.stress ? 9 : 0; }
   double vector(core::Simulation& sim, int i) override;
   bool vector_extensive() const override { return true; }
+  std::string vector_hint() const override;
 
   /// Restart (stress meshes): the last force pass's accumulators, which the thermo row of the
   /// first step after a restart prints, and the triangle count to catch another mesh file.

@@ -1,10 +1,30 @@
 #include "io/dump_mesh_vtk.h"
 
+#include <fmt/format.h>
 #include <cmath>
 
+#include "core/simulation.h"
 #include "mesh/mesh_export.h"
 
 namespace servodem::io {
+
+void DumpMeshVtk::init(core::Simulation& sim) {
+  meshes_ = resolver_(sim);
+  if (!fields_.stress && !fields_.stresscomponents) return;
+  // A mesh without `stress on` keeps no wall forces: its stresses would be zeros, silently.
+  for (const MeshSource& m : meshes_) {
+    if (m.triangle_forces && !m.triangle_forces->empty()) continue;
+    const core::Fix* f = sim.find_fix(m.fix_id);
+    // The dumps' init runs after the thermo header: sim.warn holds it until the block ends.
+    if (!sim.console.first_use(fmt::format("dump {} stress {}", settings_.id, m.fix_id))) continue;
+    sim.warn(
+        fmt::format("dump {} mesh/vtk: '{}' writes the wall stress, but fix {} ({}) keeps no "
+                    "wall forces, so its pressure and shear stress are written as 0; define it as "
+                    "mesh/surface/stress (or with 'stress on') to get them",
+                    settings_.id, fields_.stress ? "stress" : "stresscomponents", m.fix_id,
+                    f ? f->style : std::string("mesh")));
+  }
+}
 
 void DumpMeshVtk::write_snapshot(core::Simulation& sim, const std::string& path) {
   std::vector<const mesh::TriMesh*> list;

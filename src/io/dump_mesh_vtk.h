@@ -7,7 +7,8 @@
 //   vel              → v: mean of the corner velocities [m/s]
 //   id               → meshid: 1-based triangle position in its file
 //   area             → area [m²]
-// Stress values need `stress on` on the mesh fix (else 0). Per-step patterns also get a
+// Stress values need `stress on` on the mesh fix: for a mesh without, they are 0 and the run
+// start warns once. Per-step patterns also get a
 // `.vtk.series` index so ParaView opens the series as one.
 
 #include "io/dump_mesh_stl.h"
@@ -25,7 +26,8 @@ class DumpMeshVtk : public Dump {
         fields_(fields),
         resolver_(std::move(resolver)),
         index_(settings_.pattern) {}
-  void init(core::Simulation& sim) override { meshes_ = resolver_(sim); }
+  /// Resolves the meshes; warns once per mesh that `stress` finds no wall forces on.
+  void init(core::Simulation& sim) override;
 
  protected:
   void write_snapshot(core::Simulation& sim, const std::string& path) override;

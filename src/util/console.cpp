@@ -39,10 +39,15 @@ void Console::warning(std::string_view text) {
 }
 
 bool Console::note_once(std::string_view kind, const SourceSpan& where, std::string_view text) {
-  if (noted_.find(kind) != noted_.end()) return false;
-  noted_.emplace(kind);
+  if (!first_use(kind)) return false;
   const std::string at = location_string(where);
   to_both(at.empty() ? fmt::format("note: {}\n", text) : fmt::format("{}: note: {}\n", at, text));
+  return true;
+}
+
+bool Console::first_use(std::string_view kind) {
+  if (noted_.find(kind) != noted_.end()) return false;
+  noted_.emplace(kind);
   return true;
 }
 

@@ -49,6 +49,9 @@ class Console {
   /// to both); later uses of the same kind print nothing. Not counted as a warning. Returns
   /// whether it printed.
   bool note_once(std::string_view kind, const SourceSpan& where, std::string_view text);
+  /// Records `kind`; true at its first use only (note_once's kinds too). For a warning once
+  /// per kind: `if (console.first_use(kind)) sim.warn(text)`.
+  bool first_use(std::string_view kind);
   /// The note for servodem-only syntax, once per kind (e.g. "mode adaptive", "f_ID[13..16]"):
   /// "file:line:col: note: servodem extension: LIGGGHTS 3.8 rejects this (kind)".
   bool extension_note(std::string_view kind, const SourceSpan& where);

@@ -58,8 +58,9 @@ TEST_CASE("servo without target_val: accepted with a located warning, and the wa
                "thermo 100\n"
                "run 500\n");
   REQUIRE(r.exit_code == 0);
-  CHECK(has(r.log,
-            R"X(WARNING: in.s:22:15: fix servo mesh/surface/stress/servo has no 'target_val': this wall never moves (as in LIGGGHTS 3.8); f_servo[1..6] still report the force and torque on it. Add 'target_val V' (or 'fix_modify servo target_val V') to servo it
+  CHECK(has(
+      r.log,
+      R"X(WARNING: in.s:22:15: fix servo mesh/surface/stress/servo has no 'target_val': this wall never moves (as in LIGGGHTS 3.8); f_servo[1..6] still report the force and torque on it. Add 'target_val V' (or 'fix_modify servo target_val V') to servo it
 fix servo all mesh/surface/stress/servo file plate.stl type 1 move 0 0 -0.0205 com 0 0 0.0085 ctrlPV force axis 0 0 1 vel_max 0.5
               ^~~~~~~~~~~~~~~~~~~~~~~~~
 )X"));
@@ -153,7 +154,8 @@ fix servo all mesh/surface/stress/servo file plate.stl type 1 move 0.015 0 -0.02
 
 }  // namespace
 
-TEST_CASE("mesh placement: a mesh in mm or cm, outside the box or starting outside stops at set-up") {
+TEST_CASE(
+    "mesh placement: a mesh in mm or cm, outside the box or starting outside stops at set-up") {
   for (const PlacementCase& c : placement_cases) {
     CAPTURE(c.what);
     e2e::TempDir dir;
@@ -174,8 +176,9 @@ TEST_CASE("servo: a com far from its mesh gets a located warning that com does n
                "force axis 0 0 1 target_val -2 vel_max 0.5\n" +
                scenes::servo_wall + "run 10\n");
   CHECK(r.exit_code == 0);
-  CHECK(has(r.log,
-            R"X(WARNING: in.s:22:63: fix servo: com (0, 0, 0.5) is 0.471 m from the mesh, farther than the mesh's size (0.05374 m). com is the wall's reference point (the torque is taken about it, f_servo[7..9] report it, torque mode turns about it); it does not move the mesh: place the mesh with 'move dx dy dz' and give com inside it
+  CHECK(has(
+      r.log,
+      R"X(WARNING: in.s:22:63: fix servo: com (0, 0, 0.5) is 0.471 m from the mesh, farther than the mesh's size (0.05374 m). com is the wall's reference point (the torque is taken about it, f_servo[7..9] report it, torque mode turns about it); it does not move the mesh: place the mesh with 'move dx dy dz' and give com inside it
 fix servo all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.5 ctrlPV force axis 0 0 1 target_val -2 vel_max 0.5
                                                               ^~~
 )X"));
@@ -224,21 +227,24 @@ e2e::RunResult pressed_plate(const e2e::TempDir& dir, const std::string& kp) {
 
 }  // namespace
 
-TEST_CASE("servo loop rule: kp*vel_max*(K*dt + 2*gamma)/|target| < 2, printed with the kp that fits") {
+TEST_CASE(
+    "servo loop rule: kp*vel_max*(K*dt + 2*gamma)/|target| < 2, printed with the kp that fits") {
   // kp 3: a = 0.16 alone (the old rule kp*vel_max*K*dt/|target| < 1 called this stable), but the
   // damping term makes the index 3.44: the warning fires and the wall chatters.
   e2e::TempDir high;
   const auto r = pressed_plate(high, "3");
   REQUIRE(r.exit_code == 0);
-  CHECK(has(r.log,
-            R"X(WARNING: in.s:22:1: fix servo: expect chatter at ±vel_max (the loop is unstable): the P loop on this bed settles only while kp*vel_max*(K*dt + 2*gamma)/|target| < 2; here kp 3, vel_max 0.5 m/s, K ~ 2.66e+04 N/m, gamma ~ 5.46 kg/s (3 wall contacts), dt 2e-05 s, |target| 5 give 0.16 + 2*1.64 = 3.44; kp 0.873 makes it 1
+  CHECK(has(
+      r.log,
+      R"X(WARNING: in.s:22:1: fix servo: expect chatter at ±vel_max (the loop is unstable): the P loop on this bed settles only while kp*vel_max*(K*dt + 2*gamma)/|target| < 2; here kp 3, vel_max 0.5 m/s, K ~ 2.66e+04 N/m, gamma ~ 5.46 kg/s (3 wall contacts), dt 2e-05 s, |target| 5 give 0.16 + 2*1.64 = 3.44; kp 0.873 makes it 1
 fix servo all mesh/surface/stress/servo file plate.stl type 1 move 0 0 -0.0205 com 0 0 0.0085 ctrlPV force axis 0 0 1 target_val -5 vel_max 0.5 kp 3
 ^~~
 )X"));
-  CHECK(has(r.log, "WARNING: in.s:22:1: fix servo: the servo wall reverses at ±vel_max on every "
-                   "step since step 103 (chatter): the force alternates and never settles. Gains "
-                   "kp 3 ki 0 kd 0: the P loop on this bed settles only while "
-                   "kp*vel_max*(K*dt + 2*gamma)/|target| < 2; here kp 3"));
+  CHECK(has(r.log,
+            "WARNING: in.s:22:1: fix servo: the servo wall reverses at ±vel_max on every "
+            "step since step 103 (chatter): the force alternates and never settles. Gains "
+            "kp 3 ki 0 kd 0: the P loop on this bed settles only while "
+            "kp*vel_max*(K*dt + 2*gamma)/|target| < 2; here kp 3"));
   const auto u = scenes::column(scenes::single_block(r), "f_servo[13]");
   REQUIRE(u.size() > 150);
   for (std::size_t k = 150; k < u.size(); ++k) CHECK(std::abs(u[k]) == doctest::Approx(0.5));
@@ -270,8 +276,9 @@ TEST_CASE("servo after read_restart: another com or move, and a fix_modify that 
   dir.write("in.moved", scenes::tail("st.rst", moved) + "run 10\n");
   const auto r = e2e::run(dir, {"-in", "in.moved", "-screen", "none"});
   REQUIRE(r.exit_code == 0);
-  CHECK(has(r.log,
-            R"X(WARNING: in.moved:19:81: fix servo: this line's com (0, 0, 0.04; the file's run began at (0, 0, 0.0335)) and mesh placement (the file or its scale/move/rotate) differ from the state the restart file holds; the file's state replaces them: the wall continues at centre (0, 0, 0.0325974) with its nodes from the file. To start a wall at the new place, give the fix another ID
+  CHECK(has(
+      r.log,
+      R"X(WARNING: in.moved:19:81: fix servo: this line's com (0, 0, 0.04; the file's run began at (0, 0, 0.0335)) and mesh placement (the file or its scale/move/rotate) differ from the state the restart file holds; the file's state replaces them: the wall continues at centre (0, 0, 0.0325974) with its nodes from the file. To start a wall at the new place, give the fix another ID
 fix servo all mesh/surface/stress/servo file plate.stl type 1 move 0. 0. -0.006 com 0. 0. 0.04 ctrlPV force axis 0. 0. 1. target_val -20 vel_max 0.5 kp 0.3 ki 1
                                                                                 ^~~
 )X"));
@@ -290,4 +297,22 @@ fix_modify servo ctrlParam 0.3 1 0
   CHECK(has(m.log, reset));
   CHECK(m.log.find("resets the integral") == m.log.rfind("resets the integral"));
   CHECK_FALSE(has(m.log, "this line's com"));
+}
+
+TEST_CASE("dump mesh/vtk stress on a mesh without stress warns once that it writes zeros") {
+  e2e::TempDir dir;
+  const auto r = run_scene(
+      dir, three_spheres() +
+               "fix floor all mesh/surface file plate.stl type 1 move 0 0 -0.0205\n"
+               "fix fw all wall/gran model hertz tangential history mesh n_meshes 1 meshes floor\n"
+               "dump d all mesh/vtk 50 mesh_*.vtk stress floor\n"
+               "run 100\nrun 100\n");
+  REQUIRE(r.exit_code == 0);
+  const std::string warning =
+      "WARNING: dump d mesh/vtk: 'stress' writes the wall stress, but fix floor (mesh/surface) "
+      "keeps no wall forces, so its pressure and shear stress are written as 0; define it as "
+      "mesh/surface/stress (or with 'stress on') to get them\n";
+  CHECK(has(r.log, warning));
+  CHECK(r.log.find(warning) == r.log.rfind(warning));       // once, not at every run
+  CHECK(r.log.find(warning) > r.log.find("Loop time of"));  // after the first thermo block
 }

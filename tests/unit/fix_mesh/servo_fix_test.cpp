@@ -189,3 +189,17 @@ TEST_CASE("servo fix: what write_restart writes, read_restart restores and write
   CHECK(error_message([&] { second.read_restart(newer, 2); }) ==
         "test.rst: servo section version 2 is newer than this servodem reads (1)");
 }
+
+TEST_CASE("a plain mesh/surface says why it has no force output; a stress mesh says nothing") {
+  Scene scene;
+  auto& plain = scene.add("fix floor all mesh/surface file " + plate + " type 1",
+                          fix::make_mesh_surface);
+  CHECK(plain.vector_size() == 0);
+  CHECK(plain.vector_hint() ==
+        "fix floor (mesh/surface) computes no force: its f_floor[1..9] (force, torque, reference "
+        "point) need 'fix floor … mesh/surface/stress' (or 'stress on')");
+  auto& stress = scene.add("fix top all mesh/surface/stress file " + plate + " type 1",
+                           fix::make_mesh_surface);
+  CHECK(stress.vector_size() == 9);
+  CHECK(stress.vector_hint().empty());
+}

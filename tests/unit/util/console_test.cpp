@@ -37,6 +37,9 @@ TEST_CASE("a note prints once per kind, located, and is not a warning") {
         "in.x:1:42: note: servodem extension: LIGGGHTS 3.8 rejects this (mode adaptive)\n"
         "note: plain\n");
   CHECK(c.warning_count() == 0);
+  CHECK_FALSE(c.first_use("mode adaptive"));  // the kinds are shared
+  CHECK(c.first_use("dump d stress floor"));
+  CHECK_FALSE(c.first_use("dump d stress floor"));
   c.set_screen(nullptr);
   std::fclose(f);
 }
