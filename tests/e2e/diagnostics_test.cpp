@@ -204,11 +204,11 @@ fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV fo
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
-fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 1 vel_max 0.5
+fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 1 target_val -20
 )X",
      2,
-     R"X(in.23:3:11: error: fix s mesh/surface/stress/servo: missing 'target_val' (the desired force or torque, e.g. 'target_val -20')
-fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 1 vel_max 0.5
+     R"X(in.23:3:11: error: fix s mesh/surface/stress/servo: missing 'vel_max' (the largest wall speed, e.g. 'vel_max 0.5')
+fix s all mesh/surface/stress/servo file plate.stl type 1 com 0 0 0.04 ctrlPV force axis 0 0 1 target_val -20
           ^~~~~~~~~~~~~~~~~~~~~~~~~
 )X"},
     {R"X(region box block 0 1 0 1 0 1

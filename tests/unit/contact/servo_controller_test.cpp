@@ -234,7 +234,7 @@ TEST_CASE("the servo loop index a + 2b < 2 separates settling from chatter") {
   const ServoLoopGain unit = servo_loop_gain(1.0, out_max, K, gamma, dt, s);
   CHECK(unit.stiffness_term == doctest::Approx(0.1));  // kp·vmax·K·dt/|s|
   CHECK(unit.damping_term == doctest::Approx(0.025));  // kp·vmax·γ/|s|
-  const double kp_limit = 2.0 / unit.index();           // index 2
+  const double kp_limit = 2.0 / unit.index();          // index 2
   for (double f : {0.5, 0.9}) {
     CAPTURE(f);
     const LoopRun r = close_loop(f * kp_limit, out_max, K, gamma, dt, s);

@@ -192,8 +192,8 @@ TEST_CASE("servo fix: what write_restart writes, read_restart restores and write
 
 TEST_CASE("a plain mesh/surface says why it has no force output; a stress mesh says nothing") {
   Scene scene;
-  auto& plain = scene.add("fix floor all mesh/surface file " + plate + " type 1",
-                          fix::make_mesh_surface);
+  auto& plain =
+      scene.add("fix floor all mesh/surface file " + plate + " type 1", fix::make_mesh_surface);
   CHECK(plain.vector_size() == 0);
   CHECK(plain.vector_hint() ==
         "fix floor (mesh/surface) computes no force: its f_floor[1..9] (force, torque, reference "
