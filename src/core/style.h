@@ -44,6 +44,9 @@ class Fix {
   virtual void post_force(Simulation&) {}
   virtual void final_integrate(Simulation&) {}
   virtual void end_of_step(Simulation&) {}
+  /// After the last step of each run (also one stopped early), before the run summary; its
+  /// warnings go through Simulation::warn, so they follow the thermo block.
+  virtual void run_end(Simulation&) {}
   /// Whether the fix needs a neighbour rebuild now (a mesh that moved beyond half the skin).
   virtual bool needs_rebuild(const Simulation&) const { return false; }
   /// After a neighbour rebuild; `remap` tells how local indices changed since the last one.
@@ -61,6 +64,12 @@ class Fix {
   /// Whether `thermo_modify norm yes` divides the vector by the atom count (LIGGGHTS: yes for
   /// extensive values).
   virtual bool vector_extensive() const { return false; }
+  /// Whether vector element `i` (0-based) is servodem's own, which LIGGGHTS 3.8 rejects (the
+  /// servo's f_ID[13..16]): the reference's resolver prints Console::extension_note for it.
+  virtual bool is_extension_column(int /*i*/) const { return false; }
+  /// Why the vector is shorter than a script asked ("" if nothing to add): appended to the
+  /// "accessed out of range" error (a plain mesh/surface: "use mesh/surface/stress").
+  virtual std::string vector_hint() const { return {}; }
 
   // Restart: each fix with state writes one section keyed by (id, style).
   virtual bool has_restart_state() const { return false; }

@@ -67,6 +67,7 @@ class MeshSurface : public core::Fix {
   int vector_size() const override { return stress_.stress ? 9 : 0; }
   double vector(core::Simulation& sim, int i) override;
   bool vector_extensive() const override { return true; }
+  std::string vector_hint() const override;
 
   /// Restart (stress meshes): the last force pass's accumulators, which the thermo row of the
   /// first step after a restart prints, and the triangle count to catch another mesh file.
@@ -150,6 +151,10 @@ class MeshSurface : public core::Fix {
   /// `consequence` is called only then (building text every step would cost time).
   void check_inside_box(const core::Simulation& sim,
                         const std::function<std::string()>& consequence = {}) const;
+  /// Run start (exit 3, before step 1): a mesh many times larger than the box (a file in mm or
+  /// cm: suggests the `scale`), a mesh entirely outside the box, and a moving mesh with a
+  /// triangle beyond a fixed boundary (it would stop the run at step 1).
+  void check_placement(const core::Simulation& sim) const;
   /// Called by the wall fix after it rebuilt its candidates.
   void record_build() { nodes_at_build_.assign(mesh_.nodes().begin(), mesh_.nodes().end()); }
   /// Whether the node positions of the last build match this mesh (one per node).

@@ -1,6 +1,7 @@
 #include "fix/mesh_surface_stress_servo.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 #include <string_view>
 #include <type_traits>
@@ -69,7 +70,7 @@ bool parse_servo_setting(script::ArgReader& args, std::string_view keyword, Serv
   } else if (keyword == "mode") {
     args.next("mode");
     s.mode_span = w.span;
-    // `adaptive` is servodem's own; LIGGGHTS knows only `auto`.
+    // `adaptive` is servodem's own (LIGGGHTS 3.8 aborts on it); the fix notes it once.
     s.mode = args.choice("a servo mode", {"auto", "adaptive"}) == "auto" ? ServoMode::automatic
                                                                          : ServoMode::adaptive;
   } else if (keyword == "ratio") {
@@ -112,7 +113,6 @@ void check_servo_params(const FixArgs& a, const ServoParams& params) {
   if (!p.has_com) missing("com", "the wall centre, e.g. 'com 0 0 0.04'");
   if (!p.has_ctrl) missing("ctrlPV", "'ctrlPV force' or 'ctrlPV torque'");
   if (!p.has_axis) missing("axis", "e.g. 'axis 0 0 1'");
-  if (!p.has_target) missing("target_val", "the desired force or torque, e.g. 'target_val -20'");
   if (!p.has_vel_max) missing("vel_max", "the largest wall speed, e.g. 'vel_max 0.5'");
   bool all_numbers = true;
   double len2 = 0;
@@ -141,6 +141,18 @@ MeshSurfaceStressServo::MeshSurfaceStressServo(FixArgs& a, MeshParams mesh_param
     state_.axis = Vec3{servo_.axis[0].value, servo_.axis[1].value, servo_.axis[2].value};
     state_.axis /= norm(state_.axis);
   }
+  // LIGGGHTS 3.8 accepts a servo without a target: its controller output stays 0, so the wall
+  // stands still and measures. Users rely on that; accept it and say what it means.
+  if (!servo_.has_target)
+    a.sim.warn(located_text(
+        a.style.span,
+        fmt::format("fix {} mesh/surface/stress/servo has no 'target_val': this wall never moves "
+                    "(as in LIGGGHTS 3.8); f_{}[1..6] still report the force and torque on it. "
+                    "Add 'target_val V' (or 'fix_modify {} target_val V') to servo it",
+                    id, id, id)));
+  warn_far_com(a.sim);
+  if (servo_.mode == ServoMode::adaptive)
+    a.sim.console.extension_note("mode adaptive", servo_.mode_span);
   if (params_.verbose && !params_.transforms.empty())
     a.sim.console.warning(
         fmt::format("fix {}: 'com' refers to the mesh after scale/move/rotate", id));
@@ -162,6 +174,7 @@ Vec3 MeshSurfaceStressServo::evaluate_axis(core::Simulation& sim) const {
 }
 
 double MeshSurfaceStressServo::evaluate_target(core::Simulation& sim) const {
+  if (!servo_.has_target) return 0.0;  // a measuring wall
   if (!servo_.target.is_variable()) return servo_.target.value;
   const double t = sim.variables->evaluate_equal(servo_.target.variable);
   if (t == 0.0 || !std::isfinite(t))
@@ -188,6 +201,13 @@ void MeshSurfaceStressServo::init(core::Simulation& sim) {
                             "with moving mesh fixes",
                             name),
                 defined_at);
+  for (std::string& w : pending_warnings_) sim.warn(std::move(w));
+  pending_warnings_.clear();
+  check_placement(sim);
+  run_updates_ = 0;
+  run_touched_ = false;
+  run_start_centre_ = state_.centre;
+  run_start_angle_ = state_.angle;
   auto check_variable = [&](const script::NumberOrVariable& v) {
     if (v.is_variable() && (!sim.variables || !sim.variables->is_equal_style(v.variable)))
       setup_error(
@@ -244,25 +264,6 @@ void MeshSurfaceStressServo::setup(core::Simulation& sim) {
   check_loop_gain(sim);
 }
 
-void MeshSurfaceStressServo::check_loop_gain(core::Simulation& sim) {
-  if (servo_.mode != ServoMode::pid || contact_count() == 0) return;
-  const double target = std::abs(evaluate_target(sim));
-  // Contacts under the wall act in parallel: K = Σ kn, projected on the wall's motion
-  // [N/m, torque mode N m/rad]; out_max_ is vel_max [m/s] or vel_max/r_max [rad/s].
-  const double stiffness = stiffness_sum();
-  const double gain = controller_.gains.kp * out_max_ * stiffness * sim.dt / target;
-  const bool torque = servo_.quantity == ServoQuantity::torque;
-  if (gain > 1.0)
-    sim.console.warning(fmt::format(
-        "fix {}: the servo loop gain kp*{}*K*dt/|target| = {:.3g} (kp {}, {} {:.4g} {}, bed "
-        "stiffness K ~ {:.3g} {} from {} wall contacts, dt {} s) is above 1: expect oscillation; "
-        "a monotone approach needs kp < {:.3g}",
-        id, torque ? "omega_max" : "vel_max", gain, controller_.gains.kp,
-        torque ? "omega_max = vel_max/r_max" : "vel_max", out_max_, torque ? "rad/s" : "m/s",
-        stiffness, torque ? "N m/rad" : "N/m", contact_count(), sim.dt,
-        controller_.gains.kp / gain));
-}
-
 void MeshSurfaceStressServo::set_node_velocities() {
   mesh_.zero_velocities();
   if (!state_.integrating || state_.velocity == 0.0) return;
@@ -290,24 +291,8 @@ void MeshSurfaceStressServo::initial_integrate(core::Simulation& sim) {
   check_inside_box(sim, [this, &sim] { return out_of_box_consequence(sim); });
 }
 
-std::string MeshSurfaceStressServo::out_of_box_consequence(core::Simulation& sim) const {
-  if (contact_count() == 0)
-    return fmt::format(
-        ". No particle touches the servo wall, so it moved towards target_val {:g} "
-        "at up to vel_max; check the target's sign (a negative target moves the "
-        "wall along -axis)",
-        evaluate_target(sim));
-  return fmt::format(
-      ". The servo did not reach target_val {:g}: the {} on the wall along its axis was {:.6g} at "
-      "the last step. The bed cannot carry this target with this contact model (particles are "
-      "pushed through the wall or out of the box: {} lost so far); lower the target or stop the "
-      "wall at a position",
-      evaluate_target(sim), servo_.quantity == ServoQuantity::force ? "force [N]" : "torque [N m]",
-      state_.last_pv, sim.lost_particles);
-}
-
 void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
-  if (!state_.integrating) {
+  if (!state_.integrating || !servo_.has_target) {
     state_.velocity = 0;
     set_node_velocities();
     return;
@@ -316,6 +301,8 @@ void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
       (servo_.axis[0].is_variable() || servo_.axis[1].is_variable() || servo_.axis[2].is_variable())
           ? evaluate_axis(sim)
           : state_.axis;
+  ++run_updates_;
+  run_touched_ = run_touched_ || contact_count() > 0;
   const double set_point = -evaluate_target(sim);
   const double pv =
       dot(servo_.quantity == ServoQuantity::force ? total_force_ : total_torque_, axis_now);
@@ -341,25 +328,6 @@ void MeshSurfaceStressServo::final_integrate(core::Simulation& sim) {
   state_.velocity = u;
   state_.last_pv = pv;
   set_node_velocities();
-}
-
-void MeshSurfaceStressServo::watch_chatter(core::Simulation& sim) {
-  const double u = controller_.state.output;
-  const bool reversal = u * state_.velocity < 0 && std::abs(u) >= 0.99 * out_max_;
-  state_.reversal_run = reversal ? state_.reversal_run + 1 : 0;
-  if (state_.reversal_run >= 20 && !state_.chatter_warned) {
-    state_.chatter_warned = true;
-    sim.console.deferred_warning(fmt::format(
-        "fix {}: the servo wall reverses at ±vel_max on every step since step {} (chatter): the "
-        "force alternates and "
-        "never settles. Gains kp {} ki {} kd {} with vel_max {} are too high for this bed; lower "
-        "kp·vel_max (a "
-        "stable range is kp·vel_max·K·dt/|target| < 1, here K ~ {:.3g} {}) or use 'mode "
-        "adaptive'",
-        id, sim.step - state_.reversal_run, controller_.gains.kp, controller_.gains.ki,
-        controller_.gains.kd, servo_.vel_max, stiffness_sum(),
-        servo_.quantity == ServoQuantity::torque ? "N m/rad" : "N/m"));
-  }
 }
 
 double MeshSurfaceStressServo::vector(core::Simulation& sim, int i) {
@@ -399,6 +367,7 @@ std::vector<std::string> MeshSurfaceStressServo::modify_option_names() const {
 bool MeshSurfaceStressServo::modify_option(script::ArgReader& args) {
   if (args.done()) return false;
   std::string option = args.peek().text;
+  const SourceSpan option_span = args.peek().span;
   if (option.rfind("servo/", 0) == 0) option = option.substr(6);
   if (option == "integrate") {
     args.next("integrate");
@@ -415,13 +384,17 @@ bool MeshSurfaceStressServo::modify_option(script::ArgReader& args) {
     g.kd = read_gain(args, "kd", "kd");
     check_gains(servo_.mode, g, args.previous().span);
     controller_.gains = g;
+    note_integral_reset("ctrlParam", option_span);
     controller_.reset_integral();
   } else if (option == "target_val" || option == "vel_max" || option == "ratio") {
     // The fix line's reader and checks; the settings change only once the value passed them.
     ServoSettings changed = servo_;
     parse_servo_setting(args, option, changed);
     servo_ = std::move(changed);
-    if (option == "target_val") controller_.reset_integral();
+    if (option == "target_val") {
+      note_integral_reset("target_val", option_span);
+      controller_.reset_integral();
+    }
   } else {
     return false;
   }
@@ -548,6 +521,7 @@ void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
     if (!sane3(node))
       io_error(fmt::format("{}: fix {} holds a non-finite or impossible mesh node ({}, {}, {})",
                            in.what(), id, node.x, node.y, node.z));
+  note_replaced_placement(s);  // before the nodes move into the restored mesh
   mesh::TriMesh restored(std::move(s.nodes_orig), mesh_.precision(), mesh_.curvature_cos());
   const ServoState& st = s.servo;
   const contact::ServoControllerState& c = s.controller;
@@ -557,6 +531,9 @@ void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
       !sane(s.stiffness_sum) || !sane(s.damping_sum))
     io_error(fmt::format("{}: fix {} holds a non-finite or impossible servo state", in.what(), id));
   // Every check passed: only now does the fix take the state.
+  restored_ = true;
+  restored_integral_ = c.integral;
+  restored_from_ = in.what();
   mesh_ = std::move(restored);
   state_ = st;
   controller_.state = c;

@@ -118,8 +118,15 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   void setup(core::Simulation& sim) override;
   void initial_integrate(core::Simulation& sim) override;
   void final_integrate(core::Simulation& sim) override;
+  /// Warns when the wall touched no particle in the whole run and so missed its target.
+  void run_end(core::Simulation& sim) override;
   int vector_size() const override { return servo_column_count; }
   double vector(core::Simulation& sim, int i) override;
+  /// f_ID[13..16] are servodem's (LIGGGHTS 3.8 has 12: "Thermo fix vector is accessed
+  /// out-of-range").
+  bool is_extension_column(int i) const override {
+    return i >= static_cast<int>(ServoColumn::velocity);
+  }
 
   bool modify_option(script::ArgReader& args) override;
   std::vector<std::string> modify_option_names() const override;
@@ -139,8 +146,16 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   Vec3 evaluate_axis(core::Simulation& sim) const;
   double evaluate_target(core::Simulation& sim) const;
   void set_node_velocities();
+  /// A com farther from the mesh than the mesh's size: a warning that com does not move it.
+  void warn_far_com(core::Simulation& sim) const;
   void check_loop_gain(core::Simulation& sim);
+  /// The stability rule of the P loop with this step's bed and the gain that fits.
+  std::string loop_rule(core::Simulation& sim) const;
   void watch_chatter(core::Simulation& sim);
+  /// After read_restart: a line whose com or mesh placement differs from the file's state.
+  void note_replaced_placement(const ServoSection& s);
+  /// fix_modify `option` (at `where`) reset the integral the restart file restored.
+  void note_integral_reset(const std::string& option, const SourceSpan& where);
   /// The end of the message when the wall leaves the box: why, and what to change.
   std::string out_of_box_consequence(core::Simulation& sim) const;
 
@@ -150,6 +165,20 @@ class MeshSurfaceStressServo : public MeshSurface, public ModifiableFix {
   double out_max_ = 0;                   ///< clamp [m/s] or [rad/s]
   double v_min_ = 0;                     ///< auto: in-contact clamp [m/s] or [rad/s]
   double r_max_ = 0;                     ///< farthest node from the axis [m]
+  // This run, for run_end: controller updates, whether the wall touched a particle, and the
+  // wall at the run start.
+  // After read_restart: the file's integral [N s] (torque mode [N m s]) and its name, and the
+  // warnings the restart and a later fix_modify leave for the next run start (neither
+  // read_restart nor fix_modify sees the console).
+  bool restored_ = false;
+  double restored_integral_ = 0;
+  std::string restored_from_;
+  bool reset_warned_ = false;
+  std::vector<std::string> pending_warnings_;
+  std::int64_t run_updates_ = 0;
+  bool run_touched_ = false;
+  Vec3 run_start_centre_;
+  double run_start_angle_ = 0;
 };
 
 std::unique_ptr<core::Fix> make_mesh_surface_stress_servo(FixArgs& a);
