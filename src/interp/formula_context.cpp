@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 #include <functional>
+#include <type_traits>
 
 #include "compute/particle_fields.h"
 #include "core/lookup.h"
@@ -151,9 +152,16 @@ class FormulaContext : public script::ExpressionContext {
         script_error(where, fmt::format("{} '{}' does not compute a scalar", kind, id));
       return source->scalar(sim_);
     }
-    if (index > source->vector_size())
-      script_error(where, fmt::format("{} '{}' vector is accessed out of range ([{}] of {})", kind,
-                                      id, index, source->vector_size()));
+    if (index > source->vector_size()) {
+      std::string hint;
+      if constexpr (std::is_same_v<Source, core::Fix>) hint = source->vector_hint();
+      script_error(where,
+                   fmt::format("{} '{}' vector is accessed out of range ([{}] of {}){}", kind, id,
+                               index, source->vector_size(), hint.empty() ? "" : "; " + hint));
+    }
+    if constexpr (std::is_same_v<Source, core::Fix>)
+      if (source->is_extension_column(index - 1))
+        sim_.console.extension_note(fmt::format("f_ID[13..16] of {}", source->style), where);
     return source->vector(sim_, index - 1);
   }
 

@@ -4,6 +4,7 @@
 
 #include "fix/check_timestep_gran.h"
 #include "interp/sim_session.h"
+#include "script/reference.h"
 #include "util/error.h"
 #include "util/stop_request.h"
 #include "util/strings.h"
@@ -29,6 +30,7 @@ void SimulationSession::cmd_thermo(Command& c) {
 void SimulationSession::cmd_thermo_style(Command& c) {
   const std::string style = c.args.choice("a thermo style", {"one", "custom", "multi"});
   std::vector<std::string> keywords;
+  std::vector<SourceSpan> keyword_spans;
   if (style == "one" || style == "multi") {
     keywords = {"step", "atoms", "ke", "cpu"};
     c.args.expect_end();
@@ -43,10 +45,12 @@ void SimulationSession::cmd_thermo_style(Command& c) {
       if (!reference)
         io::make_thermo_column(sim_, w.text, [&](const std::string& msg) { c.args.fail(w, msg); });
       keywords.push_back(w.text);
+      keyword_spans.push_back(w.span);
     }
     if (keywords.empty()) c.args.fail_expected("at least one thermo keyword");
   }
   thermo_settings_.keywords = keywords;
+  thermo_keyword_spans_ = keyword_spans;
   thermo_settings_.format_column.clear();
   thermo_style_at_ = c.name.span;
 }
@@ -93,9 +97,19 @@ void SimulationSession::cmd_thermo_modify(Command& c) {
 }
 
 void SimulationSession::run_steps(const core::RunOptions& options, const SourceSpan& at) {
-  thermo_.configure(sim_, [&](const std::string& msg) {
-    script_error(thermo_style_at_.valid() ? thermo_style_at_ : at, msg);
-  });
+  const auto keyword_at = [&](std::size_t k) -> const SourceSpan& {
+    if (k < thermo_keyword_spans_.size()) return thermo_keyword_spans_[k];
+    return thermo_style_at_.valid() ? thermo_style_at_ : at;
+  };
+  thermo_.configure(
+      sim_, [&](std::size_t k, const std::string& msg) { script_error(keyword_at(k), msg); });
+  // servodem-only columns (f_servo[13..16]) say so once, at their word.
+  for (std::size_t k = 0; k < thermo_settings_.keywords.size(); ++k) {
+    const auto ref = script::parse_reference(thermo_settings_.keywords[k]);
+    if (!ref || ref->prefix != 'f' || ref->index < 1) continue;
+    if (const core::Fix* f = sim_.find_fix(ref->id); f && f->is_extension_column(ref->index - 1))
+      sim_.console.extension_note(fmt::format("f_ID[13..16] of {}", f->style), keyword_at(k));
+  }
   if (pending_restart_) finish_pending_restart();
   pending_restart_ = false;
   if (options.pre || !sim_.first_run_done) fix::report_timestep_at_run_start(sim_);

@@ -106,6 +106,7 @@ class SimulationSession {
   io::ThermoSettings thermo_settings_;
   io::Thermo thermo_{thermo_settings_};
   SourceSpan thermo_style_at_;
+  std::vector<SourceSpan> thermo_keyword_spans_;  ///< one per custom keyword (empty: style one)
   std::unique_ptr<script::ExpressionContext> context_;
   std::unique_ptr<VariableBridge> bridge_;
   // The style tables, one per kind of style (the command table is register_commands()).

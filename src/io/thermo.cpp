@@ -144,9 +144,11 @@ ThermoColumn make_thermo_column(core::Simulation& sim, const std::string& keywor
     if (!f) error(fmt::format("could not find thermo fix ID '{}'", id));
     if (index == 0 && !f->has_scalar())
       error(fmt::format("thermo fix '{}' does not compute a scalar", id));
-    if (index > 0 && index > f->vector_size())
-      error(fmt::format("thermo fix vector '{}' is accessed out of range ([{}] of {})", keyword,
-                        index, f->vector_size()));
+    if (index > 0 && index > f->vector_size()) {
+      const std::string hint = f->vector_hint();
+      error(fmt::format("thermo fix vector '{}' is accessed out of range ([{}] of {}){}", keyword,
+                        index, f->vector_size(), hint.empty() ? "" : "; " + hint));
+    }
     c.extensive = f->vector_extensive();
     c.value = [f, index](core::Simulation& s) {
       return index == 0 ? f->scalar(s) : f->vector(s, index - 1);
@@ -161,9 +163,11 @@ ThermoColumn make_thermo_column(core::Simulation& sim, const std::string& keywor
 }
 
 void Thermo::configure(core::Simulation& sim,
-                       const std::function<void(const std::string&)>& error) {
+                       const std::function<void(std::size_t, const std::string&)>& error) {
   columns_.clear();
-  for (const auto& k : settings_.keywords) columns_.push_back(make_thermo_column(sim, k, error));
+  for (std::size_t k = 0; k < settings_.keywords.size(); ++k)
+    columns_.push_back(make_thermo_column(sim, settings_.keywords[k],
+                                          [&](const std::string& msg) { error(k, msg); }));
 }
 
 std::int64_t Thermo::next_print(core::Simulation& sim) const {

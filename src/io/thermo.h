@@ -46,8 +46,10 @@ struct ThermoSettings {
 class Thermo : public core::StepObserver {
  public:
   Thermo(ThermoSettings& settings) : settings_(settings) {}
-  /// Rebuilds the columns (after thermo_style / thermo_modify); errors via `error`.
-  void configure(core::Simulation& sim, const std::function<void(const std::string&)>& error);
+  /// Rebuilds the columns (after thermo_style / thermo_modify); errors via `error`, with the
+  /// index of the keyword they are about.
+  void configure(core::Simulation& sim,
+                 const std::function<void(std::size_t, const std::string&)>& error);
   void run_setup(core::Simulation& sim) override;
   void after_step(core::Simulation& sim) override;
   void run_end(core::Simulation& sim) override;

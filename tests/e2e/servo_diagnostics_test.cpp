@@ -316,3 +316,28 @@ TEST_CASE("dump mesh/vtk stress on a mesh without stress warns once that it writ
   CHECK(r.log.find(warning) == r.log.rfind(warning));       // once, not at every run
   CHECK(r.log.find(warning) > r.log.find("Loop time of"));  // after the first thermo block
 }
+
+TEST_CASE("f_servo columns: out of range points at the word, 13..16 note once that they are ours") {
+  e2e::TempDir dir;
+  const std::string servo =
+      "fix servo all mesh/surface/stress/servo file plate.stl type 1 move 0 0 -0.0205 "
+      "com 0 0 0.0085 ctrlPV force axis 0 0 1 target_val -1 vel_max 0.1\n";
+  // f_servo[30]: the caret under the keyword, not under thermo_style.
+  auto r = run_scene(dir, three_spheres() + servo + scenes::servo_wall +
+                              "thermo_style custom step f_servo[3] f_servo[30]\nrun 10\n");
+  CHECK(r.exit_code != 0);
+  CHECK(r.err.find("in.s:24:37: error: thermo fix vector 'f_servo[30]' is accessed out of range "
+                   "([30] of 16)\n"
+                   "thermo_style custom step f_servo[3] f_servo[30]\n"
+                   "                                    ^~~~~~~~~~~\n") == 0);
+  // f_servo[13] and [14]: LIGGGHTS 3.8 has 12 columns; one note at the first, in the log.
+  r = run_scene(dir, three_spheres() + servo + scenes::servo_wall +
+                         "thermo_style custom step f_servo[9] f_servo[13] f_servo[14]\nrun 10\n"
+                         "run 10\n");
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const std::string note = "note: servodem extension: LIGGGHTS 3.8 rejects this";
+  const auto at = r.log.find(note);
+  REQUIRE(at != std::string::npos);
+  CHECK(r.log.rfind("in.s:24:37: ", at) != std::string::npos);
+  CHECK(r.log.find(note, at + 1) == std::string::npos);  // once, not per column or per run
+}
