@@ -9,8 +9,10 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <sys/stat.h>
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <iterator>
@@ -76,6 +78,27 @@ std::vector<std::string> normalise_arguments(int argc, char** argv, CommandLine&
   return out;
 }
 
+// The whole text, embedded NUL bytes included.
+void put_stderr(const std::string& text) {
+  std::fflush(stdout);
+  std::fwrite(text.data(), 1, text.size(), stderr);
+}
+
+// An error to stderr and the log; a log that fails now is only mentioned.
+void report(Console& console, const std::string& text) {
+  try {
+    console.flush();
+  } catch (const Error& e) {
+    put_stderr(e.format());
+  }
+  put_stderr(text);
+  try {
+    console.to_log(text);
+  } catch (const Error& e) {
+    put_stderr(e.format());
+  }
+}
+
 // `servodem restart-info FILE` and `servodem restart2data FILE OUT`: inspection and export
 // of restart files without a script. Returns -1 if argv is not one of these.
 int restart_tool(int argc, char** argv) {
@@ -109,8 +132,11 @@ int restart_tool(int argc, char** argv) {
         "contact history and fix state such as the servo controller\n");
     return exit_code::success;
   } catch (const Error& e) {
-    std::fputs(e.format().c_str(), stderr);
+    put_stderr(e.format());
     return exit_code_for(e.kind());
+  } catch (const std::bad_alloc&) {
+    put_stderr(fmt::format("error: out of memory while reading restart file '{}'\n", argv[2]));
+    return exit_code::io;
   }
 }
 
@@ -154,6 +180,20 @@ int main(int argc, char** argv) {
     }
     cl.input = positional;
   }
+  // CLI11's PositiveNumber lets NaN through (every comparison with it is false), and an
+  // infinite limit never fires: both are mistakes, not "no limit".
+  if (!std::isfinite(cl.timeout) || cl.timeout < 0) {
+    std::fprintf(stderr, "servodem: -timeout needs a finite number of seconds > 0, not '%g'\n",
+                 cl.timeout);
+    return exit_code::usage;
+  }
+  // A folder reads as an empty script (exit 0, nothing run): say what it is instead.
+  if (struct stat st{};
+      !cl.input.empty() && ::stat(cl.input.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    std::fprintf(stderr, "error: cannot read input script '%s': it is a directory, not a file\n",
+                 cl.input.c_str());
+    return exit_code::io;
+  }
   spdlog::set_pattern("%v");
   install_stop_handlers();
   if (cl.timeout > 0) arm_stop_timeout(cl.timeout);
@@ -187,28 +227,32 @@ int main(int argc, char** argv) {
     }
     if (interpreter.quit_requested()) status = interpreter.quit_status();
   } catch (const Error& e) {
-    const std::string text = e.format();
-    console.flush();
-    std::fputs(text.c_str(), stderr);
-    console.to_log(text);
     status = exit_code_for(e.kind());
+    report(console, e.format());
   } catch (const Interrupted& e) {
-    const std::string text = fmt::format("servodem: {}\n", e.what());
-    console.flush();
-    std::fputs(text.c_str(), stderr);
-    console.to_log(text);
     status = exit_code::interrupted;
+    report(console, fmt::format("servodem: {}\n", e.what()));
+  } catch (const std::bad_alloc&) {
+    status = exit_code::runtime;
+    report(console,
+           "error: out of memory (the state or an input needs more memory than the "
+           "process may use)\n");
   } catch (const std::exception& e) {
-    const std::string text = fmt::format("internal error: {}\n", e.what());
-    std::fputs(text.c_str(), stderr);
-    console.to_log(text);
     status = exit_code::internal;
+    report(console, fmt::format("internal error: {}\n", e.what()));
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const int total = static_cast<int>(seconds);
-  console.to_both(fmt::format("Total wall time: {}:{:02}:{:02}\n", total / 3600, (total / 60) % 60,
-                              total % 60));
+  try {
+    console.to_both(fmt::format("Total wall time: {}:{:02}:{:02}\n", total / 3600,
+                                (total / 60) % 60, total % 60));
+    // The log's last bytes reach the disk here: a failure is still a failed run.
+    console.close_log();
+  } catch (const Error& e) {
+    put_stderr(e.format());
+    if (status == exit_code::success) status = exit_code_for(e.kind());
+  }
   console.flush();
   return status;
 }

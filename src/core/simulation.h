@@ -80,11 +80,13 @@ struct Timing {
 
 class Simulation {
  public:
-  explicit Simulation(Console& out) : console(out) {}
+  /// The console names this simulation's step when a write to the log fails.
+  explicit Simulation(Console& out) : console(out) { console.set_step_source(&step); }
   /// Fixes go first: some unregister themselves from tables below them.
   ~Simulation() {
     fixes.clear();
     computes.clear();
+    if (console.step_source() == &step) console.set_step_source(nullptr);
   }
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;

@@ -1,8 +1,6 @@
 #include "fix/print.h"
 
 #include <fmt/format.h>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -40,29 +38,27 @@ FixPrint::FixPrint(FixArgs& a, PrintParams params)
   std::error_code ec;
   const fs::path dir = fs::path(params_.file).parent_path();
   if (!dir.empty() && !fs::exists(dir, ec)) fs::create_directories(dir, ec);
-  file_ = std::fopen(params_.file.c_str(), params_.append ? "a" : "w");
-  if (!file_)
-    throw Error(ErrorKind::io,
-                fmt::format("fix {} print: cannot open file '{}': {}", id, params_.file,
-                            std::strerror(errno)),
-                params_.file_span);
-  if (params_.has_title)
-    std::fprintf(file_, "%s\n", params_.title.c_str());
-  else
-    std::fprintf(file_, "# Fix print output for fix %s\n", id.c_str());
-  std::fflush(file_);
+  try {
+    file_ = OutputFile(params_.file, params_.append, "file");
+  } catch (const Error& e) {
+    throw Error(ErrorKind::io, fmt::format("fix {} print: {}", id, e.message()), params_.file_span);
+  }
+  file_.set_what(fmt::format("fix {} print file", id));
+  file_.set_origin(params_.file_span);
+  file_.write(params_.has_title ? params_.title + "\n"
+                                : fmt::format("# Fix print output for fix {}\n", id));
+  file_.flush();
 }
 
-FixPrint::~FixPrint() {
-  if (file_) std::fclose(file_);
-}
+FixPrint::~FixPrint() = default;
 
 void FixPrint::end_of_step(core::Simulation& sim) {
   if (sim.step % params_.every != 0) return;
   const std::string text = substitute_ ? substitute_(params_.text) : params_.text.text;
-  if (file_) {
-    std::fprintf(file_, "%s\n", text.c_str());
-    std::fflush(file_);
+  if (file_.is_open()) {
+    file_.set_step_source(&sim.step);
+    file_.write(text + "\n");
+    file_.flush();
   }
   if (params_.screen) sim.console.to_screen(text + "\n");
 }

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "fix/fix_args.h"
+#include "util/output_file.h"
 
 namespace servodem::fix {
 
@@ -40,7 +41,7 @@ class FixPrint : public core::Fix {
  private:
   PrintParams params_;
   std::function<std::string(const script::Word&)> substitute_;
-  std::FILE* file_ = nullptr;
+  OutputFile file_;
 };
 
 std::unique_ptr<core::Fix> make_print(FixArgs& a);

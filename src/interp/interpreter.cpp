@@ -364,7 +364,7 @@ void Interpreter::cmd_log(Command& c) {
   const bool append = c.args.accept("append");
   c.args.expect_end();
   at_word(file_word, [&] {
-    console_.open_log(file_word.text, append);
+    console_.open_log(file_word.text, append, file_word.span);
     return 0;
   });
 }

@@ -238,7 +238,7 @@ void SimulationSession::cmd_dump(Command& c) {
   }
 
   try {
-    dump->open(sim_);
+    dump->open(sim_, file.span);
   } catch (Error& e) {
     throw Error(e.kind(), e.message(), file.span);
   }
@@ -324,6 +324,7 @@ void SimulationSession::cmd_thermo_log(Command& c) {
   c.args.expect_end();
   try {
     set_thermo_log(file.text, append);
+    if (thermo_log_) thermo_log_->set_opened_at(file.span);
   } catch (Error& e) {
     throw Error(e.kind(), e.message(), file.span);
   }

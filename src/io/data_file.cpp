@@ -12,6 +12,7 @@
 #include <sstream>
 #include <vector>
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -177,52 +178,6 @@ void read_data(core::Simulation& sim, const std::string& path) {
   if (!have_atoms && natoms > 0) io_error(fmt::format("{}: no Atoms section", path));
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  // A path that exists but is no regular file (a device such as /dev/full, a pipe) is written
-  // in place: renaming over it would replace the device node.
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    std::FILE* out = std::fopen(path.c_str(), "w");
-    if (!out) io_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
-    const bool ok = std::fwrite(text.data(), 1, text.size(), out) == text.size();
-    const int err = errno;
-    if (std::fclose(out) != 0 || !ok)
-      io_error(fmt::format("cannot write '{}': {}", path, std::strerror(ok ? errno : err)));
-    return;
-  }
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) io_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      io_error(fmt::format("cannot write '{}': {}", path, std::strerror(err)));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 && errno != EINVAL) {
-    const int err = errno;
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    io_error(fmt::format("cannot write '{}': {}", path, std::strerror(err)));
-  }
-  if (::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    io_error(fmt::format("cannot write '{}': {}", path, std::strerror(err)));
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    io_error(fmt::format("cannot write '{}': {}", path, std::strerror(err)));
-  }
-}
-
 void write_data(const core::Simulation& sim, const std::string& path,
                 const std::string& program_version) {
   const core::Particles& p = sim.particles;
@@ -245,7 +200,7 @@ void write_data(const core::Simulation& sim, const std::string& path,
   for (std::size_t i : order)
     out += fmt::format("{} {:.16e} {:.16e} {:.16e} {:.16e} {:.16e} {:.16e}\n", p.id[i], p.v[i].x,
                        p.v[i].y, p.v[i].z, p.omega[i].x, p.omega[i].y, p.omega[i].z);
-  write_file_atomically(path, out);
+  write_file_atomically(path, out, "data file");
 }
 
 }  // namespace servodem::io

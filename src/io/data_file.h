@@ -18,7 +18,4 @@ void read_data(core::Simulation& sim, const std::string& path);
 void write_data(const core::Simulation& sim, const std::string& path,
                 const std::string& program_version);
 
-/// Writes `text` to `path` through `path.tmp`, fsync and rename. Throws an io error saying why.
-void write_file_atomically(const std::string& path, const std::string& text);
-
 }  // namespace servodem::io

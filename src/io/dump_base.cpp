@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace servodem::io {
@@ -90,16 +91,8 @@ void TimeSeriesIndex::add(const std::string& snapshot, double time) {
                          e.time, e.file);
     out += "  </Collection>\n</VTKFile>\n";
   }
-  // Write beside and rename, so a viewer never reads a half-written index.
-  const std::string tmp = path_ + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f)
-    io_error(fmt::format("cannot write time-series index '{}': {}", path_, std::strerror(errno)));
-  std::fwrite(out.data(), 1, out.size(), f);
-  std::fclose(f);
-  std::error_code ec;
-  fs::rename(tmp, path_, ec);
-  if (ec) io_error(fmt::format("cannot write time-series index '{}': {}", path_, ec.message()));
+  // Written beside and renamed, so a viewer never reads a half-written index.
+  write_file_atomically(path_, out, "time-series index");
 }
 
 // ---- schedule ------------------------------------------------------------------------------
@@ -109,7 +102,16 @@ void Dump::open(core::Simulation&) {
 }
 
 void Dump::write(core::Simulation& sim) {
-  write_snapshot(sim, snapshot_path(settings_.pattern, sim.step, settings_.pad));
+  try {
+    write_snapshot(sim, snapshot_path(settings_.pattern, sim.step, settings_.pad));
+  } catch (const Error& e) {
+    if (e.where() || e.kind() != ErrorKind::io) throw;
+    // Point at the dump command and say when, so a full disk mid-run is easy to place.
+    throw Error(
+        e.kind(),
+        fmt::format("dump {}: {} (snapshot of step {})", settings_.id, e.message(), sim.step),
+        opened_at_.valid() ? std::optional<SourceSpan>(opened_at_) : std::nullopt, e.notes());
+  }
   last_step_ = sim.step;
   ++written_;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/simulation.h"
+#include "util/source.h"
 
 namespace servodem::io {
 
@@ -80,6 +81,11 @@ class Dump : public core::StepObserver {
   /// Checks the output path (creating folders); called by the dump command so an unwritable
   /// path is an error at the script line. Single-file dumps open their file here.
   virtual void open(core::Simulation& sim);
+  /// The same, remembering the dump's file word: a snapshot that fails later points at it.
+  void open(core::Simulation& sim, const SourceSpan& file_word) {
+    opened_at_ = file_word;
+    open(sim);
+  }
   /// Run start: resolve what the snapshot reads (computes, meshes); throws setup errors.
   virtual void init(core::Simulation&) {}
   /// Writes one snapshot now.
@@ -91,6 +97,7 @@ class Dump : public core::StepObserver {
   virtual void write_snapshot(core::Simulation& sim, const std::string& path) = 0;
 
   DumpSettings settings_;
+  SourceSpan opened_at_;  // the dump command's file word (invalid: none)
 
  private:
   std::int64_t last_step_ = -1;  // step of the last snapshot (-1: none yet)

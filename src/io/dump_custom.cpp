@@ -1,12 +1,16 @@
 #include "io/dump_custom.h"
 
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <iterator>
+#include <optional>
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace servodem::io {
@@ -43,9 +47,7 @@ void append_g(std::string& out, double v) {
 DumpCustom::DumpCustom(DumpSettings settings, std::vector<DumpColumn> columns)
     : ParticleDump(std::move(settings), std::move(columns)) {}
 
-DumpCustom::~DumpCustom() {
-  if (file_) std::fclose(file_);
-}
+DumpCustom::~DumpCustom() = default;
 
 void DumpCustom::open(core::Simulation& sim) {
   // Only checked here: the file is created at the first snapshot, so `dump_modify append`
@@ -53,9 +55,7 @@ void DumpCustom::open(core::Simulation& sim) {
   Dump::open(sim);
 }
 
-void DumpCustom::run_end(core::Simulation&) {
-  if (file_) std::fflush(file_);
-}
+void DumpCustom::run_end(core::Simulation&) { file_.flush(); }
 
 std::string DumpCustom::header(const core::Simulation& sim, std::size_t count) const {
   std::string h = fmt::format("ITEM: TIMESTEP\n{}\n", sim.step);
@@ -76,46 +76,69 @@ std::string DumpCustom::header(const core::Simulation& sim, std::size_t count) c
 
 void DumpCustom::write_snapshot(core::Simulation& sim, const std::string& path) {
   gather(sim);
+  // One file per snapshot: written beside and renamed, so a failure leaves no half file. The
+  // single file: cut back to its last whole snapshot when this one fails.
   const bool single = !is_multifile(settings_.pattern);
-  if (single && !file_) file_ = open_output(path, settings_.append, "dump file");
-  std::FILE* f = single ? file_ : open_output(path, false, "dump file");
-  const std::string head = header(sim, selected_.size());
-  text_.clear();
-  text_.append(head.data(), head.data() + head.size());
-  const std::size_t ncol = columns_.size();
-  std::vector<const double*> column(ncol);
-  std::vector<char> integer(ncol);
-  for (std::size_t c = 0; c < ncol; ++c) {
-    column[c] = values_[c].data();
-    integer[c] = columns_[c].integer;
-  }
-  // Each row goes straight into the buffer: room for the longest row first, then the real end.
-  const std::size_t row_max = 32 * ncol + 1;
-  bool ok = true;
-  for (std::uint32_t i : selected_) {
-    const std::size_t at = text_.size();
-    text_.resize(at + row_max);
-    char* const start = text_.data() + at;
-    char* p = start;
-    for (std::size_t c = 0; c < ncol; ++c) {
-      p = integer[c] ? put_int(p, column[c][i]) : put_g(p, column[c][i]);
-      *p++ = ' ';
+  std::optional<AtomicFile> snapshot;
+  off_t start = 0;
+  if (single) {
+    if (!file_.is_open()) {
+      check_writable(path, "dump file");
+      file_ = OutputFile(path, settings_.append, "dump file");
     }
-    *p++ = '\n';
-    text_.resize(at + static_cast<std::size_t>(p - start));
-    if (text_.size() > (1u << 20)) {
-      ok = ok && std::fwrite(text_.data(), 1, text_.size(), f) == text_.size();
-      text_.clear();
-    }
-  }
-  ok = ok && std::fwrite(text_.data(), 1, text_.size(), f) == text_.size();
-  if (f != file_) {
-    if (std::fclose(f) != 0 || !ok)
-      io_error(fmt::format("cannot write dump file '{}': {}", path, std::strerror(errno)));
+    file_.flush();
+    struct stat st {};
+    if (::fstat(::fileno(file_.handle()), &st) == 0) start = st.st_size;
   } else {
-    if (settings_.flush) std::fflush(f);
-    if (!ok || std::ferror(f))
-      io_error(fmt::format("cannot write dump file '{}': {}", path, std::strerror(errno)));
+    check_writable(path, "dump file");
+    snapshot.emplace(path, "dump file");
+  }
+  const auto put = [&](const char* data, std::size_t n) {
+    if (snapshot)
+      snapshot->write(data, n);
+    else
+      file_.write(data, n);
+  };
+  try {
+    const std::string head = header(sim, selected_.size());
+    text_.clear();
+    text_.append(head.data(), head.data() + head.size());
+    const std::size_t ncol = columns_.size();
+    std::vector<const double*> column(ncol);
+    std::vector<char> integer(ncol);
+    for (std::size_t c = 0; c < ncol; ++c) {
+      column[c] = values_[c].data();
+      integer[c] = columns_[c].integer;
+    }
+    // Each row goes straight into the buffer: room for the longest row first, then the real end.
+    const std::size_t row_max = 32 * ncol + 1;
+    for (std::uint32_t i : selected_) {
+      const std::size_t at = text_.size();
+      text_.resize(at + row_max);
+      char* const start_of_row = text_.data() + at;
+      char* p = start_of_row;
+      for (std::size_t c = 0; c < ncol; ++c) {
+        p = integer[c] ? put_int(p, column[c][i]) : put_g(p, column[c][i]);
+        *p++ = ' ';
+      }
+      *p++ = '\n';
+      text_.resize(at + static_cast<std::size_t>(p - start_of_row));
+      if (text_.size() > (1u << 20)) {
+        put(text_.data(), text_.size());
+        text_.clear();
+      }
+    }
+    put(text_.data(), text_.size());
+    if (snapshot)
+      snapshot->commit();
+    else if (settings_.flush)
+      file_.flush();
+  } catch (const Error&) {
+    if (single) {
+      file_.close_quietly();
+      (void)::truncate(path.c_str(), start);
+    }
+    throw;
   }
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/dump_base.h"
+#include "util/output_file.h"
 
 namespace servodem::io {
 
@@ -60,8 +61,8 @@ class DumpCustom : public ParticleDump {
   void write_snapshot(core::Simulation& sim, const std::string& path) override;
 
  private:
-  std::FILE* file_ = nullptr;  // the single file (not per-step patterns)
-  fmt::memory_buffer text_;    // reused output buffer
+  OutputFile file_;          // the single file (not per-step patterns)
+  fmt::memory_buffer text_;  // reused output buffer
 };
 
 }  // namespace servodem::io

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace servodem::io {
@@ -42,11 +43,10 @@ std::ptrdiff_t find_column(const std::vector<DumpColumn>& columns, const std::st
   return -1;
 }
 
+// Written beside and renamed: a full disk never leaves a half-written snapshot.
 void write_text_file(const std::string& path, const char* text, std::size_t size) {
-  std::FILE* f = open_output(path, false, "dump file");
-  const bool ok = std::fwrite(text, 1, size, f) == size;
-  if (std::fclose(f) != 0 || !ok)
-    io_error(fmt::format("cannot write dump file '{}': {}", path, std::strerror(errno)));
+  check_writable(path, "dump file");
+  write_file_atomically(path, std::string_view(text, size), "dump file");
 }
 
 void append(fmt::memory_buffer& b, std::string_view s) { b.append(s.data(), s.data() + s.size()); }

@@ -48,12 +48,12 @@ std::string format_thermo_row(core::Simulation& sim, const ThermoSettings& setti
 
 ThermoLog::ThermoLog(const ThermoSettings& settings, const std::string& path, bool append)
     : settings_(settings), csv_(path.size() > 4 && path.substr(path.size() - 4) == ".csv") {
-  file_ = open_output(path, append, "thermo log");
+  check_writable(path, "thermo log");
+  file_ = OutputFile(path, append, "thermo log");
+  file_.set_origin(std::nullopt, "-thermo on the command line");
 }
 
-ThermoLog::~ThermoLog() {
-  if (file_) std::fclose(file_);
-}
+ThermoLog::~ThermoLog() = default;
 
 std::int64_t ThermoLog::next_print(core::Simulation& sim) const {
   std::int64_t every = settings_.every;
@@ -65,8 +65,8 @@ std::int64_t ThermoLog::next_print(core::Simulation& sim) const {
 
 void ThermoLog::print_row(core::Simulation& sim) {
   const std::string row = format_thermo_row(sim, settings_, columns_, csv_) + '\n';
-  std::fputs(row.c_str(), file_);
-  if (settings_.flush) std::fflush(file_);
+  file_.write(row);
+  if (settings_.flush) file_.flush();
 }
 
 void ThermoLog::run_setup(core::Simulation& sim) {
@@ -84,7 +84,8 @@ void ThermoLog::run_setup(core::Simulation& sim) {
       header += c.integer ? fmt::format("{:>8} ", c.header) : fmt::format("{:>14} ", c.header);
   }
   // CSV: one table while the columns stay the same, so tools read a whole series.
-  if (!csv_ || header != last_header_) std::fprintf(file_, "%s\n", header.c_str());
+  file_.set_step_source(&sim.step);
+  if (!csv_ || header != last_header_) file_.write(header + "\n");
   last_header_ = header;
   print_row(sim);
   next_step_ = next_print(sim);
@@ -96,6 +97,6 @@ void ThermoLog::after_step(core::Simulation& sim) {
   next_step_ = next_print(sim);
 }
 
-void ThermoLog::run_end(core::Simulation&) { std::fflush(file_); }
+void ThermoLog::run_end(core::Simulation&) { file_.flush(); }
 
 }  // namespace servodem::io

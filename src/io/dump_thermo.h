@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/thermo.h"
+#include "util/output_file.h"
 
 namespace servodem::io {
 
@@ -23,13 +24,15 @@ class ThermoLog : public core::StepObserver {
   void after_step(core::Simulation& sim) override;
   void run_end(core::Simulation& sim) override;
   bool csv() const { return csv_; }
+  /// The `thermo_log` file word (write errors point at it); without one, `-thermo`.
+  void set_opened_at(const SourceSpan& span) { file_.set_origin(span, "-thermo"); }
 
  private:
   void print_row(core::Simulation& sim);
   std::int64_t next_print(core::Simulation& sim) const;
 
   const ThermoSettings& settings_;
-  std::FILE* file_ = nullptr;
+  OutputFile file_;
   bool csv_ = false;
   std::vector<ThermoColumn> columns_;
   std::string last_header_;

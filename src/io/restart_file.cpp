@@ -14,6 +14,7 @@
 #include <cstring>
 
 #include "core/particles.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace servodem::io {
@@ -115,11 +116,6 @@ std::uint64_t get64(const std::uint8_t* p) {
   return v;
 }
 
-[[noreturn]] void write_failure(const std::string& path, const std::string& why, bool in_place) {
-  io_error(fmt::format("cannot write restart file '{}': {}{}", path, why,
-                       in_place ? "" : fmt::format("; '{}' was left as it was", path)));
-}
-
 }  // namespace
 
 std::uint32_t crc32c(const void* data, std::size_t n, std::uint32_t crc) {
@@ -153,79 +149,6 @@ std::size_t OutSection::size() const {
   return n;
 }
 
-namespace {
-
-// Buffered writes to one open file; any failure closes it, removes the temporary file and
-// throws an io error that says why.
-class FileSink {
- public:
-  FileSink(std::string path, std::string tmp, int fd, bool in_place)
-      : path_(std::move(path)), tmp_(std::move(tmp)), fd_(fd), in_place_(in_place) {
-    buffer_.reserve(capacity);
-  }
-  ~FileSink() {
-    if (fd_ >= 0) abandon();
-  }
-  void put(const void* data, std::size_t n) {
-    const auto* p = static_cast<const std::uint8_t*>(data);
-    if (buffer_.size() + n > capacity) flush();
-    if (n >= capacity) {
-      raw_write(p, n);
-    } else {
-      buffer_.insert(buffer_.end(), p, p + n);
-    }
-  }
-  void finish() {
-    flush();
-    if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS)
-      fail(fmt::format("{} (while flushing to disk)", std::strerror(errno)));
-    const int fd = fd_;
-    fd_ = -1;
-    if (::close(fd) != 0) {
-      const int err = errno;
-      if (!in_place_) ::unlink(tmp_.c_str());
-      write_failure(path_, fmt::format("{} (while closing)", std::strerror(err)), in_place_);
-    }
-  }
-  std::size_t written() const { return written_ + buffer_.size(); }
-
- private:
-  static constexpr std::size_t capacity = 1 << 20;
-  void flush() {
-    raw_write(buffer_.data(), buffer_.size());
-    buffer_.clear();
-  }
-  void raw_write(const std::uint8_t* p, std::size_t n) {
-    std::size_t done = 0;
-    while (done < n) {
-      const ssize_t k = ::write(fd_, p + done, n - done);
-      if (k < 0) {
-        if (errno == EINTR) continue;
-        fail(fmt::format("{} (after {} bytes)", std::strerror(errno), written_));
-      }
-      if (k == 0) fail(fmt::format("the write stopped after {} bytes", written_));
-      done += static_cast<std::size_t>(k);
-      written_ += static_cast<std::size_t>(k);
-    }
-  }
-  void abandon() {
-    ::close(fd_);
-    fd_ = -1;
-    if (!in_place_) ::unlink(tmp_.c_str());
-  }
-  [[noreturn]] void fail(const std::string& why) {
-    abandon();
-    write_failure(path_, why, in_place_);
-  }
-  std::string path_, tmp_;
-  int fd_;
-  bool in_place_;
-  std::size_t written_ = 0;
-  std::vector<std::uint8_t> buffer_;
-};
-
-}  // namespace
-
 void write_restart_file(const std::string& path, const std::vector<OutSection>& sections) {
   std::vector<std::uint8_t> head;
   head.insert(head.end(), file_magic.begin(), file_magic.end());
@@ -237,26 +160,8 @@ void write_restart_file(const std::string& path, const std::vector<OutSection>& 
   head.push_back(sizeof(core::ParticleId));
   put32(head, crc32c(head.data(), head.size()));
 
-  // A device or fifo (/dev/full, /dev/null) is written in place: renaming a temporary file
-  // over it would replace the device node.
-  struct stat st {};
-  bool in_place = false;
-  if (::stat(path.c_str(), &st) == 0) {
-    if (S_ISDIR(st.st_mode)) write_failure(path, "it is a directory", true);
-    in_place = !S_ISREG(st.st_mode);
-  }
-  const std::string tmp = in_place ? path : path + ".tmp";
-  const int fd =
-      ::open(tmp.c_str(), in_place ? (O_WRONLY | O_TRUNC) : (O_WRONLY | O_CREAT | O_TRUNC), 0644);
-  if (fd < 0) {
-    const int err = errno;
-    write_failure(path,
-                  in_place ? std::string(std::strerror(err))
-                           : fmt::format("cannot create '{}': {}", tmp, std::strerror(err)),
-                  in_place);
-  }
-  FileSink sink(path, tmp, fd, in_place);
-  sink.put(head.data(), head.size());
+  AtomicFile sink(path, "restart file");
+  sink.write(head.data(), head.size());
   for (const OutSection& s : sections) {
     std::vector<std::uint8_t> f;
     put32(f, section_magic);
@@ -268,12 +173,12 @@ void write_restart_file(const std::string& path, const std::vector<OutSection>& 
     f.insert(f.end(), s.id.begin(), s.id.end());
     f.insert(f.end(), s.style.begin(), s.style.end());
     put32(f, crc32c(f.data(), f.size()));
-    sink.put(f.data(), f.size());
+    sink.write(f.data(), f.size());
     std::uint32_t crc = 0;
     const std::size_t before = sink.written();
     const auto put = [&](const void* data, std::size_t n) {
       crc = crc32c(data, n, crc);
-      sink.put(data, n);
+      sink.write(data, n);
     };
     put(s.payload.bytes().data(), s.payload.bytes().size());
     for (const auto& [data, n] : s.arrays) put(data, n);
@@ -282,29 +187,13 @@ void write_restart_file(const std::string& path, const std::vector<OutSection>& 
       throw std::logic_error(fmt::format("restart section {}: wrote {} bytes, announced {}",
                                          section_kind_name(static_cast<std::uint32_t>(s.kind)),
                                          sink.written() - before, s.size()));
-    sink.put(&crc, 4);
+    sink.write(&crc, 4);
   }
   std::vector<std::uint8_t> tail(end_magic.begin(), end_magic.end());
   put64(tail, sections.size());
   put32(tail, crc32c(tail.data(), tail.size()));
-  sink.put(tail.data(), tail.size());
-  sink.finish();
-  if (in_place) return;
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    write_failure(path, fmt::format("cannot rename '{}' to it: {}", tmp, std::strerror(err)),
-                  false);
-  }
-  // Make the rename itself durable (best effort: not every file system allows it).
-  const auto slash = path.find_last_of('/');
-  const std::string dir =
-      slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dfd >= 0) {
-    (void)::fsync(dfd);
-    ::close(dfd);
-  }
+  sink.write(tail.data(), tail.size());
+  sink.commit();
 }
 
 // ---- reading ------------------------------------------------------------------------------

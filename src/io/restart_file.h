@@ -10,8 +10,9 @@
 //            payload, u32 CRC-32C of the payload
 //   trailer  magic "\x89SVDEND\n", u64 section count, u32 CRC-32C of the trailer
 // A reader checks every checksum and length before it trusts a byte, skips section kinds it
-// does not know, and reads every older section version. Files are written to FILE.tmp in the
-// same folder, fsynced and renamed over FILE, so FILE is always a complete restart.
+// does not know, and reads every older section version. Files are written through
+// util/atomic_file.h (a unique temporary file in the same folder, fsynced and renamed over
+// FILE), so FILE is always a complete restart.
 
 #include <cstdint>
 #include <functional>
@@ -82,8 +83,8 @@ struct RestartFile {
   const InSection* find(SectionKind kind) const;
 };
 
-/// Writes the sections to `path` atomically (path.tmp, fsync, rename). A path that exists and
-/// is not a regular file (a device such as /dev/full) is written in place. Throws an io error
+/// Writes the sections to `path` atomically (AtomicFile: a unique temporary file, fsync,
+/// rename). A device such as /dev/full is written in place. Throws an io error
 /// naming the file and the reason (disk full, permission, …); `path` is then untouched.
 void write_restart_file(const std::string& path, const std::vector<OutSection>& sections);
 

@@ -8,8 +8,10 @@
 #include <charconv>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace servodem::mesh {
@@ -37,13 +39,12 @@ std::size_t total_triangles(std::span<const TriMesh* const> meshes) {
   return n;
 }
 
+// Written beside and renamed: a full disk never leaves a half-written snapshot.
 template <class Write>
 void write_file(const std::string& path, Write&& write) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) io_error(fmt::format("cannot write mesh file '{}'", path));
+  std::ostringstream out;
   write(out);
-  out.flush();
-  if (!out) io_error(fmt::format("cannot write mesh file '{}'", path));
+  write_file_atomically(path, std::move(out).str(), "mesh file");
 }
 
 }  // namespace

@@ -8,30 +8,46 @@
 
 namespace servodem {
 
-Console::~Console() { close_log(); }
+Console::~Console() { log_.close_quietly(); }
 
-void Console::open_log(const std::string& path, bool append) {
+void Console::open_log(const std::string& path, bool append, std::optional<SourceSpan> opened_at) {
   close_log();
   if (path == "none") return;
-  std::FILE* file = std::fopen(path.c_str(), append ? "a" : "w");
-  if (!file) io_error(fmt::format("cannot open log file '{}': {}", path, std::strerror(errno)));
-  log_ = file;
+  log_ = OutputFile(path, append, "log file");
+  log_.set_origin(std::move(opened_at), "-log on the command line");
+  log_.set_step_source(step_);
   log_path_ = path;
 }
 
 void Console::close_log() {
-  if (log_) std::fclose(log_);
-  log_ = nullptr;
   log_path_.clear();
+  OutputFile closing = std::move(log_);
+  log_ = OutputFile();
+  closing.close();
+}
+
+void Console::set_step_source(const std::int64_t* step) {
+  step_ = step;
+  log_.set_step_source(step);
 }
 
 void Console::to_screen(std::string_view text) {
-  if (screen_) std::fwrite(text.data(), 1, text.size(), screen_);
+  if (!screen_) return;
+  errno = 0;
+  if (std::fwrite(text.data(), 1, text.size(), screen_) != text.size() || std::ferror(screen_))
+    screen_failed(errno);
 }
 
-void Console::to_log(std::string_view text) {
-  if (log_) std::fwrite(text.data(), 1, text.size(), log_);
+void Console::screen_failed(int err) {
+  // A closed terminal or pipe (`| head`) must not end a long run: go on with the log alone.
+  screen_ = nullptr;
+  to_log(
+      fmt::format("WARNING: the screen output failed ({}); the run goes on, writing the "
+                  "log only\n",
+                  err != 0 ? std::strerror(err) : "write error"));
 }
+
+void Console::to_log(std::string_view text) { log_.write(text); }
 
 void Console::warning(std::string_view text) {
   ++warnings_;
@@ -44,8 +60,9 @@ void Console::flush_deferred() {
 }
 
 void Console::flush() {
-  if (screen_) std::fflush(screen_);
-  if (log_) std::fflush(log_);
+  errno = 0;
+  if (screen_ && std::fflush(screen_) != 0) screen_failed(errno);
+  log_.flush();
 }
 
 }  // namespace servodem

@@ -3,10 +3,14 @@
 // writes through one Console so `-screen none`, `-log none`, `log FILE` and `echo` apply
 // uniformly, and so a failing run still leaves a flushed log.
 
+#include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "util/output_file.h"
 
 namespace servodem {
 
@@ -20,12 +24,21 @@ class Console {
   void set_screen(std::FILE* screen) { screen_ = screen; }  ///< nullptr: `-screen none`
   std::FILE* screen() const { return screen_; }
   /// Opens (or with append, appends to) the log file; "none" closes it. Throws an io error.
-  void open_log(const std::string& path, bool append);
+  /// `opened_at` is the `log` command's file word (nullopt: `-log` on the command line).
+  void open_log(const std::string& path, bool append,
+                std::optional<SourceSpan> opened_at = std::nullopt);
+  /// Closes the log; throws Error(io) if its last writes fail.
   void close_log();
-  bool has_log() const { return log_ != nullptr; }
+  bool has_log() const { return log_.is_open(); }
+  /// The step named when a write to the log fails (the simulation's counter; nullptr: none).
+  void set_step_source(const std::int64_t* step);
+  const std::int64_t* step_source() const { return step_; }
   const std::string& log_path() const { return log_path_; }
 
+  /// Writes to stdout. When the screen fails (closed pipe, `| head`), the run goes on without
+  /// it and the log says so.
   void to_screen(std::string_view text);
+  /// Writes to the log; the first failure throws Error(io), later writes are dropped.
   void to_log(std::string_view text);
   void to_both(std::string_view text) {
     to_screen(text);
@@ -38,11 +51,15 @@ class Console {
   void deferred_warning(std::string text) { deferred_.push_back(std::move(text)); }
   /// Prints the deferred warnings (between thermo blocks).
   void flush_deferred();
+  /// Flushes the screen and the log; a log failure throws Error(io).
   void flush();
 
  private:
+  void screen_failed(int err);
+
   std::FILE* screen_ = stdout;
-  std::FILE* log_ = nullptr;
+  OutputFile log_;
+  const std::int64_t* step_ = nullptr;
   std::string log_path_;
   int warnings_ = 0;
   std::vector<std::string> deferred_;

@@ -29,16 +29,19 @@ extern "C" void on_stop_signal(int signo) {
     return;
   }
   if (detail::stop_flag != 0) {
-    write_stderr(signo == SIGINT ? "\nservodem: second interrupt (SIGINT): exiting at once\n"
-                                 : "\nservodem: SIGTERM while stopping: exiting at once\n");
+    write_stderr(signo == SIGINT   ? "\nservodem: second interrupt (SIGINT): exiting at once\n"
+                 : signo == SIGHUP ? "\nservodem: SIGHUP while stopping: exiting at once\n"
+                                   : "\nservodem: SIGTERM while stopping: exiting at once\n");
     ::_exit(128 + signo);
   }
-  detail::stop_flag =
-      static_cast<int>(signo == SIGINT ? StopReason::interrupt : StopReason::terminate);
+  detail::stop_flag = static_cast<int>(signo == SIGINT   ? StopReason::interrupt
+                                       : signo == SIGHUP ? StopReason::hangup
+                                                         : StopReason::terminate);
   write_stderr(signo == SIGINT
                    ? "\nservodem: SIGINT: stopping after this step (interrupt again to exit at "
                      "once)\n"
-                   : "\nservodem: SIGTERM: stopping after this step\n");
+               : signo == SIGHUP ? "\nservodem: SIGHUP: stopping after this step\n"
+                                 : "\nservodem: SIGTERM: stopping after this step\n");
 }
 
 }  // namespace
@@ -48,7 +51,14 @@ void install_stop_handlers() {
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESTART;
-  for (int signo : {SIGINT, SIGTERM, SIGALRM}) sigaction(signo, &action, nullptr);
+  // A closed terminal (SIGHUP) stops like SIGTERM, with the final restart file.
+  for (int signo : {SIGINT, SIGTERM, SIGHUP, SIGALRM}) sigaction(signo, &action, nullptr);
+  // A closed stdout (`| head`) must not kill the run: writes fail with EPIPE instead, and the
+  // console goes on with the log alone.
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigaction(SIGPIPE, &ignore, nullptr);
 }
 
 void arm_stop_timeout(double seconds) {
@@ -71,6 +81,8 @@ std::string stop_reason_text(StopReason reason) {
       return "SIGINT";
     case StopReason::terminate:
       return "SIGTERM";
+    case StopReason::hangup:
+      return "SIGHUP";
     case StopReason::timeout:
       return fmt::format("the -timeout of {:g} s", timeout_seconds);
     case StopReason::none:

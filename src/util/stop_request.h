@@ -1,8 +1,8 @@
 #pragma once
-// Asking a running program to stop cleanly: SIGINT, SIGTERM and the `-timeout` alarm set one
-// flag; the run loop reads it once per step and the interpreter before every command, so a
-// run ends after a complete step with its log, dumps and restart file written. A second
-// SIGINT or SIGTERM while a stop is pending exits at once with 128 + the signal number.
+// Asking a running program to stop cleanly: SIGINT, SIGTERM, SIGHUP and the `-timeout` alarm set
+// one flag; the run loop reads it once per step and the interpreter before every command, so a run
+// ends after a complete step with its log, dumps and restart file written. A second SIGINT or
+// SIGTERM while a stop is pending exits at once with 128 + the signal number.
 
 #include <csignal>
 #include <stdexcept>
@@ -11,7 +11,7 @@
 namespace servodem {
 
 /// Why a stop was requested.
-enum class StopReason : int { none = 0, interrupt = 1, terminate = 2, timeout = 3 };
+enum class StopReason : int { none = 0, interrupt = 1, terminate = 2, timeout = 3, hangup = 4 };
 
 namespace detail {
 /// The pending request (a StopReason); written by signal handlers only.
@@ -22,8 +22,8 @@ extern volatile std::sig_atomic_t stop_flag;
 inline bool stop_requested() { return detail::stop_flag != 0; }
 inline StopReason stop_reason() { return static_cast<StopReason>(detail::stop_flag); }
 
-/// Installs the SIGINT, SIGTERM and SIGALRM handlers (the program's main, once). Interrupted
-/// system calls restart, so a signal never truncates a file being read.
+/// Installs the SIGINT, SIGTERM, SIGHUP and SIGALRM handlers (and ignores SIGPIPE) (the program's
+/// main, once). Interrupted system calls restart, so a signal never truncates a file being read.
 void install_stop_handlers();
 
 /// Arms the wall-clock limit of `-timeout`: after `seconds` [s] (> 0) the stop flag is set

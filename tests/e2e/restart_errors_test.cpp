@@ -145,7 +145,8 @@ TEST_CASE("restart errors: a full disk and an unwritable folder leave the previo
         std::string::npos);
   CHECK(fx.dir.read("err.limit").find("'good.rst' was left as it was") != std::string::npos);
   CHECK(scenes::bytes_of(fx.dir.path() / "good.rst") == fx.good);
-  CHECK_FALSE(fx.dir.exists("good.rst.tmp"));
+  for (const auto& e : std::filesystem::directory_iterator(fx.dir.path()))
+    CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
   CHECK(scenes::rows_by_step(fx.dir.read("log.limit")).count(70) == 1);
 
   // A folder that cannot hold files: a path through a regular file (root ignores chmod).

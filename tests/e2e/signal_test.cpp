@@ -2,6 +2,7 @@
 // complete, the final restart file is written and reads back, the exit code is 6; a second
 // SIGINT while stopping exits at once with 130; a label/jump loop stops between commands.
 #include <doctest/doctest.h>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -158,6 +159,18 @@ TEST_CASE("SIGTERM stops a run the same way") {
   check_stopped_run(dir, "SIGTERM", 400);
 }
 
+TEST_CASE("SIGHUP (a closed terminal) stops a run as SIGTERM does, with the final restart") {
+  e2e::TempDir dir;
+  if (!scenes::copy_scene(dir)) return;
+  dir.write("in.long", long_run());
+  Child child(dir, {"-in", "in.long"});
+  REQUIRE(wait_until([&] { return dir.exists("rs.300"); }));
+  child.signal(SIGHUP);
+  CHECK(child.wait() == 6);
+  check_stopped_run(dir, "SIGHUP", 300);
+  CHECK(dir.read("err.txt").find("SIGHUP: stopping after this step") != std::string::npos);
+}
+
 TEST_CASE("-timeout stops a run as SIGTERM does, with its own message") {
   e2e::TempDir dir;
   if (!scenes::copy_scene(dir)) return;
@@ -188,9 +201,12 @@ TEST_CASE("no restart command: no restart file, still exit 6 and a complete log"
 TEST_CASE("a second SIGINT while stopping exits at once with 130") {
   e2e::TempDir dir;
   if (!scenes::copy_scene(dir)) return;
-  // The final restart goes to a named pipe nobody reads: opening it blocks, so the process is
-  // reliably still stopping when the second SIGINT comes.
+  // The final restart goes to a named pipe that this test opens but never reads: the write
+  // blocks once the pipe's buffer is full, so the process is reliably still stopping when the
+  // second SIGINT comes. (A pipe that nobody opened is an error, not a wait: issue 19.)
   REQUIRE(mkfifo((dir.path() / "rs.fifo").c_str(), 0600) == 0);
+  const int reader = ::open((dir.path() / "rs.fifo").c_str(), O_RDONLY | O_NONBLOCK);
+  REQUIRE(reader >= 0);
   dir.write("in.long", long_run("restart 100000000 rs.fifo\n"));
   Child child(dir, {"-in", "in.long"});
   REQUIRE(wait_until([&] {
@@ -200,11 +216,23 @@ TEST_CASE("a second SIGINT while stopping exits at once with 130") {
   REQUIRE(wait_until([&] {
     return dir.read("err.txt").find("SIGINT: stopping after this step") != std::string::npos;
   }));
-  std::this_thread::sleep_for(200ms);  // into the blocking open of the pipe
+  std::this_thread::sleep_for(200ms);  // into the blocked write to the pipe
   child.signal(SIGINT);
   CHECK(child.wait() == 130);
+  ::close(reader);
   CHECK(dir.read("err.txt").find("second interrupt (SIGINT): exiting at once") !=
         std::string::npos);
+}
+
+TEST_CASE("a named pipe that no program reads is an error as a restart target, not a hang") {
+  e2e::TempDir dir;
+  if (!scenes::copy_scene(dir)) return;
+  REQUIRE(mkfifo((dir.path() / "rs.fifo").c_str(), 0600) == 0);
+  dir.write("in.fifo", scenes::head(scenes::physics()) + "run 20\nwrite_restart rs.fifo\n");
+  Child child(dir, {"-in", "in.fifo"});
+  CHECK(child.wait(60s) == 5);
+  CHECK(dir.read("err.txt").find("cannot write restart file 'rs.fifo': it is a FIFO (named pipe) "
+                                 "that no program reads") != std::string::npos);
 }
 
 TEST_CASE("a label/jump loop that never runs stops on SIGTERM and on -timeout") {
@@ -237,7 +265,8 @@ TEST_CASE("a label/jump loop that never runs stops on SIGTERM and on -timeout") 
 TEST_CASE("-timeout wants a positive number of seconds") {
   e2e::TempDir dir;
   dir.write("in.x", "print hi\n");
-  for (const char* bad : {"0", "-1", "soon"}) {
+  // NaN passes a "positive" check (every comparison is false) and would never fire.
+  for (const char* bad : {"0", "-1", "soon", "nan", "inf"}) {
     CAPTURE(bad);
     const e2e::RunResult r = e2e::run(dir, {"-in", "in.x", "-timeout", bad});
     CHECK(r.exit_code == 1);

@@ -139,6 +139,7 @@ TEST_CASE("legacy VTK with per-triangle data") {
     FAIL("no error");
   } catch (const servodem::Error& e) {
     CHECK(e.kind() == servodem::ErrorKind::io);
-    CHECK(e.message() == "cannot write mesh file '/nonexistent_dir/x.vtk'");
+    CHECK(e.message().rfind("cannot write mesh file '/nonexistent_dir/x.vtk': ", 0) == 0);
+    CHECK(e.message().find("No such file or directory") != std::string::npos);
   }
 }
