@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
+#include <random>
 
 #include "core/particles.h"
 #include "util/atomic_file.h"
@@ -27,9 +29,14 @@ constexpr std::array<std::uint8_t, 8> file_magic{0x89, 'S', 'V', 'D', 'R', 'S', 
 constexpr std::array<std::uint8_t, 8> end_magic{0x89, 'S', 'V', 'D', 'E', 'N', 'D', '\n'};
 constexpr std::uint32_t section_magic = 0x54434553;  // "SECT" little-endian
 constexpr std::uint32_t byte_order_probe = 0x01020304;
-constexpr std::size_t header_size = 8 + 4 + 4 + 4;  // magic, version, probe, four sizes
-constexpr std::size_t section_fixed = 4 * 5 + 8;  // magic, kind, version, 2 lengths, payload length
-constexpr std::size_t trailer_size = 8 + 8 + 4;   // magic, count, crc
+// Version 1 sizes; version 2 adds the file identity to the header and to every section header,
+// and the checksum of the section table to the trailer.
+constexpr std::size_t header_size_v1 = 8 + 4 + 4 + 4;  // magic, version, probe, four sizes
+constexpr std::size_t section_fixed_v1 = 4 * 5 + 8;    // magic, kind, version, 2 lengths, payload
+constexpr std::size_t trailer_size_v1 = 8 + 8 + 4;     // magic, count, crc
+constexpr std::size_t header_size(std::uint32_t v) { return header_size_v1 + (v >= 2 ? 8 : 0); }
+constexpr std::size_t section_fixed(std::uint32_t v) { return section_fixed_v1 + (v >= 2 ? 8 : 0); }
+constexpr std::size_t trailer_size(std::uint32_t v) { return trailer_size_v1 + (v >= 2 ? 4 : 0); }
 constexpr std::uint32_t max_name_length = 4096;
 
 // ---- CRC-32C ------------------------------------------------------------------------------
@@ -116,6 +123,24 @@ std::uint64_t get64(const std::uint8_t* p) {
   return v;
 }
 
+// 64 random bits (never 0), different for every file written.
+std::uint64_t new_file_id() {
+  static std::mt19937_64 engine = [] {
+    std::random_device device;
+    std::seed_seq seed{
+        device(),
+        device(),
+        device(),
+        device(),
+        static_cast<unsigned>(::getpid()),
+        static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count())};
+    return std::mt19937_64(seed);
+  }();
+  std::uint64_t id = 0;
+  while (id == 0) id = engine();
+  return id;
+}
+
 }  // namespace
 
 std::uint32_t crc32c(const void* data, std::size_t n, std::uint32_t crc) {
@@ -158,7 +183,14 @@ void write_restart_file(const std::string& path, const std::vector<OutSection>& 
   head.push_back(sizeof(std::int64_t));
   head.push_back(sizeof(double));
   head.push_back(sizeof(core::ParticleId));
+  // Every section carries this file's identity, so a section copied from another file (even one
+  // of the same run, whose own checksums are valid) is refused.
+  const std::uint64_t file_id = new_file_id();
+  put64(head, file_id);
   put32(head, crc32c(head.data(), head.size()));
+  // The trailer's checksum over every section's two checksums ties the set together: a section
+  // removed, added or swapped is found even if each one is intact.
+  std::uint32_t table_crc = 0;
 
   AtomicFile sink(path, "restart file");
   sink.write(head.data(), head.size());
@@ -170,9 +202,12 @@ void write_restart_file(const std::string& path, const std::vector<OutSection>& 
     put32(f, static_cast<std::uint32_t>(s.id.size()));
     put32(f, static_cast<std::uint32_t>(s.style.size()));
     put64(f, s.size());
+    put64(f, file_id);
     f.insert(f.end(), s.id.begin(), s.id.end());
     f.insert(f.end(), s.style.begin(), s.style.end());
-    put32(f, crc32c(f.data(), f.size()));
+    const std::uint32_t head_crc = crc32c(f.data(), f.size());
+    put32(f, head_crc);
+    table_crc = crc32c(&head_crc, 4, table_crc);
     sink.write(f.data(), f.size());
     std::uint32_t crc = 0;
     const std::size_t before = sink.written();
@@ -188,9 +223,11 @@ void write_restart_file(const std::string& path, const std::vector<OutSection>& 
                                          section_kind_name(static_cast<std::uint32_t>(s.kind)),
                                          sink.written() - before, s.size()));
     sink.write(&crc, 4);
+    table_crc = crc32c(&crc, 4, table_crc);
   }
   std::vector<std::uint8_t> tail(end_magic.begin(), end_magic.end());
   put64(tail, sections.size());
+  put32(tail, table_crc);
   put32(tail, crc32c(tail.data(), tail.size()));
   sink.write(tail.data(), tail.size());
   sink.commit();
@@ -287,7 +324,7 @@ RestartFile parse_restart_image(const std::uint8_t* data, std::size_t size,
         "files cannot be read "
         "here: convert the state with write_data in LIGGGHTS and read_data here)");
   }
-  if (size < header_size + 4)
+  if (size < header_size_v1 + 4)
     fail(fmt::format("the file ends inside its header ({} bytes): truncated", size));
   const std::uint32_t probe = get32(b + 12);
   if (probe != byte_order_probe) {
@@ -297,9 +334,20 @@ RestartFile parse_restart_image(const std::uint8_t* data, std::size_t size,
           "own byte order");
     fail(fmt::format("the header is corrupt (byte-order probe 0x{:08x})", probe));
   }
-  if (get32(b + header_size) != crc32c(b, header_size))
-    fail("the header is corrupt (checksum mismatch)");
-  file.format_version = get32(b + 8);
+  const std::uint32_t version = get32(b + 8);
+  // The header's length depends on the version; a version beyond ours is read as our newest.
+  const std::uint32_t layout = std::clamp<std::uint32_t>(version, 1, restart_format_version);
+  const std::size_t head_size = header_size(layout);
+  if (size < head_size + 4)
+    fail(fmt::format("the file ends inside its header ({} bytes): truncated", size));
+  const bool head_ok = get32(b + head_size) == crc32c(b, head_size);
+  if (!head_ok)
+    fail(version <= restart_format_version
+             ? std::string("the header is corrupt (checksum mismatch)")
+             : fmt::format("the header is corrupt (checksum mismatch), or the file is from a "
+                           "servodem newer than this one (format version {})",
+                           version));
+  file.format_version = version;
   if (file.format_version == 0) fail("the header is corrupt (format version 0)");
   if (file.format_version > restart_format_version)
     fail(fmt::format(
@@ -311,8 +359,13 @@ RestartFile parse_restart_image(const std::uint8_t* data, std::size_t size,
                     "this machine uses "
                     "4/8/8/8",
                     b[16], b[17], b[18], b[19]));
+  const bool tied = version >= 2;  // sections carry the file identity, the trailer the table
+  if (tied) file.file_id = get64(b + header_size_v1);
+  const std::size_t sect_fixed = section_fixed(version);
+  const std::size_t trail_size = trailer_size(version);
+  std::uint32_t table_crc = 0;
 
-  std::size_t pos = header_size + 4;
+  std::size_t pos = head_size + 4;
   for (;;) {
     const std::size_t number = file.sections.size() + 1;
     const std::string after = file.sections.empty()
@@ -321,7 +374,7 @@ RestartFile parse_restart_image(const std::uint8_t* data, std::size_t size,
     if (pos == size)
       fail(fmt::format("the file ends {} without its trailer (byte {}): truncated", after, pos));
     if (size - pos >= 4 && get32(b + pos) == section_magic) {
-      if (size - pos < section_fixed + 4)
+      if (size - pos < sect_fixed + 4)
         fail(fmt::format("the file ends inside the header of section {} at byte {}: truncated",
                          number, pos));
       InSection s;
@@ -333,15 +386,15 @@ RestartFile parse_restart_image(const std::uint8_t* data, std::size_t size,
       if (id_len > max_name_length || style_len > max_name_length)
         fail(fmt::format("the header of section {} at byte {} is corrupt (name lengths {} and {})",
                          number, pos, id_len, style_len));
-      const std::size_t head_end = pos + section_fixed + id_len + style_len;
+      const std::size_t head_end = pos + sect_fixed + id_len + style_len;
       if (head_end + 4 > size)
         fail(fmt::format("the file ends inside the header of section {} at byte {}: truncated",
                          number, pos));
       if (get32(b + head_end) != crc32c(b + pos, head_end - pos))
         fail(fmt::format("the header of section {} at byte {} is corrupt (checksum mismatch)",
                          number, pos));
-      s.id.assign(reinterpret_cast<const char*>(b + pos + section_fixed), id_len);
-      s.style.assign(reinterpret_cast<const char*>(b + pos + section_fixed + id_len), style_len);
+      s.id.assign(reinterpret_cast<const char*>(b + pos + sect_fixed), id_len);
+      s.style.assign(reinterpret_cast<const char*>(b + pos + sect_fixed + id_len), style_len);
       s.label = s.kind == static_cast<std::uint32_t>(SectionKind::fix_state)
                     ? fmt::format("section {} (fix {} {})", number, s.id, s.style)
                     : fmt::format("section {} ({})", number, section_kind_name(s.kind));
@@ -355,21 +408,33 @@ RestartFile parse_restart_image(const std::uint8_t* data, std::size_t size,
       if (get32(b + end) != crc32c(b + s.payload_offset, payload))
         fail(fmt::format("{}: the payload is corrupt (checksum mismatch over {} bytes at byte {})",
                          s.label, payload, s.payload_offset));
+      if (tied && get64(b + pos + section_fixed_v1) != file.file_id)
+        fail(fmt::format(
+            "{} at byte {} belongs to another restart file (file identity {:016x}, this file's "
+            "{:016x}): sections were spliced together from different files",
+            s.label, pos, get64(b + pos + section_fixed_v1), file.file_id));
+      table_crc = crc32c(b + head_end, 4, table_crc);
+      table_crc = crc32c(b + end, 4, table_crc);
       file.sections.push_back(std::move(s));
       pos = end + 4;
       continue;
     }
     if (size - pos >= end_magic.size() && std::equal(end_magic.begin(), end_magic.end(), b + pos)) {
-      if (size - pos < trailer_size)
+      if (size - pos < trail_size)
         fail(fmt::format("the file ends inside its trailer at byte {}: truncated", pos));
-      if (get32(b + pos + 16) != crc32c(b + pos, 16))
+      if (get32(b + pos + trail_size - 4) != crc32c(b + pos, trail_size - 4))
         fail(fmt::format("the trailer at byte {} is corrupt (checksum mismatch)", pos));
       const std::uint64_t count = get64(b + pos + 8);
       if (count != file.sections.size())
         fail(fmt::format("the trailer counts {} section(s) but the file holds {}", count,
                          file.sections.size()));
-      if (pos + trailer_size != size)
-        fail(fmt::format("{} unexpected byte(s) after the trailer", size - pos - trailer_size));
+      if (tied && get32(b + pos + 16) != table_crc)
+        fail(
+            "the sections do not belong together (the trailer's checksum of the section table "
+            "does not match): a section was removed, added, reordered or taken from another "
+            "file");
+      if (pos + trail_size != size)
+        fail(fmt::format("{} unexpected byte(s) after the trailer", size - pos - trail_size));
       break;
     }
     if (size - pos < 4 ||

@@ -2,13 +2,16 @@
 // Restart files, the container: sections of bytes in a self-checking binary file. What the
 // sections hold is io/restart.h.
 //
-// Layout (all values little-endian, sizes fixed):
+// Layout (all values little-endian, sizes fixed), format version 2:
 //   header   magic "\x89SVDRST\n", u32 format version, u32 byte-order probe 0x01020304,
-//            u8 sizes of int32, int64, double and the particle id, u32 CRC-32C of the above
+//            u8 sizes of int32, int64, double and the particle id, u64 file identity (random),
+//            u32 CRC-32C of the above
 //   sections u32 'SECT', u32 kind, u32 version, u32 id length, u32 style length,
-//            u64 payload length, id bytes, style bytes, u32 CRC-32C of this header,
-//            payload, u32 CRC-32C of the payload
-//   trailer  magic "\x89SVDEND\n", u64 section count, u32 CRC-32C of the trailer
+//            u64 payload length, u64 file identity, id bytes, style bytes, u32 CRC-32C of this
+//            header, payload, u32 CRC-32C of the payload
+//   trailer  magic "\x89SVDEND\n", u64 section count, u32 CRC-32C of the section table (the
+//            header and payload CRCs of every section, in order), u32 CRC-32C of the trailer
+// Version 1 had neither file identity nor table checksum; it is still read.
 // A reader checks every checksum and length before it trusts a byte, skips section kinds it
 // does not know, and reads every older section version. Files are written through
 // util/atomic_file.h (a unique temporary file in the same folder, fsynced and renamed over
@@ -25,8 +28,11 @@
 
 namespace servodem::io {
 
-/// Format version of the file layout (header, section framing, trailer).
-inline constexpr std::uint32_t restart_format_version = 1;
+/// Format version of the file layout (header, section framing, trailer). Version 2 ties the
+/// sections to their file: a random file identity in the header and in every section header,
+/// and a checksum of the section table (each section's header and payload checksums, in order)
+/// in the trailer. Version 1 files are read as before.
+inline constexpr std::uint32_t restart_format_version = 2;
 
 /// What a section holds. Values are stored in files: never renumber.
 enum class SectionKind : std::uint32_t {
@@ -73,6 +79,7 @@ struct InSection {
 struct RestartFile {
   std::string path;
   std::uint32_t format_version = 0;
+  std::uint64_t file_id = 0;  ///< the identity every section carries (0 in version 1 files)
   const std::uint8_t* data = nullptr;
   std::size_t size = 0;
   std::shared_ptr<const void> storage;  ///< keeps `data` alive (a buffer or a file mapping)

@@ -20,7 +20,8 @@ static_assert(sizeof(std::array<int, 3>) == 12 && sizeof(int) == 4,
               "image flags must be three int32");
 static_assert(sizeof(core::ParticleId) == 8);
 
-constexpr std::uint32_t meta_version = 1, particles_version = 1, pair_version = 1;
+// meta 2: each fix of the list says whether it wrote a state section (so a missing one is found).
+constexpr std::uint32_t meta_version = 2, particles_version = 1, pair_version = 1;
 
 template <class T>
 void get_array(core::StateReader& r, std::vector<T>& v, std::size_t n) {
@@ -66,6 +67,7 @@ std::vector<OutSection> collect_restart_state(const core::Simulation& sim,
     for (const auto& f : sim.fixes) {
       w.put_string(f->id);
       w.put_string(f->style);
+      w.put_bool(f->has_restart_state());
     }
     w.put_string(sim.pair ? sim.pair->style : std::string());
     w.put_i32(sim.pair_contacts.history_size);
@@ -222,6 +224,18 @@ MetaFields read_meta(const RestartFile& file) {
   for (std::uint64_t k = 0; k < nfix; ++k) {
     std::string id = r.get_string();
     std::string style = r.get_string();
+    const bool has_state = s.version >= 2 && r.get_bool();
+    // A fix that wrote its state must have its section: one that went missing (a file cut or
+    // spliced by hand) would otherwise restart that fix from scratch without a word.
+    if (has_state &&
+        !std::any_of(file.sections.begin(), file.sections.end(), [&](const InSection& x) {
+          return x.kind == static_cast<std::uint32_t>(SectionKind::fix_state) && x.id == id &&
+                 x.style == style;
+        }))
+      io_error(fmt::format(
+          "restart file '{}': fix {} ({}) wrote its state, but the file has no section for it: "
+          "the file is incomplete or was put together from other files",
+          file.path, id, style));
     m.meta.fixes.emplace_back(std::move(id), std::move(style));
   }
   m.meta.pair_style = r.get_string();

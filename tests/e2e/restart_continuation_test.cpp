@@ -114,7 +114,7 @@ TEST_CASE(
   REQUIRE(e2e::run(dir, {"-in", "in.first"}).exit_code == 0);
   const auto info = e2e::run(dir, {"restart-info", "s.rst"});
   REQUIRE_MESSAGE(info.exit_code == 0, info.err);
-  for (const char* text : {"format version 1", "step           100", "particles      2500",
+  for (const char* text : {"format version 2", "step           100", "particles      2500",
                            "pair contacts", "servo mesh/surface/stress/servo",
                            "servowall wall/gran", "zw1 wall/gran", "boundary ff ff ff"})
     CHECK_MESSAGE(info.out.find(text) != std::string::npos, text, " missing in\n", info.out);

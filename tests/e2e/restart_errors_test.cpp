@@ -79,10 +79,10 @@ TEST_CASE(
   {
     std::string b = fx.good;
     b[8] = 9;  // format version 9, with a header checksum that fits
-    const std::uint32_t crc = scenes::crc32c(b.substr(0, 20));
-    std::memcpy(b.data() + 20, &crc, 4);
+    const std::uint32_t crc = scenes::crc32c(b.substr(0, 28));  // format 2's header
+    std::memcpy(b.data() + 28, &crc, 4);
     fx.write_bytes("newer.rst", b);
-    expect("newer.rst", "format version 9 is newer than this servodem reads (up to 1)");
+    expect("newer.rst", "format version 9 is newer than this servodem reads (up to 2)");
   }
   const auto sections = section_table(fx.dir, "good.rst");
   REQUIRE(sections.size() >= 10);

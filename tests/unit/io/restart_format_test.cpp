@@ -185,12 +185,12 @@ TEST_CASE("each damaged part names what is wrong") {
           std::string::npos);
   }
   {
-    // Format version 2 with a valid header checksum: a file from a newer servodem.
+    // Format version 3 with a valid header checksum: a file from a newer servodem.
     auto b = good;
-    b[8] = 2;
-    const std::uint32_t crc = io::crc32c(b.data(), 20);
-    std::memcpy(b.data() + 20, &crc, 4);
-    CHECK(message(b).find("format version 2 is newer") != std::string::npos);
+    b[8] = 3;
+    const std::uint32_t crc = io::crc32c(b.data(), 28);
+    std::memcpy(b.data() + 28, &crc, 4);
+    CHECK(message(b).find("format version 3 is newer") != std::string::npos);
   }
   {
     auto b = good;
