@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -46,6 +47,10 @@ core::ParticleId parse_atom_id(const std::string& word, const Bad& bad) {
 }  // namespace
 
 void read_data(core::Simulation& sim, const std::string& path) {
+  // A device or pipe (/dev/zero) has no end to read to.
+  if (struct stat st{}; ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    io_error(fmt::format("data file '{}' is {}, not a regular file", path,
+                         S_ISDIR(st.st_mode) ? "a directory" : "a device or pipe"));
   std::ifstream in(path);
   if (!in) io_error(fmt::format("cannot open data file '{}': {}", path, std::strerror(errno)));
   std::string line;
@@ -78,6 +83,10 @@ void read_data(core::Simulation& sim, const std::string& path) {
       const int d = w[2][0] - 'x';
       lo[d] = number(0);
       hi[d] = number(1);
+      // An inverted or empty box would lose every particle at the first step.
+      if (!(lo[d] < hi[d]) || !std::isfinite(lo[d]) || !std::isfinite(hi[d]))
+        bad(fmt::format("the box is empty or inverted in {}: {}lo {} is not below {}hi {}",
+                        char('x' + d), char('x' + d), lo[d], char('x' + d), hi[d]));
       have_box[d] = true;
     } else if (w.size() >= 4 && w[3] == "xy") {
       bad("triclinic boxes are not supported");

@@ -260,34 +260,35 @@ RestartFile read_restart_file(const std::string& path) {
     ::close(fd);
     io_error(fmt::format("restart file '{}' is a directory, not a file", path));
   }
-  if (S_ISREG(st.st_mode) && st.st_size > 0) {
-    // Mapped, not read: the pages come from the page cache without a copy.
-    const auto size = static_cast<std::size_t>(st.st_size);
-    void* m = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+  // A device or pipe (/dev/zero, a FIFO) has no size to bound the read by: it could go on
+  // for ever. Restart files are regular files.
+  if (!S_ISREG(st.st_mode)) {
     ::close(fd);
-    if (m == MAP_FAILED)
-      io_error(fmt::format("cannot read restart file '{}': {}", path, std::strerror(errno)));
-    std::shared_ptr<const void> storage(
-        m, [size](const void* q) { ::munmap(const_cast<void*>(q), size); });
-    return parse_restart_image(static_cast<const std::uint8_t*>(m), size, std::move(storage), path);
+    io_error(fmt::format("restart file '{}' is {}, not a regular file", path,
+                         S_ISCHR(st.st_mode)    ? "a character device"
+                         : S_ISBLK(st.st_mode)  ? "a block device"
+                         : S_ISFIFO(st.st_mode) ? "a FIFO (named pipe)"
+                                                : "a socket"));
   }
-  std::vector<std::uint8_t> bytes(S_ISREG(st.st_mode) ? 0 : 1 << 16);
-  std::size_t got = 0;
-  for (;;) {
-    if (got == bytes.size()) bytes.resize(std::max<std::size_t>(4096, 2 * bytes.size()));
-    const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      io_error(fmt::format("cannot read restart file '{}': {}", path, std::strerror(err)));
-    }
-    if (n == 0) break;
-    got += static_cast<std::size_t>(n);
+  if (st.st_size == 0) {
+    ::close(fd);
+    return parse_restart_bytes({}, path);
   }
+  // Mapped, not read: the pages come from the page cache without a copy.
+  const auto size = static_cast<std::size_t>(st.st_size);
+  void* m = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
   ::close(fd);
-  bytes.resize(got);
-  return parse_restart_bytes(std::move(bytes), path);
+  if (m == MAP_FAILED)
+    io_error(fmt::format("cannot read restart file '{}': {}", path, std::strerror(errno)));
+  std::shared_ptr<const void> storage(
+      m, [size](const void* q) { ::munmap(const_cast<void*>(q), size); });
+  try {
+    return parse_restart_image(static_cast<const std::uint8_t*>(m), size, std::move(storage),
+                               path);
+  } catch (const std::bad_alloc&) {
+    io_error(fmt::format("restart file '{}': out of memory while reading it ({} bytes)", path,
+                         size));
+  }
 }
 
 RestartFile parse_restart_bytes(std::vector<std::uint8_t> bytes, const std::string& path) {

@@ -99,6 +99,7 @@ void write_restart_file(const std::string& path, const std::vector<OutSection>& 
 /// section's framing and checksums, the trailer. Throws an io error naming the file, the
 /// section and what is wrong.
 RestartFile read_restart_file(const std::string& path);
+/// (Only regular files: a device or pipe such as /dev/zero has no size to bound the read.)
 
 /// Verifies an in-memory image (what read_restart_file does after reading the bytes).
 RestartFile parse_restart_bytes(std::vector<std::uint8_t> bytes, const std::string& path);

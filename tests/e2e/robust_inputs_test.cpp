@@ -1,0 +1,131 @@
+// Inputs that never end or claim absurd sizes, and other small traps (issue 19): a device
+// where a file belongs, a VTK mesh that claims 4e9 points, an inverted box in a data file, a
+// folder as the script, NUL bytes and terminal escapes in a script's error text.
+#include <doctest/doctest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "e2e_support.h"
+
+namespace {
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+const std::string box = R"(units si
+atom_style granular
+boundary f f f
+region box block 0 1 0 1 0 1 units box
+create_box 1 box
+)";
+
+}  // namespace
+
+TEST_CASE("restart-info and restart2data refuse a device instead of reading it for ever") {
+  e2e::TempDir dir;
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"restart-info", "/dev/zero"},
+        std::vector<std::string>{"restart2data", "/dev/zero", "out.data"}}) {
+    const e2e::RunResult r = e2e::run(dir, args);
+    CHECK(r.exit_code == 5);
+    CHECK(has(r.err, "restart file '/dev/zero' is a character device, not a regular file"));
+  }
+  // Under a memory limit as well: never an uncaught bad_alloc (exit 70).
+  const std::string cmd = "cd '" + dir.path().string() + "' && sh -c \"ulimit -v 400000; exec '" +
+                          e2e::binary() + "' restart-info /dev/zero\" > o.txt 2> e.txt";
+  const int status = std::system(cmd.c_str());
+  CHECK(WEXITSTATUS(status) == 5);
+  dir.write("in.x", "units si\natom_style granular\nread_restart /dev/zero\n");
+  const e2e::RunResult script = e2e::run(dir, {"-in", "in.x", "-log", "none"});
+  CHECK(script.exit_code == 5);
+  CHECK(has(script.err, "in.x:3:14: error: restart file '/dev/zero' is a character device"));
+}
+
+TEST_CASE("a VTK mesh that claims 4e9 points is an input error with the file and line") {
+  e2e::TempDir dir;
+  dir.write("big.vtk",
+            "# vtk DataFile Version 2.0\nplate\nASCII\nDATASET POLYDATA\nPOINTS 4000000000 "
+            "float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n");
+  dir.write("in.x", box + "fix m all mesh/surface file big.vtk type 1\n");
+  const e2e::RunResult r = e2e::run(dir, {"-in", "in.x", "-log", "none"});
+  CHECK(r.exit_code == 5);
+  CHECK_MESSAGE(has(r.err,
+                    "mesh file 'big.vtk', line 5: point count 4000000000 is more than the "
+                    "file holds"),
+                r.err);
+  CHECK(has(r.err, "in.x:6:"));
+}
+
+TEST_CASE("an ASCII STL with comment lines before 'solid' is read, as LIGGGHTS reads it") {
+  e2e::TempDir dir;
+  dir.write("cad.stl", R"(# exported by a CAD program
+# units: metres
+
+solid plate
+  facet normal 0 0 1
+    outer loop
+      vertex 0.1 0.1 0.5
+      vertex 0.9 0.1 0.5
+      vertex 0.1 0.9 0.5
+    endloop
+  endfacet
+endsolid plate
+)");
+  dir.write("in.x", box + "fix m all mesh/surface file cad.stl type 1\n");
+  const e2e::RunResult r = e2e::run(dir, {"-in", "in.x", "-log", "none"});
+  CHECK_MESSAGE(r.exit_code == 0, r.err);
+}
+
+TEST_CASE("an inverted box in a data file is an error at its line, not a run that loses all") {
+  e2e::TempDir dir;
+  dir.write("bed.data", R"(LAMMPS data file
+
+1 atoms
+1 atom types
+
+0 1 xlo xhi
+1 0 ylo yhi
+0 1 zlo zhi
+
+Atoms
+
+1 1 0.01 2500 0.5 0.5 0.5
+)");
+  dir.write("in.x", "units si\natom_style granular\nboundary f f f\nread_data bed.data\nrun 1\n");
+  const e2e::RunResult r = e2e::run(dir, {"-in", "in.x", "-log", "none"});
+  CHECK(r.exit_code == 5);
+  CHECK_MESSAGE(has(r.err,
+                    "in.x:4:11: error: bed.data:7: the box is empty or inverted in y: ylo "
+                    "1 is not below yhi 0"),
+                r.err);
+}
+
+TEST_CASE("a folder given as the script is an error, not an empty script") {
+  e2e::TempDir dir;
+  std::filesystem::create_directory(dir.path() / "scripts");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"-in", "scripts"}, std::vector<std::string>{"scripts"}}) {
+    const e2e::RunResult r = e2e::run(dir, args);
+    CHECK(r.exit_code == 5);
+    CHECK(has(r.err, "cannot read input script 'scripts': it is a directory"));
+  }
+}
+
+TEST_CASE("NUL bytes and terminal escapes in a script show escaped in its error text") {
+  e2e::TempDir dir;
+  dir.write("in.nul", std::string("units si\nfoo\0bar baz\n", 21));
+  const e2e::RunResult nul = e2e::run(dir, {"-in", "in.nul", "-log", "none"});
+  CHECK(nul.exit_code == 2);
+  CHECK_MESSAGE(has(nul.err,
+                    "in.nul:2:1: error: unknown command 'foo\\x00bar'\nfoo\\x00bar baz\n"
+                    "^~~~~~~~~~\n"),
+                nul.err);
+  dir.write("in.esc", "units si\nprint \"hi\" screen \x1b[2Jmaybe\n");
+  const e2e::RunResult esc = e2e::run(dir, {"-in", "in.esc", "-log", "none"});
+  CHECK(esc.exit_code == 2);
+  CHECK(esc.err.find('\x1b') == std::string::npos);
+  CHECK_MESSAGE(has(esc.err, "\\x1b[2Jmaybe"), esc.err);
+}
