@@ -74,14 +74,25 @@ double number_or_fail(std::string_view word, const std::string& source, int line
 
 // ---- STL ----
 
-bool looks_binary_stl(const std::string& bytes) {
+// Whether the size is what a binary STL with the triangle count of its header would have.
+bool fits_binary_stl(const std::string& bytes) {
   if (bytes.size() < 84) return false;
   std::uint32_t n = 0;
   std::memcpy(&n, bytes.data() + 80, 4);
-  if (84 + 50 * static_cast<std::uint64_t>(n) != bytes.size()) return false;
-  // Some binary files start their header with "solid"; an ASCII file has facet records.
-  const std::string_view head(bytes.data(), std::min<std::size_t>(bytes.size(), 512));
-  return !(head.substr(0, 5) == "solid" && head.find("facet") != std::string_view::npos);
+  return 84 + 50 * static_cast<std::uint64_t>(n) == bytes.size();
+}
+
+// Whether the file starts as ASCII STL: `solid` after blank lines and `#` comment lines (CAD
+// exports put a comment block first; LIGGGHTS 3.8 reads such files).
+bool starts_as_ascii_stl(const std::string& bytes) {
+  std::size_t i = 0;
+  for (;;) {
+    while (i < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[i]))) ++i;
+    if (i >= bytes.size() || bytes[i] != '#') break;
+    i = bytes.find_first_of("\r\n", i);
+    if (i == std::string::npos) return false;
+  }
+  return bytes.size() - i >= 5 && lower(bytes.substr(i, 5)) == "solid";
 }
 
 TriangleSoup parse_stl_binary(const std::string& bytes, const std::string& source) {
@@ -110,12 +121,14 @@ TriangleSoup parse_stl_ascii(const std::string& text, const std::string& source)
   TriangleSoup soup;
   soup.source = source;
   std::vector<Vec3> loop;
-  bool in_facet = false;
+  bool in_facet = false, in_solid = false;
   int facet_line = 0;
   for_each_line(text, [&](int line, std::string_view s) {
     const auto w = split_words(s);
     if (w.empty()) return true;
+    if (!in_solid && w[0][0] == '#') return true;  // comment lines before `solid`
     const std::string key = lower(std::string(w[0]));
+    if (key == "solid") in_solid = true;
     if (key == "solid" || key == "endsolid" || key == "outer") return true;
     if (key == "facet") {
       if (in_facet) bad_file(source, line, "'facet' before the previous 'endfacet'");
@@ -158,6 +171,18 @@ struct Tokens {
   std::string source;
 
   bool done() const { return pos >= toks.size(); }
+  std::size_t left() const { return toks.size() - pos; }
+  // A count from the file, checked against the words that are left: a header that claims
+  // 4e9 points in a small file is a bad file, not an allocation of 100 GB.
+  std::size_t count(long long n, std::size_t words_each, int line, const char* what) const {
+    if (n < 0) bad_file(source, line, fmt::format("negative {} {}", what, n));
+    if (static_cast<unsigned long long>(n) > left() / std::max<std::size_t>(words_each, 1))
+      bad_file(
+          source, line,
+          fmt::format("{} {} is more than the file holds ({} numbers follow)", what, n, left()));
+    return static_cast<std::size_t>(n);
+  }
+  int line_here() const { return toks.empty() ? 0 : toks[std::min(pos, toks.size() - 1)].line; }
   const Tok& next(const char* expected) {
     if (done())
       bad_file(source, toks.empty() ? 0 : toks.back().line,
@@ -179,18 +204,19 @@ struct Tokens {
 // Cell lists in either layout: legacy `n size` followed by records `k i1 … ik`, or VTK 5.1
 // `nOffsets nConn` followed by `OFFSETS type …` and `CONNECTIVITY type …`.
 std::vector<std::vector<long long>> read_cells(Tokens& tk) {
+  const int line = tk.line_here();
   const long long a = tk.integer("the cell count");
   const long long b = tk.integer("the cell list size");
   std::vector<std::vector<long long>> cells;
   if (lower(std::string(tk.peek())) == "offsets") {
     tk.next("OFFSETS");
     tk.next("the offsets type");
-    std::vector<long long> off(static_cast<std::size_t>(std::max(0LL, a)));
+    std::vector<long long> off(tk.count(a, 1, line, "offset count"));
     for (auto& o : off) o = tk.integer("an offset");
     if (lower(std::string(tk.next("CONNECTIVITY").text)) != "connectivity")
       bad_file(tk.source, tk.toks[tk.pos - 1].line, "expected CONNECTIVITY after the offsets");
     tk.next("the connectivity type");
-    std::vector<long long> conn(static_cast<std::size_t>(std::max(0LL, b)));
+    std::vector<long long> conn(tk.count(b, 1, line, "connectivity size"));
     for (auto& c : conn) c = tk.integer("a point index");
     for (long long i = 0; i + 1 < a; ++i) {
       const long long lo = off[i], hi = off[i + 1];
@@ -199,10 +225,11 @@ std::vector<std::vector<long long>> read_cells(Tokens& tk) {
     }
     return cells;
   }
-  cells.reserve(static_cast<std::size_t>(std::max(0LL, a)));
+  cells.reserve(tk.count(a, 1, line, "cell count"));
   for (long long i = 0; i < a; ++i) {
+    const int cell_line = tk.line_here();
     const long long k = tk.integer("a cell size");
-    std::vector<long long> c(static_cast<std::size_t>(std::max(0LL, k)));
+    std::vector<long long> c(tk.count(k, 1, cell_line, "cell size"));
     for (auto& v : c) v = tk.integer("a point index");
     cells.push_back(std::move(c));
   }
@@ -216,11 +243,17 @@ void skip_numbers(Tokens& tk) {
 }  // namespace
 
 TriangleSoup parse_stl(const std::string& bytes, const std::string& source) {
-  if (looks_binary_stl(bytes)) return parse_stl_binary(bytes, source);
-  std::size_t i = 0;
-  while (i < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[i]))) ++i;
-  if (bytes.compare(i, 5, "solid") == 0) return parse_stl_ascii(bytes, source);
-  return parse_stl_binary(bytes, source);  // reports the size mismatch
+  // Binary only when the file cannot be ASCII: some binary headers start with "solid", so a
+  // file that starts as ASCII but does not parse as ASCII is binary if its size fits.
+  if (!starts_as_ascii_stl(bytes)) return parse_stl_binary(bytes, source);
+  if (!fits_binary_stl(bytes)) return parse_stl_ascii(bytes, source);
+  try {
+    TriangleSoup ascii = parse_stl_ascii(bytes, source);
+    // The whole binary file on one "solid" line parses as ASCII without a facet.
+    if (ascii.size() > 0) return ascii;
+  } catch (const Error&) {
+  }
+  return parse_stl_binary(bytes, source);
 }
 
 TriangleSoup parse_obj(const std::string& text, const std::string& source) {
@@ -307,7 +340,7 @@ TriangleSoup parse_vtk(const std::string& text, const std::string& source) {
     } else if (key == "points") {
       const long long n = tk.integer("the point count");
       tk.next("the point data type");
-      points.resize(static_cast<std::size_t>(std::max(0LL, n)));
+      points.resize(tk.count(n, 3, t.line, "point count"));
       for (auto& p : points) p = {tk.real("x"), tk.real("y"), tk.real("z")};
     } else if (key == "polygons" || (key == "cells" && dataset == "unstructured_grid")) {
       cells = read_cells(tk);
@@ -317,7 +350,7 @@ TriangleSoup parse_vtk(const std::string& text, const std::string& source) {
       soup.warnings.push_back(fmt::format("mesh file '{}': {} ignored", source, t.text));
     } else if (key == "cell_types") {
       const long long n = tk.integer("the cell type count");
-      types.resize(static_cast<std::size_t>(std::max(0LL, n)));
+      types.resize(tk.count(n, 1, t.line, "cell type count"));
       for (auto& c : types) c = tk.integer("a cell type");
     } else if (key == "point_data" || key == "cell_data" || key == "field" || key == "metadata") {
       break;  // attributes follow; the geometry is complete
@@ -403,6 +436,9 @@ TriangleSoup read_mesh_file(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) io_error(fmt::format("mesh file '{}' not found", path));
   if (std::filesystem::is_directory(path, ec))
     io_error(fmt::format("mesh file '{}' is a directory", path));
+  // A device or pipe (/dev/zero) could be read for ever.
+  if (!std::filesystem::is_regular_file(path, ec))
+    io_error(fmt::format("mesh file '{}' is not a regular file", path));
   std::ifstream in(path, std::ios::binary);
   if (!in) io_error(fmt::format("cannot open mesh file '{}'", path));
   std::ostringstream buf;
@@ -411,14 +447,19 @@ TriangleSoup read_mesh_file(const std::string& path) {
   const std::string bytes = std::move(buf).str();
   const std::string ext = extension_of(path);
   TriangleSoup soup;
-  if (ext == ".stl")
-    soup = parse_stl(bytes, path);
-  else if (ext == ".obj")
-    soup = parse_obj(bytes, path);
-  else if (ext == ".vtk")
-    soup = parse_vtk(bytes, path);
-  else
-    soup = parse_with_assimp(bytes, ext.empty() ? "" : ext.substr(1), path);
+  try {
+    if (ext == ".stl")
+      soup = parse_stl(bytes, path);
+    else if (ext == ".obj")
+      soup = parse_obj(bytes, path);
+    else if (ext == ".vtk")
+      soup = parse_vtk(bytes, path);
+    else
+      soup = parse_with_assimp(bytes, ext.empty() ? "" : ext.substr(1), path);
+  } catch (const std::bad_alloc&) {
+    io_error(fmt::format("mesh file '{}': out of memory while reading it ({} bytes)", path,
+                         bytes.size()));
+  }
   if (soup.corners.empty()) io_error(fmt::format("mesh file '{}' contains no triangles", path));
   return soup;
 }
