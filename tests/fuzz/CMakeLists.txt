@@ -13,12 +13,15 @@ add_test(NAME fuzz_regressions_script
 add_test(NAME fuzz_regressions_restart
          COMMAND fuzz_replay restart ${CMAKE_CURRENT_SOURCE_DIR}/regressions/restart
                  ${CMAKE_CURRENT_SOURCE_DIR}/corpus/restart)
+add_test(NAME fuzz_regressions_mesh
+         COMMAND fuzz_replay mesh ${CMAKE_CURRENT_SOURCE_DIR}/regressions/mesh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/mesh)
 
 if(SERVODEM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SERVODEM_FUZZ needs clang (libFuzzer); configure with the sanitize preset")
   endif()
-  foreach(target fuzz_script fuzz_restart)
+  foreach(target fuzz_script fuzz_restart fuzz_mesh)
     add_executable(${target} ${target}.cpp)
     target_link_libraries(${target} PRIVATE servodem_fuzz_entry servodem_warnings)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -15,6 +15,7 @@
 #include "interp/interpreter.h"
 #include "interp/sim_session.h"
 #include "io/restart.h"
+#include "mesh/mesh_io.h"
 #include "script/lexer.h"
 #include "util/console.h"
 #include "util/error.h"
@@ -209,26 +210,36 @@ void store_crc(std::vector<std::uint8_t>& b, std::size_t at, std::size_t from, s
   std::memcpy(b.data() + at, &crc, 4);
 }
 
-// Walks the framing of io/restart_file.h as far as it is intact and rewrites every checksum.
+// Walks the framing of io/restart_file.h as far as it is intact and rewrites every checksum
+// (format version 2: also every section's file identity and the trailer's table checksum).
 void repair_checksums(std::vector<std::uint8_t>& b) {
-  constexpr std::size_t header = 20, fixed = 28, trailer = 20;
+  if (b.size() < 12) return;
+  const bool tied = load32(b, 8) >= 2;
+  const std::size_t header = tied ? 28 : 20, fixed = tied ? 36 : 28, trailer = tied ? 24 : 20;
   constexpr std::uint32_t section_magic = 0x54434553;
   if (b.size() < header + 4) return;
   store_crc(b, header, 0, header);
+  const std::uint64_t file_id = tied ? load64(b, 20) : 0;
+  std::uint32_t table = 0;
   std::size_t pos = header + 4;
   while (b.size() - pos >= fixed + 4 && load32(b, pos) == section_magic) {
     const std::uint64_t id_len = load32(b, pos + 12), style_len = load32(b, pos + 16);
     const std::size_t head_end = pos + fixed + id_len + style_len;
     if (id_len > 4096 || style_len > 4096 || head_end + 4 > b.size()) return;
+    if (tied) std::memcpy(b.data() + pos + 28, &file_id, 8);
     store_crc(b, head_end, pos, head_end - pos);
+    table = io::crc32c(b.data() + head_end, 4, table);
     const std::uint64_t payload = load64(b, pos + 20);
     const std::size_t start = head_end + 4;
     if (payload > b.size() - start || b.size() - start - payload < 4) return;
     store_crc(b, start + payload, start, payload);
+    table = io::crc32c(b.data() + start + payload, 4, table);
     pos = start + payload + 4;
   }
-  if (b.size() - pos >= trailer && b[pos] == 0x89 && b[pos + 1] == 'S')
-    store_crc(b, pos + 16, pos, 16);
+  if (b.size() - pos >= trailer && b[pos] == 0x89 && b[pos + 1] == 'S') {
+    if (tied) std::memcpy(b.data() + pos + 16, &table, 4);
+    store_crc(b, pos + trailer - 4, pos, trailer - 4);
+  }
 }
 
 // The fixes of the restart seeds (the servo_plate walls and servo, an insertion stream),
@@ -283,6 +294,32 @@ bool parses(const std::vector<std::uint8_t>& bytes) {
 }
 
 }  // namespace
+
+void run_mesh(const std::uint8_t* data, std::size_t size) {
+  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  using Parser = mesh::TriangleSoup (*)(const std::string&, const std::string&);
+  for (const Parser parse :
+       {Parser{&mesh::parse_stl}, Parser{&mesh::parse_obj}, Parser{&mesh::parse_vtk}}) {
+    try {
+      mesh::TriangleSoup soup = parse(bytes, "fuzz.mesh");
+      // Healing and topology, both strict and forgiving, as fix mesh/surface builds them.
+      for (const bool heal : {false, true}) {
+        mesh::MeshBuildOptions options;
+        options.heal = heal;
+        options.curvature_tolerant = heal;
+        try {
+          (void)mesh::build_mesh(soup, options);
+        } catch (const Error& e) {
+          (void)e.format();
+        }
+      }
+    } catch (const Error& e) {
+      (void)e.format();
+    } catch (const std::exception& e) {
+      finding("internal error (exit code 70)", e.what());
+    }
+  }
+}
 
 void run_script(const std::uint8_t* data, std::size_t size) {
   sandbox().reset();

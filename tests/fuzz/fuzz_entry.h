@@ -1,6 +1,6 @@
 #pragma once
 // The entry functions of the fuzz targets, shared by the libFuzzer binaries (fuzz_script,
-// fuzz_restart) and the regression replay test (fuzz_replay), which is built by every
+// fuzz_restart, fuzz_mesh) and the regression replay test (fuzz_replay), which is built by every
 // compiler. Each takes arbitrary bytes and returns normally for any input servodem handles:
 // a servodem::Error is the expected answer to bad input. Anything else (another exception, a
 // crash, a sanitizer report, a hang) is a finding; an unexpected exception calls abort().
@@ -30,6 +30,10 @@ void run_script(const std::uint8_t* data, std::size_t size);
 /// `servodem restart-info` does, and read by a script (`read_restart`, the servo_plate fixes
 /// redefined, two steps).
 void run_restart(const std::uint8_t* data, std::size_t size);
+
+/// The bytes as a mesh file: read as STL (ASCII or binary), OBJ and legacy VTK, and every
+/// soup that reads built into a TriMesh with and without healing. Needs no sandbox.
+void run_mesh(const std::uint8_t* data, std::size_t size);
 
 /// Writes the restart seed corpus (servo-5.rst, servo-10.rst, bare.rst) into `folder`, made
 /// by the sandbox's scenes (`fuzz_replay make-restart-seeds FOLDER`).

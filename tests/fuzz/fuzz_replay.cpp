@@ -1,5 +1,5 @@
 // Replays fuzz inputs without libFuzzer (the regression test of every compiler):
-//   fuzz_replay script|restart FILE_OR_FOLDER...
+//   fuzz_replay script|restart|mesh FILE_OR_FOLDER...
 //   fuzz_replay make-restart-seeds FOLDER      (writes the restart seed corpus)
 // Feeds each file (each file of a folder, in name order) to the same entry function as the
 // fuzz target. A finding aborts, so the test fails on the first input that crashes.
@@ -21,11 +21,11 @@ int main(int argc, char** argv) {
     servodem::fuzz::write_restart_seeds(argv[2]);
     return 0;
   }
-  if (argc < 3 || (std::strcmp(argv[1], "script") != 0 && std::strcmp(argv[1], "restart") != 0)) {
-    std::fprintf(stderr, "usage: fuzz_replay script|restart FILE_OR_FOLDER...\n");
+  const std::string kind = argc >= 2 ? argv[1] : "";
+  if (argc < 3 || (kind != "script" && kind != "restart" && kind != "mesh")) {
+    std::fprintf(stderr, "usage: fuzz_replay script|restart|mesh FILE_OR_FOLDER...\n");
     return 1;
   }
-  const bool script = std::strcmp(argv[1], "script") == 0;
   std::vector<fs::path> files;
   for (int k = 2; k < argc; ++k) {
     // Absolute: the entry functions change the working directory to their sandbox.
@@ -47,10 +47,12 @@ int main(int argc, char** argv) {
     const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     std::fprintf(stderr, "replay %s (%zu bytes)\n", f.c_str(), bytes.size());
     const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
-    if (script)
+    if (kind == "script")
       servodem::fuzz::run_script(data, bytes.size());
-    else
+    else if (kind == "restart")
       servodem::fuzz::run_restart(data, bytes.size());
+    else
+      servodem::fuzz::run_mesh(data, bytes.size());
   }
   std::fprintf(stderr, "fuzz_replay: %zu input(s), no finding\n", files.size());
   return 0;
