@@ -33,11 +33,15 @@ TEST_CASE("restart-info and restart2data refuse a device instead of reading it f
     CHECK(r.exit_code == 5);
     CHECK(has(r.err, "restart file '/dev/zero' is a character device, not a regular file"));
   }
-  // Under a memory limit as well: never an uncaught bad_alloc (exit 70).
-  const std::string cmd = "cd '" + dir.path().string() + "' && sh -c \"ulimit -v 400000; exec '" +
-                          e2e::binary() + "' restart-info /dev/zero\" > o.txt 2> e.txt";
-  const int status = std::system(cmd.c_str());
-  CHECK(WEXITSTATUS(status) == 5);
+  // Under a memory limit as well: never an uncaught bad_alloc (exit 70). (A sanitizer build
+  // cannot start under such a limit: then only the plain case above is checked.)
+  const auto limited = [&](const std::string& args) {
+    const std::string cmd = "cd '" + dir.path().string() + "' && sh -c \"ulimit -v 400000; exec '" +
+                            e2e::binary() + "' " + args + "\" > o.txt 2> e.txt";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  if (limited("-version") == 0) CHECK(limited("restart-info /dev/zero") == 5);
   dir.write("in.x", "units si\natom_style granular\nread_restart /dev/zero\n");
   const e2e::RunResult script = e2e::run(dir, {"-in", "in.x", "-log", "none"});
   CHECK(script.exit_code == 5);
