@@ -332,6 +332,7 @@ TriangleSoup parse_vtk(const std::string& text, const std::string& source) {
     const auto& t = tk.next("a section");
     const std::string key = lower(std::string(t.text));
     if (key == "dataset") {
+      if (!dataset.empty()) bad_file(source, t.line, "a second DATASET line");
       dataset = lower(std::string(tk.next("the dataset type").text));
       if (dataset != "polydata" && dataset != "unstructured_grid")
         bad_file(
@@ -359,7 +360,9 @@ TriangleSoup parse_vtk(const std::string& text, const std::string& source) {
     }
   }
   if (dataset.empty()) bad_file(source, 0, "no DATASET line");
-  if (dataset == "unstructured_grid" && types.size() != cells.size())
+  // Cell types index the cells unless they came as POLYGONS (found by fuzzing: a second
+  // DATASET line once skipped this check).
+  if (!have_polys && types.size() != cells.size())
     bad_file(source, 0, fmt::format("{} cells but {} cell types", cells.size(), types.size()));
   int skipped = 0;
   for (std::size_t c = 0; c < cells.size(); ++c) {
