@@ -73,7 +73,7 @@ void SimulationSession::cmd_dump(Command& c) {
   io::DumpArgs args{sim_, s, file, c.args, *bridge_, mesh_fixes_};
   std::unique_ptr<io::Dump> dump = make(args);
 
-  at_location(file.span, [&] { dump->open(sim_); });
+  at_location(file.span, [&] { dump->open(sim_, file.span); });
   sim_.observers.push_back(dump.get());
   dumps_.push_back(std::move(dump));
 }
@@ -155,6 +155,7 @@ void SimulationSession::cmd_thermo_log(Command& c) {
   }
   c.args.expect_end();
   at_location(file.span, [&] { set_thermo_log(file.text, append); });
+  if (thermo_log_) thermo_log_->set_opened_at(file.span);
 }
 
 }  // namespace servodem::interp

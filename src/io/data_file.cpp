@@ -6,12 +6,14 @@
 #include <unistd.h>
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
+#include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -45,6 +47,10 @@ core::ParticleId parse_atom_id(const std::string& word, const Bad& bad) {
 }  // namespace
 
 void read_data(core::Simulation& sim, const std::string& path) {
+  // A device or pipe (/dev/zero) has no end to read to.
+  if (struct stat st{}; ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    io_error(fmt::format("data file '{}' is {}, not a regular file", path,
+                         S_ISDIR(st.st_mode) ? "a directory" : "a device or pipe"));
   std::ifstream in(path);
   if (!in) io_error(fmt::format("cannot open data file '{}': {}", path, std::strerror(errno)));
   std::string line;
@@ -77,6 +83,10 @@ void read_data(core::Simulation& sim, const std::string& path) {
       const int d = w[2][0] - 'x';
       lo[d] = number(0);
       hi[d] = number(1);
+      // An inverted or empty box would lose every particle at the first step.
+      if (!(lo[d] < hi[d]) || !std::isfinite(lo[d]) || !std::isfinite(hi[d]))
+        bad(fmt::format("the box is empty or inverted in {}: {}lo {} is not below {}hi {}",
+                        char('x' + d), char('x' + d), lo[d], char('x' + d), hi[d]));
       have_box[d] = true;
     } else if (w.size() >= 4 && w[3] == "xy") {
       bad("triclinic boxes are not supported");
@@ -177,52 +187,6 @@ void read_data(core::Simulation& sim, const std::string& path) {
   if (!have_atoms && natoms > 0) io_error(fmt::format("{}: no Atoms section", path));
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  // A path that exists but is no regular file (a device such as /dev/full, a pipe) is written
-  // in place: renaming over it would replace the device node.
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-    std::FILE* out = std::fopen(path.c_str(), "w");
-    if (!out) io_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
-    const bool ok = std::fwrite(text.data(), 1, text.size(), out) == text.size();
-    const int err = errno;
-    if (std::fclose(out) != 0 || !ok)
-      io_error(fmt::format("cannot write '{}': {}", path, std::strerror(ok ? errno : err)));
-    return;
-  }
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) io_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      io_error(fmt::format("cannot write '{}': {}", path, std::strerror(err)));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 && errno != EINVAL) {
-    const int err = errno;
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    io_error(fmt::format("cannot write '{}': {}", path, std::strerror(err)));
-  }
-  if (::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    io_error(fmt::format("cannot write '{}': {}", path, std::strerror(err)));
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    io_error(fmt::format("cannot write '{}': {}", path, std::strerror(err)));
-  }
-}
-
 void write_data(const core::Simulation& sim, const std::string& path,
                 const std::string& program_version) {
   const core::Particles& p = sim.particles;
@@ -245,7 +209,7 @@ void write_data(const core::Simulation& sim, const std::string& path,
   for (std::size_t i : order)
     out += fmt::format("{} {:.16e} {:.16e} {:.16e} {:.16e} {:.16e} {:.16e}\n", p.id[i], p.v[i].x,
                        p.v[i].y, p.v[i].z, p.omega[i].x, p.omega[i].y, p.omega[i].z);
-  write_file_atomically(path, out);
+  write_file_atomically(path, out, "data file");
 }
 
 }  // namespace servodem::io

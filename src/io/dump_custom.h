@@ -11,6 +11,7 @@
 
 #include "io/dump_args.h"
 #include "io/dump_base.h"
+#include "util/output_file.h"
 
 namespace servodem::io {
 
@@ -61,8 +62,8 @@ class DumpCustom : public ParticleDump {
   void write_snapshot(core::Simulation& sim, const std::string& path) override;
 
  private:
-  std::FILE* file_ = nullptr;  // the single file (not per-step patterns)
-  fmt::memory_buffer text_;    // reused output buffer
+  OutputFile file_;          // the single file (not per-step patterns)
+  fmt::memory_buffer text_;  // reused output buffer
 };
 
 /// Reads the per-particle columns after the file name: fields, c_ID[i] or v_name.

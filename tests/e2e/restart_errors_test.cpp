@@ -79,10 +79,10 @@ TEST_CASE(
   {
     std::string b = fx.good;
     b[8] = 9;  // format version 9, with a header checksum that fits
-    const std::uint32_t crc = scenes::crc32c(b.substr(0, 20));
-    std::memcpy(b.data() + 20, &crc, 4);
+    const std::uint32_t crc = scenes::crc32c(b.substr(0, 28));  // format 2's header
+    std::memcpy(b.data() + 28, &crc, 4);
     fx.write_bytes("newer.rst", b);
-    expect("newer.rst", "format version 9 is newer than this servodem reads (up to 1)");
+    expect("newer.rst", "format version 9 is newer than this servodem reads (up to 2)");
   }
   const auto sections = section_table(fx.dir, "good.rst");
   REQUIRE(sections.size() >= 10);
@@ -145,7 +145,8 @@ TEST_CASE("restart errors: a full disk and an unwritable folder leave the previo
         std::string::npos);
   CHECK(fx.dir.read("err.limit").find("'good.rst' was left as it was") != std::string::npos);
   CHECK(scenes::bytes_of(fx.dir.path() / "good.rst") == fx.good);
-  CHECK_FALSE(fx.dir.exists("good.rst.tmp"));
+  for (const auto& e : std::filesystem::directory_iterator(fx.dir.path()))
+    CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
   CHECK(scenes::rows_by_step(fx.dir.read("log.limit")).count(70) == 1);
 
   // A folder that cannot hold files: a path through a regular file (root ignores chmod).
