@@ -135,6 +135,7 @@ void Interpreter::execute(std::vector<script::Word> words) {
   Command command{name, script::ArgReader(name, {words.begin() + 1, words.end()}), *this, words};
   if (before_command) before_command(command, entry.flags);
   entry.handler(command);
+  for (const auto& [where, text] : command.args.take_warnings()) console_.warning_at(where, text);
 }
 
 void Interpreter::execute_line(const std::string& text) {

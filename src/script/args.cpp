@@ -50,10 +50,27 @@ const Word& ArgReader::next(std::string_view what) {
 
 double ArgReader::number(std::string_view what) {
   if (done()) fail_expected(what);
-  const auto value = parse_double(peek().text);
-  if (!value) fail_expected(what);
+  const Word& w = peek();
+  const auto value = parse_double(w.text);
+  if (value) {
+    ++pos_;
+    return *value;
+  }
+  // LIGGGHTS reads the leading number and ignores the rest: so do we, and say so.
+  const auto leading = parse_leading_double(w.text);
+  if (!leading) fail_expected(what);
+  const std::string read = w.text.substr(0, leading->used);
+  const std::string rest = w.text.substr(leading->used);
+  std::string intended;
+  if ((rest.front() == '-' || rest.front() == '+') && rest.size() > 1 &&
+      parse_integer(rest.substr(1)))
+    intended = fmt::format("; did you mean {}e{}?", read, rest);
+  warnings_.push_back(
+      {w.span, fmt::format("'{}' is read as {} ({}), as LIGGGHTS 3.8 reads the "
+                           "leading number of a word and ignores '{}'{}",
+                           w.text, format_g(leading->value, 15), what, rest, intended)});
   ++pos_;
-  return *value;
+  return leading->value;
 }
 
 long long ArgReader::integer(std::string_view what) {

@@ -41,8 +41,11 @@ class ArgReader {
   /// The last consumed word (the command word before any is consumed).
   const Word& previous() const;
 
-  /// "expected <what> after 'kp', got 'fast'".
+  /// "expected <what> after 'kp', got 'fast'". A word of number characters that is no whole
+  /// number ("9.-5") gives its leading number, as LIGGGHTS reads it, and a warning.
   double number(std::string_view what = "a number");
+  /// Warnings about words read so far (located); the interpreter prints them after the command.
+  std::vector<std::pair<SourceSpan, std::string>> take_warnings() { return std::move(warnings_); }
   /// Like number() but rejects `12.5` and `1e3`.
   long long integer(std::string_view what = "an integer");
   /// One of `allowed`; a near miss adds "did you mean", and a note lists the allowed words.
@@ -64,6 +67,7 @@ class ArgReader {
   const Word* command_;
   std::vector<Word> args_;
   std::size_t pos_ = 0;
+  std::vector<std::pair<SourceSpan, std::string>> warnings_;
 };
 
 }  // namespace servodem::script

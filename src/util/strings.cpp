@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -23,6 +24,22 @@ std::optional<double> parse_double(std::string_view text) {
   for (char c : body)
     if (std::isalpha(static_cast<unsigned char>(c)) && c != 'e' && c != 'E') return std::nullopt;
   return value;
+}
+
+std::optional<LeadingNumber> parse_leading_double(std::string_view text) {
+  // LIGGGHTS 3.8 checks only that a number word is made of 0-9 . + - e E, then reads it with
+  // atof, which stops at the first character that does not fit ("9.-5" is 9).
+  if (text.empty()) return std::nullopt;
+  for (char c : text)
+    if (!std::isdigit(static_cast<unsigned char>(c)) && c != '.' && c != '+' && c != '-' &&
+        c != 'e' && c != 'E')
+      return std::nullopt;
+  const std::string copy(text);
+  char* end = nullptr;
+  const double value = std::strtod(copy.c_str(), &end);
+  const std::size_t used = static_cast<std::size_t>(end - copy.c_str());
+  if (used == 0 || !std::isfinite(value)) return std::nullopt;
+  return LeadingNumber{value, used};
 }
 
 std::optional<long long> parse_integer(std::string_view text) {

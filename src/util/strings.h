@@ -14,6 +14,14 @@ std::optional<double> parse_double(std::string_view text);
 
 /// The whole of `text` as an integer; rejects `12.5` and `1e3`.
 std::optional<long long> parse_integer(std::string_view text);
+/// The leading number of a word made only of number characters, as LIGGGHTS 3.8 reads it
+/// ("9.-5" gives 9, 4 characters unread); nullopt when the word holds anything else or
+/// starts with no number.
+struct LeadingNumber {
+  double value;
+  std::size_t used;  ///< characters that make the number
+};
+std::optional<LeadingNumber> parse_leading_double(std::string_view text);
 
 /// Edit distance (insert, delete, substitute, transpose adjacent) between two words.
 int edit_distance(std::string_view a, std::string_view b);

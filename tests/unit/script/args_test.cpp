@@ -132,3 +132,26 @@ TEST_CASE("an argument error on a substituted word adds where the variable came 
         "                   ^~~~~\n"
         "note: expanded from '${kp}'; variable 'kp' defined at in.servo:1:10\n");
 }
+
+TEST_CASE("a number with trailing number characters is read as LIGGGHTS reads it, with a warning") {
+  // LIGGGHTS 3.8 accepts a word made of 0-9 . + - e E and reads its leading number (atof).
+  Line l("timestep 9.-5 2.5e-3 1.5.2");
+  CHECK(l.args.number("a time step") == 9.0);
+  CHECK(l.args.number() == 2.5e-3);  // a whole number: no warning
+  CHECK(l.args.number() == 1.5);
+  const auto warnings = l.args.take_warnings();
+  REQUIRE(warnings.size() == 2);
+  CHECK(warnings[0].first.column == 10);
+  CHECK(warnings[0].second ==
+        "'9.-5' is read as 9 (a time step), as LIGGGHTS 3.8 reads the leading number of a word "
+        "and ignores '-5'; did you mean 9.e-5?");
+  CHECK(warnings[1].second.find("'1.5.2' is read as 1.5") == 0);
+  CHECK(warnings[1].second.find("did you mean") == std::string::npos);
+  CHECK(l.args.take_warnings().empty());
+  // Other letters, or no leading number, stay errors (LIGGGHTS: "Expected floating point").
+  for (const char* word : {"1e-7x", "abc", "-", "e5", "nan"}) {
+    CAPTURE(word);
+    Line bad(std::string("timestep ") + word);
+    CHECK(error_message([&] { bad.args.number("a time step"); }).find("expected a time step") == 0);
+  }
+}
