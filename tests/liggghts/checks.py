@@ -102,39 +102,61 @@ class Series(Check):
                self.rel, d <= self.rel)
 
 
-class Mean(Check):
-    """The mean of a column over steps [first, last] (all blocks), relative."""
+def spread_tolerance(check, value, sd, lg):
+    """A statistical check's tolerance: its own, or twice what LIGGGHTS' serial and MPI runs
+    differ by on the same script (different random draws; `lg["peer"]` is the other run),
+    whichever is larger. Two draws of LIGGGHTS disagree by that much, so servodem's draw
+    can too."""
+    if not getattr(check, "spread", False) or "peer" not in lg:
+        return check.rel
+    other = value(lg["peer"])
+    return max(check.rel, 2.0 * rel_diff(value(lg), other, check.floor))
 
-    def __init__(self, column, rel, steps=(0, 1 << 62), floor=1e-300, mpi=True):
+
+class Mean(Check):
+    """The mean of a column over steps [first, last] (all blocks), relative. `spread`: the
+    value is statistical (random insertion), see spread_tolerance."""
+
+    def __init__(self, column, rel, steps=(0, 1 << 62), floor=1e-300, mpi=True, spread=True):
         self.column, self.rel, self.steps, self.floor, self.mpi = column, rel, steps, floor, mpi
+        self.spread = spread
+
+    def value(self, run):
+        vals = [v for _, s, v in series(run["blocks"], self.column)
+                if self.steps[0] <= s <= self.steps[1]]
+        return sum(vals) / len(vals) if vals else math.nan
 
     def compare(self, sd, lg):
-        def mean(run):
-            vals = [v for _, s, v in series(run["blocks"], self.column)
-                    if self.steps[0] <= s <= self.steps[1]]
-            return sum(vals) / len(vals) if vals else math.nan
-        a, b = mean(sd), mean(lg)
+        a, b = self.value(sd), self.value(lg)
         d = rel_diff(a, b, self.floor)
-        yield (f"mean {self.column} steps {self.steps[0]}..{self.steps[1]}", a, b, d, self.rel,
-               d <= self.rel)
+        tol = spread_tolerance(self, self.value, sd, lg)
+        yield (f"mean {self.column} steps {self.steps[0]}..{self.steps[1]}", a, b, d, tol,
+               d <= tol)
 
 
 class Last(Check):
-    """The column's last printed value, relative (or absolute with `abs_tol`)."""
+    """The column's last printed value, relative (or absolute with `abs_tol`). `spread`: the
+    value is statistical (random insertion), see spread_tolerance."""
 
-    def __init__(self, column, rel=0.0, abs_tol=None, mpi=True):
+    floor = 1e-300
+
+    def __init__(self, column, rel=0.0, abs_tol=None, mpi=True, spread=False):
         self.column, self.rel, self.abs_tol, self.mpi = column, rel, abs_tol, mpi
+        self.spread = spread
+
+    def value(self, run):
+        s = series(run["blocks"], self.column)
+        return s[-1][2] if s else math.nan
 
     def compare(self, sd, lg):
-        sa, sb = series(sd["blocks"], self.column), series(lg["blocks"], self.column)
-        a = sa[-1][2] if sa else math.nan
-        b = sb[-1][2] if sb else math.nan
+        a, b = self.value(sd), self.value(lg)
         if self.abs_tol is not None:
             d = abs(a - b) if not (math.isnan(a) or math.isnan(b)) else math.inf
             yield (f"last {self.column} (absolute)", a, b, d, self.abs_tol, d <= self.abs_tol)
         else:
-            d = rel_diff(a, b, 1e-300)
-            yield (f"last {self.column}", a, b, d, self.rel, d <= self.rel)
+            d = rel_diff(a, b, self.floor)
+            tol = spread_tolerance(self, self.value, sd, lg)
+            yield (f"last {self.column}", a, b, d, tol, d <= tol)
 
 
 class FirstStep(Check):

@@ -130,6 +130,10 @@ def run_case(case, servodem, keep):
 
         ok = all(r["ok"] for r in runs.values())
         sd = runs["servodem"]
+        # Each LIGGGHTS run knows the other: statistical checks allow LIGGGHTS' own spread.
+        if "liggghts" in runs and "liggghts -np 2" in runs:
+            runs["liggghts"]["peer"] = runs["liggghts -np 2"]
+            runs["liggghts -np 2"]["peer"] = runs["liggghts"]
         print(f"{'case':<28} {'run':<15} {'what':<52} {'servodem':>14} {'LIGGGHTS':>14}"
               f" {'diff':>9} {'tol':>8}")
         for label, lg in runs.items():
