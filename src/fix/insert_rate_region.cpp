@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/lookup.h"
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -42,12 +43,8 @@ InsertRateRegionParams parse_insert_rate_region(FixArgs& a) {
       if (n < 1) args.fail(args.previous(), fmt::format("ntry_mc must be >= 1, got {}", n));
     } else if (kw == "region") {
       const script::Word& w = args.next("a region ID");
-      if (!a.sim.regions.count(w.text)) {
-        std::vector<std::string> names;
-        for (const auto& [k, r] : a.sim.regions) names.push_back(k);
-        args.fail(w,
-                  fmt::format("could not find region '{}'{}", w.text, did_you_mean(w.text, names)));
-      }
+      core::region_or_error(a.sim, w.text, w.span,
+                            fmt::format("could not find region '{}'", w.text));
       p.region_id = w.text;
       p.region_span = w.span;
       have_region = true;

@@ -8,6 +8,7 @@
 #include <map>
 #include <utility>
 
+#include "core/lookup.h"
 #include "fix/mesh_surface.h"
 #include "util/error.h"
 #include "util/strings.h"
@@ -29,15 +30,10 @@ InsertStreamParams parse_insert_stream(FixArgs& a) {
     if (shared.parse(kw, p) || p.feed.parse(args, kw)) continue;
     if (kw == "insertion_face") {
       const script::Word& w = args.next("a mesh/surface fix ID");
-      auto* face = dynamic_cast<MeshSurface*>(a.sim.find_fix(w.text));
-      if (!face) {
-        std::vector<std::string> names;
-        for (const auto& f : a.sim.fixes)
-          if (dynamic_cast<MeshSurface*>(f.get())) names.push_back(f->id);
-        args.fail(w, fmt::format("could not find mesh '{}' for insertion_face{}", w.text,
-                                 did_you_mean(w.text, names)));
-      }
-      face->used_as_insertion_face = true;
+      auto& face = core::fix_or_error<MeshSurface>(
+          a.sim, w.text, w.span,
+          fmt::format("could not find mesh '{}' for insertion_face", w.text));
+      face.used_as_insertion_face = true;
       p.face_id = w.text;
       p.face_span = w.span;
       have_face = true;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/lookup.h"
 #include "fix/particletemplate_sphere.h"
 #include "util/error.h"
 #include "util/strings.h"
@@ -165,13 +166,8 @@ bool InsertionKeywords::parse(const std::string& kw, InsertionParams& p) {
     have_seed_ = true;
   } else if (kw == "distributiontemplate") {
     const script::Word& w = args.next("a particledistribution fix ID");
-    if (!dynamic_cast<ParticleDistributionDiscrete*>(a_.sim.find_fix(w.text))) {
-      std::vector<std::string> names;
-      for (const auto& f : a_.sim.fixes)
-        if (dynamic_cast<ParticleDistributionDiscrete*>(f.get())) names.push_back(f->id);
-      args.fail(w, fmt::format("could not find particle distribution '{}'{}", w.text,
-                               did_you_mean(w.text, names)));
-    }
+    core::fix_or_error<ParticleDistributionDiscrete>(
+        a_.sim, w.text, w.span, fmt::format("could not find particle distribution '{}'", w.text));
     p.distribution_id = w.text;
     p.distribution_span = w.span;
     dist_id_ = w.text;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/lookup.h"
 #include "fix/particletemplate_sphere.h"
 #include "fix/random_park.h"
 #include "util/error.h"
@@ -33,14 +34,11 @@ DistributionParams parse_particledistribution_discrete(FixArgs& a, bool number_b
     const script::Word& id = args.next("a particle template ID");
     core::Fix* f = a.sim.find_fix(id.text);
     auto* t = dynamic_cast<ParticleTemplateSphere*>(f);
-    if (!t) {
-      std::vector<std::string> names;
-      for (const auto& g : a.sim.fixes)
-        if (dynamic_cast<ParticleTemplateSphere*>(g.get())) names.push_back(g->id);
-      args.fail(id, fmt::format("{} '{}' is not a particletemplate/sphere fix{}",
-                                f ? "fix" : "could not find particle template", id.text,
-                                did_you_mean(id.text, names)));
-    }
+    if (!t)
+      core::fix_or_error<ParticleTemplateSphere>(
+          a.sim, id.text, id.span,
+          fmt::format("{} '{}' is not a particletemplate/sphere fix",
+                      f ? "fix" : "could not find particle template", id.text));
     for (const auto& e : p.entries)
       if (e.template_id == id.text)
         args.fail(id, fmt::format("particle template '{}' is used twice", id.text));
