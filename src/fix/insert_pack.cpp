@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "core/lookup.h"
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -33,18 +32,8 @@ InsertPackParams parse_insert_pack(FixArgs& a) {
   while (!args.done()) {
     const std::string kw = args.choice("an insert/pack keyword", keywords);
     if (shared.parse(kw, p)) continue;
-    if (kw == "ntry_mc") {
-      // LIGGGHTS estimates region volumes with this many Monte Carlo points; servodem's
-      // regions have exact volumes, so the count is checked and has no other effect.
-      const long long n = args.integer("a number of Monte Carlo points");
-      if (n < 1) args.fail(args.previous(), fmt::format("ntry_mc must be >= 1, got {}", n));
-    } else if (kw == "region") {
-      const script::Word& w = args.next("a region ID");
-      core::region_or_error(a.sim, w.text, w.span,
-                            fmt::format("could not find region '{}'", w.text));
-      p.region_id = w.text;
-      p.region_span = w.span;
-      have_region = true;
+    if (parse_region_keyword(a, kw, p.region_id, p.region_span)) {
+      have_region = have_region || kw == "region";
     } else {
       if (p.has_target)
         args.fail(args.previous(),

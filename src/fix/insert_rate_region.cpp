@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include "core/lookup.h"
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -36,18 +35,8 @@ InsertRateRegionParams parse_insert_rate_region(FixArgs& a) {
     const std::string kw = args.choice("an insert/rate/region keyword", keywords);
     if (kw == "insert_every") have_every = true;
     if (shared.parse(kw, p) || p.feed.parse(args, kw)) continue;
-    if (kw == "ntry_mc") {
-      // LIGGGHTS estimates region volumes with this many Monte Carlo points; the rate does
-      // not depend on the volume here, so the count is only checked.
-      const long long n = args.integer("a number of Monte Carlo points");
-      if (n < 1) args.fail(args.previous(), fmt::format("ntry_mc must be >= 1, got {}", n));
-    } else if (kw == "region") {
-      const script::Word& w = args.next("a region ID");
-      core::region_or_error(a.sim, w.text, w.span,
-                            fmt::format("could not find region '{}'", w.text));
-      p.region_id = w.text;
-      p.region_span = w.span;
-      have_region = true;
+    if (parse_region_keyword(a, kw, p.region_id, p.region_span)) {
+      have_region = have_region || kw == "region";
     } else {
       // LIGGGHTS reads insert/pack's targets here and ignores them: a script that gives one
       // expects a fill that never happens.

@@ -361,6 +361,22 @@ void FeedRate::read(core::StateReader& in, const std::string& fix_id) {
 
 // ---- region sampling --------------------------------------------------------------------------
 
+bool parse_region_keyword(FixArgs& a, const std::string& kw, std::string& region_id,
+                          SourceSpan& region_span) {
+  script::ArgReader& args = a.args;
+  if (kw == "ntry_mc") {
+    const long long n = args.integer("a number of Monte Carlo points");
+    if (n < 1) args.fail(args.previous(), fmt::format("ntry_mc must be >= 1, got {}", n));
+    return true;
+  }
+  if (kw != "region") return false;
+  const script::Word& w = args.next("a region ID");
+  core::region_or_error(a.sim, w.text, w.span, fmt::format("could not find region '{}'", w.text));
+  region_id = w.text;
+  region_span = w.span;
+  return true;
+}
+
 void RegionSampler::init(const core::Simulation& sim, const std::string& region_id,
                          const SourceSpan& span, const std::string& me) {
   auto it = sim.regions.find(region_id);

@@ -151,6 +151,12 @@ class InsertionVolume {
   virtual bool sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) = 0;
 };
 
+/// The keywords of a region-sampling style: `region ID` (checked now) and `ntry_mc N`
+/// (LIGGGHTS' Monte Carlo count for region volumes; servodem's volumes are exact, so it is only
+/// checked). Reads the value after `kw` and returns true for those two, false otherwise.
+bool parse_region_keyword(FixArgs& a, const std::string& kw, std::string& region_id,
+                          SourceSpan& region_span);
+
 /// Positions uniform in a bounded region (centre inside, or with `all_in` the whole sphere).
 class RegionSampler final : public InsertionVolume {
  public:
