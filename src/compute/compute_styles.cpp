@@ -1,5 +1,6 @@
 #include "compute/compute_styles.h"
 
+#include "compute/com.h"
 #include "compute/erotate_sphere.h"
 #include "compute/ke.h"
 #include "compute/property_atom.h"
@@ -9,6 +10,7 @@ namespace servodem::compute {
 
 ComputeStyles compute_styles() {
   return {
+      {"com", make_com},
       {"ke", make_ke},
       {"erotate/sphere", make_erotate_sphere},
       {"property/atom", make_property_atom},
@@ -17,8 +19,7 @@ ComputeStyles compute_styles() {
 }
 
 const std::vector<std::string>& liggghts_only_compute_styles() {
-  static const std::vector<std::string> names = {"com",
-                                                 "contact/atom",
+  static const std::vector<std::string> names = {"contact/atom",
                                                  "coord/atom",
                                                  "displace/atom",
                                                  "erotate",

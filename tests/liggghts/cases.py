@@ -90,6 +90,7 @@ CASES = [
     Case("glass_beads_hard_particles", "in.glass", folder="tests/liggghts/scenes/impacts",
          vars={"nsteps": 60000, "every": 250},
          checks=[Series("KinEng", rel=1e-9, mpi=False), Series("zmax", rel=1e-9, mpi=False),
+                 Series("cm[3]", rel=1e-9, mpi=False), Series("cm[1]", rel=1e-9, floor=1e-6),
                  Series("KinEng", rel=1e-6, steps=(0, 30000)), Last("Atoms", rel=0.0)]),
     Case("soft_spheres_soft_particles", "in.soft", folder="tests/liggghts/scenes/impacts",
          vars={"nsteps": 20000, "every": 250},

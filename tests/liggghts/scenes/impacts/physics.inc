@@ -9,7 +9,8 @@ fix		yw2 all wall/gran model hertz tangential history primitive type 1 yplane ${
 fix		grav all gravity 9.81 vector 0.0 0.0 -1.0
 fix		integr all nve/sphere
 compute		zmax all reduce max z
-thermo_style	custom step atoms ke c_zmax
+compute		cm all com
+thermo_style	custom step atoms ke c_zmax c_cm[1] c_cm[3]
 thermo_modify	lost ignore norm no format float %.12g
 thermo		${every}
 run		${nsteps}
