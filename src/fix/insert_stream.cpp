@@ -73,8 +73,9 @@ double FacePrism::init(const MeshSurface& face, const Vec3& velocity, double dep
                   span);
     corners_.insert(corners_.end(), {a, b, c});
     for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
-      const auto key = std::minmax(std::array{p.x, p.y, p.z}, std::array{q.x, q.y, q.z});
-      ++edge_count[{key.first, key.second}];
+      // Named arrays: std::minmax returns references, which must not outlive their operands.
+      const std::array<double, 3> u{p.x, p.y, p.z}, w{q.x, q.y, q.z};
+      ++edge_count[u < w ? std::pair{u, w} : std::pair{w, u}];
     }
     area += 0.5 * len;
     cumulative_area_.push_back(area);

@@ -285,11 +285,10 @@ RestartFile read_restart_file(const std::string& path) {
   std::shared_ptr<const void> storage(
       m, [size](const void* q) { ::munmap(const_cast<void*>(q), size); });
   try {
-    return parse_restart_image(static_cast<const std::uint8_t*>(m), size, std::move(storage),
-                               path);
+    return parse_restart_image(static_cast<const std::uint8_t*>(m), size, std::move(storage), path);
   } catch (const std::bad_alloc&) {
-    io_error(fmt::format("restart file '{}': out of memory while reading it ({} bytes)", path,
-                         size));
+    io_error(
+        fmt::format("restart file '{}': out of memory while reading it ({} bytes)", path, size));
   }
 }
 

@@ -5,14 +5,14 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <set>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "util/source.h"
 #include "util/output_file.h"
+#include "util/source.h"
 
 namespace servodem {
 

@@ -7,9 +7,10 @@
 #include "e2e_support.h"
 #include "scenes.h"
 
-TEST_CASE("fix adapt grows particles from an atom-style variable") {
-  e2e::TempDir dir;
-  dir.write("in.grow", R"(atom_style granular
+namespace {
+// Two 2 mm spheres 3.6 mm apart that fix adapt grows to `final_diameter` over 1000 steps.
+std::string grow_script(const std::string& final_diameter, const std::string& tail) {
+  return R"(atom_style granular
 atom_modify map array
 boundary f f f
 units si
@@ -18,19 +19,24 @@ create_box 1 domain
 neighbor 0.0005 bin
 neigh_modify delay 0
 )" + scenes::contact_block() +
-                           R"(timestep 1e-5
+         R"(timestep 1e-5
 create_atoms 1 single 0.0082 0.01 0.01
 create_atoms 1 single 0.0118 0.01 0.01
 set atom 1 diameter 0.002 density 2500
 set atom 2 diameter 0.002 density 2500
-variable d atom ramp(0.002,0.004)
+variable d atom ramp(0.002,)" +
+         final_diameter + R"()
 fix grow all adapt 10 atom diameter v_d
 fix integr all nve/sphere
-thermo_style custom step atoms ke
-thermo 1000
-run 1000
-write_data out.data
-)");
+)" + tail;
+}
+}  // namespace
+
+TEST_CASE("fix adapt grows particles from an atom-style variable") {
+  e2e::TempDir dir;
+  dir.write("in.grow", grow_script("0.004",
+                                   "thermo_style custom step atoms ke\nthermo 1000\n"
+                                   "run 1000\nwrite_data out.data\n"));
   const auto r = e2e::run(dir, {"-in", "in.grow"});
   if (r.err.find("atom-style variables are not available to fixes") != std::string::npos) {
     MESSAGE(
@@ -53,26 +59,7 @@ TEST_CASE("fix adapt rebuilds the lists only when radii grew by more than a quar
   // radius has grown by a quarter skin since the last build, so no contact is missed.
   const auto builds = [](const std::string& final_diameter) {
     e2e::TempDir dir;
-    dir.write("in.grow", R"(atom_style granular
-atom_modify map array
-boundary f f f
-units si
-region domain block 0 0.02 0 0.02 0 0.02 units box
-create_box 1 domain
-neighbor 0.0005 bin
-neigh_modify delay 0
-)" + scenes::contact_block() +
-                             R"(timestep 1e-5
-create_atoms 1 single 0.0082 0.01 0.01
-create_atoms 1 single 0.0118 0.01 0.01
-set atom 1 diameter 0.002 density 2500
-set atom 2 diameter 0.002 density 2500
-variable d atom ramp(0.002,)" +
-                             final_diameter + R"()
-fix grow all adapt 10 atom diameter v_d
-fix integr all nve/sphere
-run 1000
-)");
+    dir.write("in.grow", grow_script(final_diameter, "run 1000\n"));
     const auto r = e2e::run(dir, {"-in", "in.grow"});
     REQUIRE_MESSAGE(r.exit_code == 0, r.err);
     const auto at = r.log.find("Neighbor list builds = ");

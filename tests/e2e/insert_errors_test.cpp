@@ -6,27 +6,12 @@
 #include <string>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
-const std::string head = R"(atom_style granular
-atom_modify map array
-boundary m m m
-newton off
-communicate single vel yes
-units si
-region reg block -0.05 0.05 -0.05 0.05 -0.01 0.15 units box
-create_box 1 reg
-neighbor 0.002 bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.3
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 0.00001
-region ins block -0.04 0.04 -0.04 0.04 0.0 0.1 units box
+const std::string head =
+    std::string(scenes::insertion_box) + R"(region ins block -0.04 0.04 -0.04 0.04 0.0 0.1 units box
 fix pts1 all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.003
 fix pts2 all particletemplate/sphere 15485867 atom_type 1 density constant 2500 radius constant 0.005
 fix pdd1 all particledistribution/discrete 32452843 2 pts1 0.3 pts2 0.7

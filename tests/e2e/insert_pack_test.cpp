@@ -7,29 +7,13 @@
 #include <string>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
 // A 0.1 × 0.1 × 0.16 m box; `region` is the insertion region; the target volume fraction φ.
 std::string pack_script(const std::string& region, const std::string& all_in, double phi) {
-  return R"(atom_style granular
-atom_modify map array
-boundary m m m
-newton off
-communicate single vel yes
-units si
-region reg block -0.05 0.05 -0.05 0.05 -0.01 0.15 units box
-create_box 1 reg
-neighbor 0.002 bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.3
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 0.00001
-)" + region +
+  return scenes::insertion_box + region +
          R"(
 fix pts1 all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.003
 fix pts2 all particletemplate/sphere 15485867 atom_type 1 density constant 2500 radius constant 0.005

@@ -361,4 +361,25 @@ inline double sphere_mass(const Sphere& s) {
   return 4.0 / 3.0 * M_PI * r * r * r * s.rho;
 }
 
+/// The insertion tests' box (0.1 × 0.1 × 0.16 m, shrink-wrapped), soft beads and the time
+/// step: 17 lines, so the lines after it keep their numbers.
+inline const char* const insertion_box = R"(atom_style granular
+atom_modify map array
+boundary m m m
+newton off
+communicate single vel yes
+units si
+region reg block -0.05 0.05 -0.05 0.05 -0.01 0.15 units box
+create_box 1 reg
+neighbor 0.002 bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype 5.e6
+fix m2 all property/global poissonsRatio peratomtype 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.3
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 0.00001
+)";
+
 }  // namespace scenes

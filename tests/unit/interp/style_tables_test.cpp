@@ -23,9 +23,9 @@ void check_disjoint(const script::StyleTable<Factory>& table,
     CAPTURE(name);
     CHECK(table.count(name) == 0);
   }
-  for (const auto& [name, factory] : table) {
-    CAPTURE(name);
-    CHECK(static_cast<bool>(factory));
+  for (const auto& row : table) {  // not a structured binding: clang 14 cannot capture those
+    CAPTURE(row.first);
+    CHECK(static_cast<bool>(row.second));
   }
 }
 
