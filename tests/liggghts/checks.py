@@ -130,8 +130,9 @@ class Mean(Check):
         a, b = self.value(sd), self.value(lg)
         d = rel_diff(a, b, self.floor)
         tol = spread_tolerance(self, self.value, sd, lg)
-        yield (f"mean {self.column} steps {self.steps[0]}..{self.steps[1]}", a, b, d, tol,
-               d <= tol)
+        span = ("all steps" if self.steps == (0, 1 << 62)
+                else f"steps {self.steps[0]}..{self.steps[1]}")
+        yield (f"mean {self.column} {span}", a, b, d, tol, d <= tol)
 
 
 class Last(Check):
