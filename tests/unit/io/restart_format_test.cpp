@@ -12,6 +12,7 @@
 #include <string>
 
 #include "io/restart.h"
+#include "restart_image.h"
 #include "util/error.h"
 
 namespace {
@@ -57,20 +58,8 @@ struct Scene {
   }
 };
 
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / (name + "." + std::to_string(::getpid())))
-      .string();
-}
-
-std::vector<std::uint8_t> image_of(const core::Simulation& sim) {
-  const std::string path = temp_path("restart_image");
-  io::write_restart_file(path, io::collect_restart_state(sim, "servodem test"));
-  std::ifstream in(path, std::ios::binary);
-  std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
-                                  std::istreambuf_iterator<char>()};
-  std::filesystem::remove(path);
-  return bytes;
-}
+using testing::image_of;
+using testing::temp_path;
 
 // Parses and restores an image into a fresh simulation; returns the io error text or "".
 std::string load(const std::vector<std::uint8_t>& bytes) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "io/restart.h"
+#include "restart_image.h"
 #include "util/error.h"
 
 namespace {
@@ -45,16 +46,7 @@ struct Scene {
   }
 };
 
-std::vector<std::uint8_t> image_of(const core::Simulation& sim) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / ("splice." + std::to_string(::getpid()))).string();
-  io::write_restart_file(path, io::collect_restart_state(sim, "servodem test"));
-  std::ifstream in(path, std::ios::binary);
-  std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
-                                  std::istreambuf_iterator<char>()};
-  std::filesystem::remove(path);
-  return bytes;
-}
+using testing::image_of;
 
 // The io error of reading and restoring `bytes`, or "".
 std::string load(const std::vector<std::uint8_t>& bytes) {
