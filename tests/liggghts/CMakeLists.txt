@@ -14,8 +14,9 @@ execute_process(
 if(NOT listed EQUAL 0)
   message(FATAL_ERROR "tests/liggghts/compat.py --list failed")
 endif()
+file(GLOB area_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases_*.py)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/cases.py ${CMAKE_CURRENT_SOURCE_DIR}/compat.py)
+  ${CMAKE_CURRENT_SOURCE_DIR}/cases.py ${CMAKE_CURRENT_SOURCE_DIR}/compat.py ${area_cases})
 string(REPLACE "\n" ";" compat_cases "${compat_cases}")
 foreach(name IN LISTS compat_cases)
   add_test(NAME liggghts:${name}

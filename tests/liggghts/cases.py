@@ -19,22 +19,11 @@ How the tolerances are chosen:
   and servodem's draw is a third.
 """
 
-from checks import FirstStep, Files, Last, Lines, Mean, Series  # noqa: F401
+import glob
+import importlib
+import os
 
-
-class Case:
-    def __init__(self, name, script, tutorial=None, folder=None, vars=None, checks=(),
-                 before=(), prepare=None, mpi=True, timeout=900):
-        self.name = name
-        self.script = script
-        self.tutorial = tutorial  # folder under liggghts-doc's Tutorials_public
-        self.folder = folder      # or a folder of this repository
-        self.vars = vars or {}
-        self.checks = list(checks)
-        self.before = list(before)  # scripts each program runs first in the same folder
-        self.prepare = prepare      # (script, vars) run once by servodem to make a shared state
-        self.mpi = mpi
-        self.timeout = timeout
+from checks import Case, FirstStep, Files, Last, Lines, Mean, Series  # noqa: F401
 
 
 CASES = [
@@ -109,3 +98,8 @@ CASES = [
          vars={"nsettle": 6000, "nservo": 6000},
          checks=[Last("Atoms", rel=0.0), Mean("KinEng", rel=0.05, steps=(1, 6001))]),
 ]
+
+# Each area of commands keeps its cases in a file of its own (cases_regions.py, …) with a
+# CASES list of the same form; they follow this table in the order of their file names.
+for _path in sorted(glob.glob(os.path.join(os.path.dirname(os.path.abspath(__file__)), "cases_*.py"))):
+    CASES += importlib.import_module(os.path.basename(_path)[:-3]).CASES

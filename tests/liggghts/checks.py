@@ -6,6 +6,21 @@ import os
 import re
 
 
+class Case:
+    def __init__(self, name, script, tutorial=None, folder=None, vars=None, checks=(),
+                 before=(), prepare=None, mpi=True, timeout=900):
+        self.name = name
+        self.script = script
+        self.tutorial = tutorial  # folder under liggghts-doc's Tutorials_public
+        self.folder = folder      # or a folder of this repository
+        self.vars = vars or {}
+        self.checks = list(checks)
+        self.before = list(before)  # scripts each program runs first in the same folder
+        self.prepare = prepare      # (script, vars) run once by servodem to make a shared state
+        self.mpi = mpi
+        self.timeout = timeout
+
+
 # ---- reading logs ----------------------------------------------------------------------------
 
 def column_key(name):
