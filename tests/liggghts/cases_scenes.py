@@ -15,4 +15,18 @@ CASES = [
          checks=[Last("Atoms", rel=0.0, mpi=False), Last("Atoms", rel=0.01, spread=True),
                  Mean("servo[3]", rel=0.03, steps=(200000, 210000)),
                  Mean("servo[9]", rel=0.003, steps=(200000, 210000))]),
+
+    # A uniaxial compaction in a cell of six servo walls (one wall/gran fix, n_meshes 6; PI
+    # control on five), the poured bed trimmed by delete_atoms, STL files with comment lines:
+    # the walls' forces and positions once they hold their targets (steps 30000 on).
+    Case("scene_six_wall", "in.six_wall", folder="tests/liggghts/scenes/six_wall",
+         checks=[Last("Atoms", rel=0.01, spread=True),
+                 Mean("szhi[3]", rel=0.03, steps=(30000, 37000)),
+                 Mean("szhi[9]", rel=0.003, steps=(30000, 37000)),
+                 Mean("szlo[3]", rel=0.03, steps=(30000, 37000)),
+                 Mean("sxlo[1]", rel=0.03, steps=(30000, 37000)),
+                 Mean("sxhi[1]", rel=0.03, steps=(30000, 37000)),
+                 Mean("sylo[2]", rel=0.03, steps=(30000, 37000)),
+                 Mean("syhi[2]", rel=0.03, steps=(30000, 37000)),
+                 Mean("sxlo[7]", rel=0.003, steps=(30000, 37000))]),
 ]
