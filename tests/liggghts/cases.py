@@ -29,9 +29,12 @@ from checks import Case, FirstStep, Files, Last, Lines, Mean, Series  # noqa: F4
 CASES = [
     # ---- LIGGGHTS 3.8 tutorials (liggghts-doc), unchanged --------------------------------
     # Packing: the inserted count and the dumps agree; the kinetic energy of the growth phase
-    # does not (LIGGGHTS serial 0.0050, with -np 2 0.0027, servodem 0.0008 as a mean over
-    # steps 1..50000: servodem's bed loses its energy at jamming, near step 35000, where
-    # LIGGGHTS' keeps moving). That difference is open, so it is not compared here.
+    # is not compared. LIGGGHTS does not rebuild its neighbour lists when particles grow, so
+    # pairs that grow into contact unlisted meet at the next rebuild already deeply overlapped
+    # and spring apart: its mean KinEng over steps 1..50000 is 0.0050 (serial), 0.0027 (-np 2).
+    # servodem rebuilds after a quarter skin of growth (fix adapt); LIGGGHTS made to rebuild
+    # every step (neigh_modify delay 0 every 1 check no) gives 0.00100, servodem 0.00081, with
+    # the same rise and fall (peak at step 35000): a LIGGGHTS artefact, not a servodem error.
     Case("tutorial_packing", "in.packing", tutorial="packing",
          checks=[Last("Atoms", rel=0.03, spread=True), Files("post/packing_[0-9]*.vtk")]),
     Case("tutorial_meshGran", "in.meshGran", tutorial="meshGran",
