@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <iterator>
 #include <map>
@@ -222,6 +223,14 @@ int main(int argc, char** argv) {
       std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
       interpreter.run_source(SourceFile::from_text("<stdin>", text),
                              interp::SourceKind::standard_input);
+    } else if (struct stat st{}; ::stat(cl.input.c_str(), &st) == 0 &&
+                                 (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode))) {
+      // A pipe given by name (`servodem <(sed … in.x)`, /dev/stdin) is read once, as standard
+      // input is; include and jump still refuse non-regular files.
+      std::ifstream in(cl.input, std::ios::binary);
+      if (!in) throw Error(ErrorKind::io, fmt::format("cannot open input script '{}'", cl.input));
+      std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      interpreter.run_source(SourceFile::from_text(cl.input, text));
     } else {
       interpreter.run_file(cl.input);
     }

@@ -201,6 +201,14 @@ void Interpreter::cmd_include(Command& c) {
     }
     throw error;
   }
+  // Each include nests a C++ frame: bound the chain (real scripts nest a handful) so that a
+  // runaway chain of files is a located error, not a stack overflow.
+  constexpr std::size_t max_include_depth = 200;
+  if (frames_.size() > max_include_depth)
+    script_error(file_word.span,
+                 fmt::format("include nested more than {} files deep (does a file include "
+                             "itself through others?)",
+                             max_include_depth));
   auto file = at_location(file_word.span, [&] { return reader_->read(file_word.text); });
   // The included file runs to its end now, then the including line's caller continues.
   auto frame = std::make_unique<Frame>(std::move(file));

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/stat.h>
+
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -60,6 +62,13 @@ int count_triples(const std::string& text) {
 }
 
 std::shared_ptr<const SourceFile> DiskFileReader::read(const std::string& path) {
+  // A folder reads as empty and a FIFO or a device blocks or never ends: a script (main,
+  // include, jump) must be a regular file.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    cannot_open_script(path, S_ISDIR(st.st_mode)    ? "it is a directory, not a file"
+                             : S_ISFIFO(st.st_mode) ? "it is a pipe (FIFO), not a regular file"
+                                                    : "it is not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) cannot_open_script(path, std::strerror(errno));
   std::ostringstream text;

@@ -1,10 +1,13 @@
 // Inputs that never end or claim absurd sizes, and other small traps (issue 19): a device
 // where a file belongs, a VTK mesh that claims 4e9 points, an inverted box in a data file, a
-// folder as the script, NUL bytes and terminal escapes in a script's error text.
+// folder as the script (or an include, a jump), a FIFO to include, a chain of includes deeper
+// than 200 files, NUL bytes and terminal escapes in a script's error text.
 #include <doctest/doctest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "e2e_support.h"
@@ -116,6 +119,51 @@ TEST_CASE("a folder given as the script is an error, not an empty script") {
     CHECK(r.exit_code == 5);
     CHECK(has(r.err, "cannot read input script 'scripts': it is a directory"));
   }
+}
+
+TEST_CASE("include and jump refuse a folder and a FIFO at the word that names them") {
+  e2e::TempDir dir;
+  std::filesystem::create_directory(dir.path() / "parts");
+  REQUIRE(::mkfifo((dir.path() / "pipe").c_str(), 0600) == 0);
+  dir.write("in.inc", "print start\ninclude parts\n");
+  dir.write("in.jump", "print start\njump parts\n");
+  dir.write("in.fifo", "include pipe\n");
+  const e2e::RunResult inc = e2e::run(dir, {"-in", "in.inc", "-log", "none"});
+  CHECK(inc.exit_code == 5);
+  CHECK(has(inc.err, "in.inc:2:9: error: cannot open input script 'parts': it is a directory"));
+  const e2e::RunResult jump = e2e::run(dir, {"-in", "in.jump", "-log", "none"});
+  CHECK(jump.exit_code == 5);
+  CHECK(has(jump.err, "in.jump:2:6: error: cannot open input script 'parts': it is a directory"));
+  // Nobody writes the FIFO: reading it would block for ever, past any -timeout.
+  const e2e::RunResult fifo = e2e::run(dir, {"-in", "in.fifo", "-log", "none"});
+  CHECK(fifo.exit_code == 5);
+  CHECK(has(fifo.err, "in.fifo:1:9: error: cannot open input script 'pipe': it is a pipe (FIFO)"));
+}
+
+TEST_CASE("a script named by a pipe (process substitution, /dev/stdin) is read once") {
+  e2e::TempDir dir;
+  dir.write("in.x", "print \"read through a pipe\"\n");
+  const std::string cmd = "cd '" + dir.path().string() + "' && cat in.x | '" + e2e::binary() +
+                          "' /dev/stdin -log none > o.txt 2> e.txt";
+  const int status = std::system(cmd.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(has(dir.read("o.txt"), "read through a pipe"));
+}
+
+TEST_CASE("a chain of includes deeper than 200 files is a located error, not a crash") {
+  e2e::TempDir dir;
+  for (int i = 1; i <= 260; ++i)
+    dir.write("in.c" + std::to_string(i), "include in.c" + std::to_string(i + 1) + "\n");
+  dir.write("in.c261", "print bottom\n");
+  const e2e::RunResult r = e2e::run(dir, {"-in", "in.c1", "-log", "none"});
+  CHECK(r.exit_code == 2);  // a script error
+  CHECK_MESSAGE(has(r.err, "in.c201:1:9: error: include nested more than 200 files deep"), r.err);
+  // A chain within the bound runs to its bottom.
+  dir.write("in.c60", "print bottom\n");
+  const e2e::RunResult ok = e2e::run(dir, {"-in", "in.c1", "-log", "none"});
+  CHECK(ok.exit_code == 0);
+  CHECK(has(ok.out, "bottom"));
 }
 
 TEST_CASE("NUL bytes and terminal escapes in a script show escaped in its error text") {
