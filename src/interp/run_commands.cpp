@@ -117,6 +117,11 @@ void SimulationSession::run_steps(const core::RunOptions& options, const SourceS
   if (stop_requested()) stop_run(at);
 }
 
+namespace {
+/// The largest step a simulation may reach: 2^53, the last integer every double holds.
+constexpr long long max_step_number = 9007199254740992LL;
+}  // namespace
+
 void SimulationSession::cmd_run(Command& c) {
   require_box(c);
   const long long n = c.args.integer("the number of steps");
@@ -148,6 +153,11 @@ void SimulationSession::cmd_run(Command& c) {
   if (steps < 0)
     c.args.fail(c.args.words()[0],
                 upto ? "run upto a step before the current one" : "invalid run command N value");
+  if (steps > max_step_number - sim_.step)
+    c.args.fail(c.args.words()[0],
+                fmt::format("this run would end after step {} (2^53), the last step formulas and "
+                            "output hold exactly; the current step is {}",
+                            max_step_number, sim_.step));
   if (o.start_step >= 0 && o.start_step > sim_.step)
     c.args.fail(c.name, "run command start value is after start of run");
   if (o.stop_step >= 0 && o.stop_step < sim_.step + steps)
@@ -176,6 +186,11 @@ void SimulationSession::cmd_run(Command& c) {
 void SimulationSession::cmd_reset_timestep(Command& c) {
   const long long n = c.args.integer("a step number");
   if (n < 0) c.args.fail(c.args.previous(), "the step number must be >= 0");
+  if (n > max_step_number)
+    c.args.fail(c.args.previous(),
+                fmt::format("the step number must be at most {} (2^53): formulas (step, "
+                            "elapsed) and output hold steps as doubles, exact only up to there",
+                            max_step_number));
   c.args.expect_end();
   sim_.atime = sim_.time();
   sim_.atimestep = n;

@@ -181,3 +181,27 @@ TEST_CASE("NUL bytes and terminal escapes in a script show escaped in its error 
   CHECK(esc.err.find('\x1b') == std::string::npos);
   CHECK_MESSAGE(has(esc.err, "\\x1b[2Jmaybe"), esc.err);
 }
+
+TEST_CASE("a step number beyond 2^53 is refused by reset_timestep and by run") {
+  e2e::TempDir dir;
+  const std::string particle = box +
+                               "create_atoms 1 single 0.5 0.5 0.5\n"
+                               "set atom * diameter 0.1 density 1000\n"
+                               "fix i all nve/sphere\n";
+  // 9e18 once printed the same step for every row, and 2^63 - 2 wrapped to a negative step.
+  dir.write("in.big", particle + "reset_timestep 9000000000000000000\nrun 3\n");
+  const e2e::RunResult big = e2e::run(dir, {"-in", "in.big", "-log", "none"});
+  CHECK(big.exit_code == 2);
+  CHECK_MESSAGE(has(big.err,
+                    "in.big:9:16: error: the step number must be at most "
+                    "9007199254740992 (2^53)"),
+                big.err);
+  dir.write("in.edge", particle + "reset_timestep 9007199254740990\nrun 2\nrun 1\n");
+  const e2e::RunResult edge = e2e::run(dir, {"-in", "in.edge", "-log", "none"});
+  CHECK(edge.exit_code == 2);
+  CHECK(has(edge.out, "9007199254740992"));
+  CHECK_MESSAGE(has(edge.err,
+                    "in.edge:11:5: error: this run would end after step "
+                    "9007199254740992 (2^53)"),
+                edge.err);
+}
