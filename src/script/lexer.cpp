@@ -218,6 +218,10 @@ void strip_comment(LogicalLine& line) {
   }
 }
 
+namespace {
+constexpr std::size_t max_substituted_line_chars = std::size_t{1} << 24;  // 16 Mi
+}  // namespace
+
 bool substitute(LogicalLine& line, Substituter& substituter) {
   if (line.text.find('$') == std::string::npos) return false;
   std::string text;
@@ -302,11 +306,16 @@ bool substitute(LogicalLine& line, Substituter& substituter) {
       origin->defined_line = value->defined_line;
       origin->defined_column = value->defined_column;
     }
-    CharOrigin o{where.line, where.column, where.length, origin};
-    for (char c : replacement) {
-      text += c;
-      origins.push_back(o);
-    }
+    // Every character carries its origin (32 bytes): a variable doubled in a loop would fill
+    // the memory in one command, with no step boundary for -timeout to stop at.
+    if (text.size() + replacement.size() > max_substituted_line_chars)
+      script_error(where, fmt::format("substituting '{}' ({} characters) makes the line longer "
+                                      "than {} characters",
+                                      in.substr(i, std::min<std::size_t>(end - i, 40)),
+                                      replacement.size(), max_substituted_line_chars));
+    text += replacement;
+    origins.insert(origins.end(), replacement.size(),
+                   CharOrigin{where.line, where.column, where.length, origin});
     copied = end;
     changed = true;
     return end;

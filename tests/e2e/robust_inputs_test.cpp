@@ -205,3 +205,15 @@ TEST_CASE("a step number beyond 2^53 is refused by reset_timestep and by run") {
                     "9007199254740992 (2^53)"),
                 edge.err);
 }
+
+TEST_CASE("a variable doubled in a loop ends at a line of 16 Mi characters, located") {
+  // Before, the line grew until memory ran out, in commands too long for -timeout to stop.
+  e2e::TempDir dir;
+  dir.write("in.x", "variable s string x\nlabel top\nvariable s string ${s}${s}\njump SELF top\n");
+  const e2e::RunResult r = e2e::run(dir, {"-in", "in.x", "-log", "none", "-echo", "none"});
+  CHECK(r.exit_code == 2);
+  CHECK_MESSAGE(has(r.err,
+                    "in.x:3:23: error: substituting '${s}' (8388608 characters) makes "
+                    "the line longer than 16777216 characters"),
+                r.err);
+}
