@@ -7,6 +7,7 @@
 
 #include "script/style_table.h"
 #include "util/error.h"
+#include "util/output_file.h"
 #include "util/stop_request.h"
 #include "util/strings.h"
 
@@ -329,19 +330,18 @@ void Interpreter::cmd_print(Command& c) {
       c.args.yes_no();
     }
   }
-  if (file_word) {
-    std::FILE* f = std::fopen(file_word->text.c_str(), append ? "a" : "w");
-    if (!f)
-      throw Error(
-          ErrorKind::io,
-          fmt::format("cannot open print file '{}': {}", file_word->text, std::strerror(errno)),
-          file_word->span);
-    std::fprintf(f, "%s%s", text.c_str(), newline ? "\n" : "");
-    std::fclose(f);
-  }
   const std::string line = newline ? text + "\n" : text;
   if (screen) console_.to_screen(line);
   console_.to_log(line);
+  if (file_word) {
+    // Written, flushed and closed with checks: a full disk is an error at the file's word.
+    at_location(file_word->span, [&] {
+      OutputFile out(file_word->text, append, "print file");
+      out.set_origin(file_word->span);
+      out.write(newline ? text + "\n" : text);
+      out.close();
+    });
+  }
 }
 
 void Interpreter::cmd_echo(Command& c) {

@@ -144,3 +144,24 @@ TEST_CASE("a closed stdout (| head) does not kill the run: the log is written to
   CHECK(has(log, "Loop time of"));
   CHECK(has(log, "Total wall time: "));
 }
+
+TEST_CASE("the print command's file and append fail with exit 5 at the file's word") {
+  // Before, print wrote with an unchecked fprintf: a full disk lost the line and exited 0.
+  e2e::TempDir dir;
+  dir.write("in.f", "print \"kept on screen\" file /dev/full\nprint \"never reached\"\n");
+  const e2e::RunResult file = e2e::run(dir, {"-in", "in.f", "-log", "none"});
+  CHECK(file.exit_code == 5);
+  CHECK(has(file.out, "kept on screen"));
+  CHECK_FALSE(has(file.out, "never reached"));
+  CHECK_MESSAGE(has(file.err,
+                    "in.f:1:29: error: cannot write print file '/dev/full': No space "
+                    "left on device"),
+                file.err);
+  dir.write("in.a", "print \"x\" append /dev/full\n");
+  const e2e::RunResult app = e2e::run(dir, {"-in", "in.a", "-log", "none"});
+  CHECK(app.exit_code == 5);
+  CHECK(has(app.err, "in.a:1:18: error: cannot write print file '/dev/full'"));
+  dir.write("in.ok", "print \"one\" file p.txt\nprint \"two\" append p.txt\n");
+  CHECK(e2e::run(dir, {"-in", "in.ok", "-log", "none"}).exit_code == 0);
+  CHECK(dir.read("p.txt") == "one\ntwo\n");
+}
