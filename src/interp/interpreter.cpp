@@ -108,8 +108,10 @@ void Interpreter::run_frames(std::size_t depth) {
 }
 
 void Interpreter::echo_line(const std::string& text) {
-  if (echo_screen_) console_.to_screen(text + "\n");
-  if (echo_log_) console_.to_log(text + "\n");
+  // Echoed lines are the script's text: a terminal escape in it is shown, not obeyed.
+  const std::string shown = printable(text) + "\n";
+  if (echo_screen_) console_.to_screen(shown);
+  if (echo_log_) console_.to_log(shown);
 }
 
 void Interpreter::process(script::LogicalLine line) {

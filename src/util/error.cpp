@@ -36,6 +36,8 @@ bool is_control(unsigned char c, bool keep_newline) {
   return (c < 0x20 && c != '\t' && !(keep_newline && c == '\n')) || c == 0x7f;
 }
 
+}  // namespace
+
 std::string printable(std::string_view text, bool keep_newline) {
   std::string out;
   out.reserve(text.size());
@@ -48,8 +50,6 @@ std::string printable(std::string_view text, bool keep_newline) {
   }
   return out;
 }
-
-}  // namespace
 
 std::string location_string(const SourceSpan& span) {
   if (!span.valid()) return {};

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "util/source.h"
@@ -71,6 +72,10 @@ auto at_location(const SourceSpan& where, F&& f, const std::string& prefix = "")
     throw Error(e.kind(), prefix + e.message(), where, e.notes());
   }
 }
+
+/// `text` with control bytes (NUL, ESC, DEL; not tabs, nor newlines if `keep_newline`) shown
+/// as \xNN: what a script contains reaches the terminal as text, never as escape sequences.
+std::string printable(std::string_view text, bool keep_newline = false);
 
 /// The source line and a caret line under `span`, tabs kept so the caret aligns.
 std::string caret_excerpt(const SourceSpan& span);

@@ -217,3 +217,12 @@ TEST_CASE("a variable doubled in a loop ends at a line of 16 Mi characters, loca
                     "the line longer than 16777216 characters"),
                 r.err);
 }
+
+TEST_CASE("echo shows a script's terminal escapes as text, never sends them raw") {
+  e2e::TempDir dir;
+  dir.write("in.x", "echo screen\nvariable t string \"\x1b]0;title\x07\"\n");
+  const e2e::RunResult r = e2e::run(dir, {"-in", "in.x", "-log", "none"});
+  CHECK(r.exit_code == 0);
+  CHECK(has(r.out, "variable t string \"\\x1b]0;title\\x07\""));
+  CHECK_FALSE(has(r.out, "\x1b"));
+}
