@@ -1,7 +1,9 @@
 #include "fix/fix_styles.h"
 
 #include "fix/adapt.h"
+#include "fix/addforce.h"
 #include "fix/check_timestep_gran.h"
+#include "fix/freeze.h"
 #include "fix/gravity.h"
 #include "fix/insert_pack.h"
 #include "fix/insert_rate_region.h"
@@ -9,11 +11,15 @@
 #include "fix/mesh_surface.h"
 #include "fix/mesh_surface_stress_servo.h"
 #include "fix/move_mesh.h"
+#include "fix/nve.h"
+#include "fix/nve_limit.h"
 #include "fix/nve_sphere.h"
 #include "fix/particledistribution_discrete.h"
 #include "fix/particletemplate_sphere.h"
 #include "fix/print.h"
 #include "fix/property_global.h"
+#include "fix/setforce.h"
+#include "fix/viscous.h"
 #include "fix/wall_gran.h"
 
 namespace servodem::fix {
@@ -38,12 +44,17 @@ FixStyles fix_styles() {
       {"mesh/surface/stress/servo", make_mesh_surface_stress_servo},
       {"move/mesh", make_move_mesh},
       {"print", make_print},
+      {"freeze", make_freeze},
+      {"setforce", make_setforce},
+      {"addforce", make_addforce},
+      {"viscous", make_viscous},
+      {"nve", make_nve},
+      {"nve/limit", make_nve_limit},
   };
 }
 
 const std::vector<std::string>& liggghts_only_fix_styles() {
-  static const std::vector<std::string> names = {"addforce",
-                                                 "ave/atom",
+  static const std::vector<std::string> names = {"ave/atom",
                                                  "ave/correlate",
                                                  "ave/histo",
                                                  "ave/spatial",
@@ -52,22 +63,17 @@ const std::vector<std::string>& liggghts_only_fix_styles() {
                                                  "deform",
                                                  "efield",
                                                  "enforce2d",
-                                                 "freeze",
                                                  "heat/gran",
                                                  "heat/gran/conduction",
                                                  "lineforce",
                                                  "massflow/mesh",
                                                  "momentum",
                                                  "multisphere",
-                                                 "nve",
-                                                 "nve/limit",
                                                  "planeforce",
                                                  "property/atom",
                                                  "rigid",
-                                                 "setforce",
                                                  "spring",
                                                  "store/state",
-                                                 "viscous",
                                                  "wall/reflect"};
   return names;
 }

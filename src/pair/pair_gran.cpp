@@ -35,6 +35,12 @@ void PairGran::init(core::Simulation& sim) {
   // Point at the pair_style line that asked for the materials, if nothing more precise.
   at_location(defined_at,
               [&] { materials_ = build_materials(sim, params_.settings, "pair_style gran"); });
+  freeze_groupbit_ = 0;
+  for (const auto& f : sim.fixes)
+    if (f->style == "freeze") {
+      freeze_groupbit_ = f->groupbit;
+      break;
+    }
 }
 
 namespace {
@@ -80,9 +86,20 @@ SERVODEM_FORCE_INLINE void add_lane(Vec3* __restrict f, Vec3* __restrict torque,
   }
 }
 
-template <class Law, bool Periodic>
+/// The effective mass of one contact when a fix freeze exists [kg]: the other particle's mass
+/// if one of them is frozen (LIGGGHTS tests i, then j).
+inline double frozen_meff(const double* mass, const std::uint32_t* mask, std::uint32_t freeze_bit,
+                          std::uint32_t i, std::uint32_t j) {
+  double meff = mass[i] * mass[j] / (mass[i] + mass[j]);
+  if (mask[i] & freeze_bit) meff = mass[j];
+  if (mask[j] & freeze_bit) meff = mass[i];
+  return meff;
+}
+
+template <class Law, bool Periodic, bool Freeze>
 void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings,
-                   const contact::MaterialTable& materials, bool update_history) {
+                   const contact::MaterialTable& materials, bool update_history,
+                   std::uint32_t freeze_bit) {
   core::Particles& p = sim.particles;
   core::ContactTable& table = sim.pair_contacts;
   constexpr int hs = Law::history_size;
@@ -125,7 +142,11 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
       const Pd2 mj = Pd2::gather(mass + j0, mass + j1);
       const Pd2 radsum = ri + rj;
       g.r_eff = (ri * rj) / radsum;
-      g.m_eff = (mi * mj) / (mi + mj);
+      if constexpr (Freeze)
+        g.m_eff = Pd2(frozen_meff(mass, p.mask.data(), freeze_bit, i0, j0),
+                      frozen_meff(mass, p.mask.data(), freeze_bit, i1, j1));
+      else
+        g.m_eff = (mi * mj) / (mi + mj);
       const Pd2 dist = lane_sqrt(rsq);
       const Pd2 inv = 1.0 / dist;
       g.n = d * inv;
@@ -192,11 +213,18 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
 
 void PairGran::compute(core::Simulation& sim, bool update_history) {
   const bool periodic = sim.box.any_periodic();
+  const std::uint32_t fb = freeze_groupbit_;
   contact::with_contact_law<false>(params_.settings, [&]<class Law>() {
-    if (periodic)
-      compute_pairs<Law, true>(sim, params_.settings, materials_, update_history);
-    else
-      compute_pairs<Law, false>(sim, params_.settings, materials_, update_history);
+    if (fb) {
+      if (periodic)
+        compute_pairs<Law, true, true>(sim, params_.settings, materials_, update_history, fb);
+      else
+        compute_pairs<Law, false, true>(sim, params_.settings, materials_, update_history, fb);
+    } else if (periodic) {
+      compute_pairs<Law, true, false>(sim, params_.settings, materials_, update_history, 0);
+    } else {
+      compute_pairs<Law, false, false>(sim, params_.settings, materials_, update_history, 0);
+    }
   });
 }
 

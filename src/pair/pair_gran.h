@@ -30,6 +30,9 @@ class PairGran : public core::PairStyle {
  private:
   PairGranParams params_;
   contact::MaterialTable materials_;
+  /// The group of a fix freeze (0: none): a contact with a frozen particle takes the other
+  /// particle's mass as its effective mass, as in LIGGGHTS.
+  std::uint32_t freeze_groupbit_ = 0;
 };
 
 }  // namespace servodem::pair

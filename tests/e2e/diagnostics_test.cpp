@@ -52,7 +52,7 @@ fix g all gravty 9.81 vector 0 0 -1
      R"X(in.4:3:11: error: unknown fix style 'gravty', did you mean 'gravity'?
 fix g all gravty 9.81 vector 0 0 -1
           ^~~~~~
-note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
+note: allowed: adapt, addforce, check/timestep/gran, freeze, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve, nve/limit, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, setforce, viscous, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
@@ -252,13 +252,13 @@ note: if compares numbers, as in LIGGGHTS 3.8 (which has no string comparison): 
     // Styles LIGGGHTS 3.8 has and servodem does not yet: said so, with the allowed list.
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
-fix f all freeze
+fix f all spring
 )X",
      2,
-     R"X(in.28:3:11: error: LIGGGHTS 3.8 has 'fix freeze'; servodem does not yet
-fix f all freeze
+     R"X(in.28:3:11: error: LIGGGHTS 3.8 has 'fix spring'; servodem does not yet
+fix f all spring
           ^~~~~~
-note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
+note: allowed: adapt, addforce, check/timestep/gran, freeze, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve, nve/limit, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, setforce, viscous, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
@@ -297,6 +297,36 @@ note: allowed: custom, custom/vtk, mesh/stl, mesh/vtk
 delete_atoms group all
 ^~~~~~~~~~~~
 note: allowed: atom_modify, atom_style, boundary, comm_modify, communicate, compute, create_atoms, create_box, dump, dump_modify, echo, fix, fix_modify, group, hard_particles, if, include, jump, label, log, neigh_modify, neighbor, newton, next, pair_coeff, pair_style, print, processors, quit, read_data, read_restart, region, reset_timestep, restart, run, set, shell, soft_particles, thermo, thermo_log, thermo_modify, thermo_style, timestep, uncompute, undump, unfix, units, variable, velocity, write_data, write_restart
+)X"},
+    // The constraining fixes and integrators: LIGGGHTS 3.8's syntax, errors at the word.
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix l all nve/limit 0.001
+)X",
+     2,
+     R"X(in.33:3:21: error: expected 'absolute' or 'radius_ratio' after 'nve/limit', got '0.001'
+fix l all nve/limit 0.001
+                    ^~~~~
+note: allowed: absolute, radius_ratio
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix a all addforce 1 0 0 every 5
+)X",
+     2,
+     R"X(in.34:3:26: error: expected an addforce keyword after '0', got 'every'
+fix a all addforce 1 0 0 every 5
+                         ^~~~~
+note: allowed: region, energy
+)X"},
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+fix s all setforce NULL 0 x
+)X",
+     2,
+     R"X(in.35:3:27: error: expected the force fz, NULL or v_name after '0', got 'x'
+fix s all setforce NULL 0 x
+                          ^
 )X"},
 };
 }  // namespace

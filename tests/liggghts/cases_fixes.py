@@ -1,0 +1,26 @@
+"""Compatibility cases of the fixes that constrain or integrate particles (freeze, setforce,
+addforce, viscous, nve, nve/limit, move): small deterministic scenes of tests/liggghts/scenes/
+fixes, six spheres from create_atoms single, gravity and a floor, which both programs integrate
+to the last printed digit (servodem and LIGGGHTS 3.8 agree bit for bit on them serially; the
+MPI run sums in another order, so it is held to 1e-6 before the first contacts only)."""
+
+from checks import Case, Last, Series  # noqa: F401
+
+FOLDER = "tests/liggghts/scenes/fixes"
+
+CASES = [
+    # freeze (a sphere lands on a frozen one at step ~2800: the contact's effective mass is the
+    # moving sphere's), setforce with NULL, equal- and atom-style variables and a region,
+    # addforce constant and variable with its energy, viscous with a type scaled.
+    Case("fixes_constrain", "in.constrain", folder=FOLDER,
+         checks=[Series(c, rel=1e-9, floor=1e-12, mpi=False)
+                 for c in ("KinEng", "cm[1]", "cm[3]", "c2", "fr[3]", "sf[1]", "sf[2]", "sf[3]",
+                           "af", "af[3]", "av", "av[1]")]
+         + [Series("KinEng", rel=1e-6, floor=1e-12, steps=(0, 2600))]),
+    # nve (spin kept), nve/limit absolute and radius_ratio with their capped-kick counts.
+    Case("fixes_integrators", "in.integrators", folder=FOLDER,
+         checks=[Series(c, rel=1e-9, floor=1e-12, mpi=False)
+                 for c in ("KinEng", "rot", "cm[1]", "cm[3]", "c2")]
+         + [Series("lim", rel=0.0, mpi=False), Series("rat", rel=0.0, mpi=False),
+            Series("KinEng", rel=1e-6, floor=1e-12, steps=(0, 2000))]),
+]
