@@ -10,6 +10,7 @@
 #include "fix/insert_stream.h"
 #include "fix/mesh_surface.h"
 #include "fix/mesh_surface_stress_servo.h"
+#include "fix/move.h"
 #include "fix/move_mesh.h"
 #include "fix/nve.h"
 #include "fix/nve_limit.h"
@@ -50,6 +51,7 @@ FixStyles fix_styles() {
       {"viscous", make_viscous},
       {"nve", make_nve},
       {"nve/limit", make_nve_limit},
+      {"move", make_move},
   };
 }
 

@@ -1,6 +1,10 @@
 #include "fix/nve.h"
 
+#include "fix/integrated_once.h"
+
 namespace servodem::fix {
+
+void Nve::init(core::Simulation& sim) { warn_if_integrated_twice(sim, *this); }
 
 void Nve::initial_integrate(core::Simulation& sim) {
   core::Particles& p = sim.particles;

@@ -13,6 +13,7 @@ class Nve : public core::Fix {
   unsigned stages() const override {
     return core::stage_initial_integrate | core::stage_final_integrate;
   }
+  void init(core::Simulation& sim) override;
   /// v += dt/2·f/m; x += dt·v.
   void initial_integrate(core::Simulation& sim) override;
   /// v += dt/2·f/m.

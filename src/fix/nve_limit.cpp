@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "fix/integrated_once.h"
+
 namespace servodem::fix {
 
 NveLimitParams parse_nve_limit(FixArgs& a) {
@@ -12,6 +14,11 @@ NveLimitParams parse_nve_limit(FixArgs& a) {
                                         : "the largest step in m");
   a.args.expect_end();
   return p;
+}
+
+void NveLimit::init(core::Simulation& sim) {
+  count_ = 0;
+  warn_if_integrated_twice(sim, *this);
 }
 
 void NveLimit::kick(core::Simulation& sim, bool drift) {

@@ -24,7 +24,7 @@ class NveLimit : public core::Fix {
     return core::stage_initial_integrate | core::stage_final_integrate;
   }
   /// Resets the count, as LIGGGHTS does at each run's set-up.
-  void init(core::Simulation&) override { count_ = 0; }
+  void init(core::Simulation& sim) override;
   void initial_integrate(core::Simulation& sim) override { kick(sim, true); }
   void final_integrate(core::Simulation& sim) override { kick(sim, false); }
   bool has_scalar() const override { return true; }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "contact/contact_law.h"
+#include "fix/integrated_once.h"
 #include "util/error.h"
 
 namespace servodem::fix {
@@ -40,6 +41,7 @@ void kick(core::Particles& p, std::uint32_t groupbit, double dt) {
 }  // namespace
 
 void NveSphere::init(core::Simulation& sim) {
+  warn_if_integrated_twice(sim, *this);
   for (std::size_t i = 0; i < sim.particles.size(); ++i)
     if ((sim.particles.mask[i] & groupbit) && !(sim.particles.radius[i] > 0.0))
       setup_error(

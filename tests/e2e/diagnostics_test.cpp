@@ -52,7 +52,7 @@ fix g all gravty 9.81 vector 0 0 -1
      R"X(in.4:3:11: error: unknown fix style 'gravty', did you mean 'gravity'?
 fix g all gravty 9.81 vector 0 0 -1
           ^~~~~~
-note: allowed: adapt, addforce, check/timestep/gran, freeze, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve, nve/limit, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, setforce, viscous, wall/gran
+note: allowed: adapt, addforce, check/timestep/gran, freeze, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move, move/mesh, nve, nve/limit, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, setforce, viscous, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
@@ -258,7 +258,7 @@ fix f all spring
      R"X(in.28:3:11: error: LIGGGHTS 3.8 has 'fix spring'; servodem does not yet
 fix f all spring
           ^~~~~~
-note: allowed: adapt, addforce, check/timestep/gran, freeze, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve, nve/limit, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, setforce, viscous, wall/gran
+note: allowed: adapt, addforce, check/timestep/gran, freeze, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move, move/mesh, nve, nve/limit, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, setforce, viscous, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box

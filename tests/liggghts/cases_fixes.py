@@ -4,7 +4,28 @@ fixes, six spheres from create_atoms single, gravity and a floor, which both pro
 to the last printed digit (servodem and LIGGGHTS 3.8 agree bit for bit on them serially; the
 MPI run sums in another order, so it is held to 1e-6 before the first contacts only)."""
 
-from checks import Case, Last, Series  # noqa: F401
+import os
+import re
+
+from checks import Case, Check, Series
+
+
+class Said(Check):
+    """Both logs have a line matching `pattern` (a warning: LIGGGHTS appends its source line)."""
+
+    def __init__(self, pattern, mpi=True):
+        self.pattern, self.mpi = re.compile(pattern), mpi
+
+    def describe_tol(self):
+        return "-"
+
+    def compare(self, sd, lg):
+        def count(run):
+            with open(os.path.join(run["dir"], "log.run"), errors="replace") as f:
+                return sum(1 for ln in f if self.pattern.search(ln))
+        a, b = count(sd), count(lg)
+        yield (f"lines /{self.pattern.pattern}/", a, b, 0 if (a > 0) == (b > 0) else 1, 0,
+               a > 0 and b > 0)
 
 FOLDER = "tests/liggghts/scenes/fixes"
 
@@ -23,4 +44,12 @@ CASES = [
                  for c in ("KinEng", "rot", "cm[1]", "cm[3]", "c2")]
          + [Series("lim", rel=0.0, mpi=False), Series("rat", rel=0.0, mpi=False),
             Series("KinEng", rel=1e-6, floor=1e-12, steps=(0, 2000))]),
+    # move linear (z NULL: gravity and the floor), wiggle, rotate (its sphere also in
+    # nve/sphere's group: both act, and both programs warn), variable; contacts with the
+    # nve/sphere spheres they push.
+    Case("fixes_move", "in.move", folder=FOLDER,
+         checks=[Series(c, rel=1e-9, floor=1e-12, mpi=False)
+                 for c in ("KinEng", "rot", "cm[1]", "cm[2]", "cm[3]", "c2")]
+         + [Series("KinEng", rel=1e-6, floor=1e-12, steps=(0, 1000)),
+            Said(r"WARNING: One or more atoms are time integrated more than once")]),
 ]

@@ -1,5 +1,5 @@
 // The fixes that constrain particles (freeze, setforce, addforce, viscous) and the
-// translation-only integrators (nve, nve/limit), on hand-set forces with known answers.
+// integrators (nve, nve/limit, move), on hand-set forces and motions with known answers.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 #include "fix/adapt.h"
 #include "fix/addforce.h"
 #include "fix/freeze.h"
+#include "fix/move.h"
 #include "fix/nve.h"
 #include "fix/nve_limit.h"
 #include "fix/setforce.h"
@@ -157,4 +158,44 @@ TEST_CASE("fix nve integrates translation only; nve/limit caps the step and coun
   CHECK(norm(t.sim.particles.v[1]) == doctest::Approx(0.1));
   lim.final_integrate(t.sim);
   CHECK(lim.scalar(t.sim) == 6.0);
+}
+
+TEST_CASE("fix move: linear, wiggle and rotate follow their formulas from the origins") {
+  Scene s;
+  s.sim.step = 10;  // defined at step 10
+  fix::MoveParams lp;
+  lp.velocity = {0.5, 0, 0};
+  lp.prescribed = {true, false, true};
+  fix::Move linear("mv", 2u, lp, s.sim);
+  linear.init(s.sim);
+  const Vec3 x0 = s.sim.particles.x[0];
+  const double m = s.sim.particles.mass[0];
+  s.sim.step = 14;
+  linear.initial_integrate(s.sim);
+  CHECK(s.sim.particles.x[0].x == x0.x + 0.5 * (4 * 1e-3));
+  CHECK(s.sim.particles.x[0].z == x0.z);                                      // vz = 0 prescribed
+  CHECK(s.sim.particles.v[0].y == doctest::Approx(-1.0 + 0.5e-3 * 2.0 / m));  // NULL: Verlet
+  CHECK(s.sim.particles.x[2].x == 0.5);                                       // not in the group
+
+  Scene t;
+  fix::MoveParams rp;
+  rp.style = fix::MoveParams::Style::rotate;
+  rp.point = {0.5, 0.5, 0};
+  rp.axis = {0, 0, 1};
+  rp.period = 0.004;  // a quarter turn in 1 ms
+  fix::Move rotate("rot", 1u, rp, t.sim);
+  rotate.init(t.sim);
+  t.sim.step = 1;
+  rotate.initial_integrate(t.sim);
+  // Particle 1 at (0.1, 0.5): 0.4 m from the axis, turned to (0.5, 0.1).
+  CHECK(t.sim.particles.x[0].x == doctest::Approx(0.5));
+  CHECK(t.sim.particles.x[0].y == doctest::Approx(0.1));
+  CHECK(t.sim.particles.v[0].x == doctest::Approx(2 * M_PI / 0.004 * 0.4));
+  CHECK(t.sim.particles.omega[0].z == doctest::Approx(2 * M_PI / 0.004));
+  // A particle added now gets the origin a quarter turn back: where it is, at this time.
+  t.sim.particles.add(4, 1, {0.5, 0.9, 0.5}, 0.01, 1000);
+  t.sim.particles.rebuild_map();
+  rotate.after_rebuild(t.sim, core::IndexRemap{});
+  CHECK(rotate.origin(3).x == doctest::Approx(0.9));
+  CHECK(rotate.origin(3).y == doctest::Approx(0.5));
 }
