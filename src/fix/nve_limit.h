@@ -29,6 +29,8 @@ class NveLimit : public core::Fix {
   void final_integrate(core::Simulation& sim) override { kick(sim, false); }
   bool has_scalar() const override { return true; }
   double scalar(core::Simulation&) override { return static_cast<double>(count_); }
+  /// The count is extensive in LIGGGHTS: `thermo_modify norm yes` divides it by the atoms.
+  bool vector_extensive() const override { return true; }
 
  private:
   void kick(core::Simulation& sim, bool drift);

@@ -44,6 +44,13 @@ CASES = [
                  for c in ("KinEng", "rot", "cm[1]", "cm[3]", "c2")]
          + [Series("lim", rel=0.0, mpi=False), Series("rat", rel=0.0, mpi=False),
             Series("KinEng", rel=1e-6, floor=1e-12, steps=(0, 2000))]),
+    # thermo_modify norm yes: the fixes' global values are extensive, as in LIGGGHTS (divided
+    # by the atom count), nve/limit's count included.
+    Case("fixes_constrain_norm", "in.constrain", folder=FOLDER, vars={"norm": "yes"}, mpi=False,
+         checks=[Series(c, rel=1e-9, floor=1e-12, mpi=False)
+                 for c in ("KinEng", "fr[3]", "sf[3]", "af", "af[3]", "av")]),
+    Case("fixes_integrators_norm", "in.integrators", folder=FOLDER, vars={"norm": "yes"}, mpi=False,
+         checks=[Series(c, rel=1e-9, floor=1e-12, mpi=False) for c in ("KinEng", "lim", "rat")]),
     # move linear (z NULL: gravity and the floor), wiggle, rotate (its sphere also in
     # nve/sphere's group: both act, and both programs warn), variable; contacts with the
     # nve/sphere spheres they push.
