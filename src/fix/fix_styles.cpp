@@ -76,7 +76,8 @@ const std::vector<std::string>& liggghts_only_fix_styles() {
                                                  "rigid",
                                                  "spring",
                                                  "store/state",
-                                                 "wall/reflect"};
+                                                 "wall/reflect",
+                                                 "wall/region"};
   return names;
 }
 
