@@ -59,4 +59,11 @@ CASES = [
                  for c in ("KinEng", "rot", "cm[1]", "cm[2]", "cm[3]", "c2")]
          + [Series("KinEng", rel=1e-6, floor=1e-12, steps=(0, 1000)),
             Said(r"WARNING: One or more atoms are time integrated more than once")]),
+    # in.move continued from a restart file at step 3000 (in.move_first writes it): fix move
+    # takes its definition step and origins from the file in both programs, and both continue
+    # exactly (LIGGGHTS' continued rows are also its uninterrupted in.move's, digit for digit).
+    Case("fixes_move_restart", "in.move_second", folder=FOLDER, before=["in.move_first"],
+         checks=[Series(c, rel=1e-9, floor=1e-12, mpi=False)
+                 for c in ("KinEng", "rot", "cm[1]", "cm[2]", "cm[3]", "c2")]
+         + [Series("KinEng", rel=1e-6, floor=1e-12, steps=(3000, 3000))]),
 ]

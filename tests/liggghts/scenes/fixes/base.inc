@@ -18,12 +18,4 @@ create_atoms	2 single -0.005 0.002 0.004
 create_atoms	1 single 0.0 -0.005 0.006
 create_atoms	2 single 0.003 0.005 0.0012
 set		group all diameter 0.002 density 2500
-fix		m1 all property/global youngsModulus peratomtype 5e6 5e6
-fix		m2 all property/global poissonsRatio peratomtype 0.3 0.3
-fix		m3 all property/global coefficientRestitution peratomtypepair 2 0.5 0.5 0.5 0.5
-fix		m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5
-pair_style	gran model hertz tangential history
-pair_coeff	* *
-timestep	2e-6
-fix		floor all wall/gran model hertz tangential history primitive type 1 zplane 0.0
-fix		grav all gravity 9.81 vector 0.0 0.0 -1.0
+include		physics.inc
