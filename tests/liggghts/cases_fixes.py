@@ -44,6 +44,8 @@ CASES = [
                  for c in ("KinEng", "rot", "cm[1]", "cm[3]", "c2")]
          + [Series("lim", rel=0.0, mpi=False), Series("rat", rel=0.0, mpi=False),
             Series("KinEng", rel=1e-6, floor=1e-12, steps=(0, 2000))]),
+    Case("fixes_freeze_drift", "in.freeze_drift", folder=FOLDER, mpi=False,
+         checks=[Series(c, rel=1e-9, floor=1e-12) for c in ("KinEng", "cm[1]", "cm[3]", "fr[3]")]),
     # thermo_modify norm yes: the fixes' global values are extensive, as in LIGGGHTS (divided
     # by the atom count), nve/limit's count included.
     Case("fixes_constrain_norm", "in.constrain", folder=FOLDER, vars={"norm": "yes"}, mpi=False,
