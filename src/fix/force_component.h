@@ -1,7 +1,8 @@
 #pragma once
 // The three force arguments of fix setforce and fix addforce: each is NULL (setforce only:
 // that component is left alone), a constant [N], or `v_name` of an equal-style or atom-style
-// variable, evaluated at every force pass as LIGGGHTS does.
+// variable, evaluated at every force pass as LIGGGHTS does. fix move's variable style keeps
+// its displacements [m] and velocities [m/s] in the same form.
 
 #include <string>
 #include <vector>
@@ -12,7 +13,7 @@ namespace servodem::fix {
 
 class AtomVariableAccess;
 
-/// One component of a prescribed force.
+/// One component of a prescribed force [N] (or of fix move's displacement [m], velocity [m/s]).
 struct ForceComponent {
   enum class Kind { none, constant, equal, atom };
   Kind kind = Kind::constant;
