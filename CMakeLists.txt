@@ -56,6 +56,31 @@ endfunction()
 
 add_subdirectory(src)
 
+# `cmake --install build/release --prefix P`: the program, the plot tool and both man pages
+# (`man servodem`, `man servodem-script`); `cpack` in the build folder makes a .deb of them.
+include(GNUInstallDirs)
+install(TARGETS servodem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS examples/plot/servodem-plot DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES man/servodem.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES man/servodem-script.7 DESTINATION ${CMAKE_INSTALL_MANDIR}/man7)
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME servodem)
+set(CPACK_PACKAGE_CONTACT "servodem developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "Serial, fast and exact DEM for LIGGGHTS 3.8 scripts, centred on the servo wall")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# servodem-plot needs python3 and gnuplot; LIGGGHTS is where a script goes to run in parallel.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "liggghts, openmpi-bin")
+find_program(SERVODEM_DPKG_SHLIBDEPS dpkg-shlibdeps)
+if(SERVODEM_DPKG_SHLIBDEPS)
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # the shared libraries the binary links, by package
+endif()
+include(CPack)
+
 enable_testing()
 add_subdirectory(tests)
 # Fuzz entry functions and their regression replay always; the libFuzzer targets with SERVODEM_FUZZ.

@@ -33,6 +33,12 @@ add_test(NAME layering_selftest COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_
          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/layering_selftest
          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers_selftest.cmake)
 
+# Install rules: `cmake --install` into a scratch prefix gives a working program, plot tool
+# and man pages.
+add_test(NAME install COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_prefix
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+
 add_subdirectory(bench)
 add_subdirectory(liggghts)
 

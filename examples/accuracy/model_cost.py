@@ -4,7 +4,7 @@
 the run's "Cost = … ns per particle-step" line. Prints a Markdown table.
 
   examples/accuracy/model_cost.py --binary build/release/src/app/servodem \
-      --bed /work/shared/scenes/servo_plate/bed.data
+      --bed tests/data/scenes/servo_plate/bed.data
   examples/accuracy/model_cost.py --callgrind   # instructions per particle-step instead
 
 With --callgrind every variant runs under valgrind twice, for --steps and for 0 steps, and the
@@ -81,7 +81,7 @@ def bed_top(bed):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--binary", default="build/release/src/app/servodem")
-    ap.add_argument("--bed", default="/work/shared/scenes/servo_plate/bed.data")
+    ap.add_argument("--bed", default="tests/data/scenes/servo_plate/bed.data")
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--steps", type=int, default=2000)
     ap.add_argument("--callgrind", action="store_true",

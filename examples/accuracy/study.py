@@ -19,7 +19,7 @@ import sys
 import tempfile
 import time
 
-# Material and geometry of the reference scene (/work/shared/scenes/servo_plate): the "real"
+# Material and geometry of the reference scene (tests/data/scenes/servo_plate): the "real"
 # value of Young's modulus in this study is the scene's 5 MPa.
 RHO, NU, E_REAL = 2500.0, 0.45, 5.0e6
 R_IMPACT, V_REL = 0.002, 1.0  # impact radius [m], approach speed [m/s] (±0.5 m/s each)

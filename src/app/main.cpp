@@ -146,7 +146,8 @@ int restart_tool(int argc, char** argv) {
 int main(int argc, char** argv) {
   if (const int code = restart_tool(argc, argv); code >= 0) return code;
   CommandLine cl;
-  CLI::App app{"servodem: a fast, exact serial DEM program that runs LIGGGHTS-style input scripts"};
+  CLI::App app{"servodem: a fast, exact serial DEM program that runs LIGGGHTS-style input scripts",
+               "servodem"};
   app.set_version_flag("--version", std::string(interp::program_version));
   std::string positional;
   app.add_option("--in", cl.input, "input script (default: standard input)");
@@ -163,8 +164,11 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.footer(
       "Also: -var NAME VALUE... (repeatable) defines an index variable. LIGGGHTS' single-dash "
-      "spellings "
-      "(-in, -var, -log, -echo, -screen) work as well. See man servodem.");
+      "spellings (-in, -var, -log, -echo, -screen) work as well.\n\n"
+      "Restart files:\n"
+      "  servodem restart-info FILE        what a restart file holds (step, box, sections)\n"
+      "  servodem restart2data FILE OUT    its state as a LAMMPS data file, for LIGGGHTS\n\n"
+      "See man servodem (options, exit codes, the progress line) and man servodem-script.");
   try {
     std::vector<std::string> args = normalise_arguments(argc, argv, cl);
     std::reverse(args.begin(), args.end());

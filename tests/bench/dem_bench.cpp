@@ -6,7 +6,7 @@
 //   build/release/tests/bench/dem_bench --scene beds --sizes 10000,100000,1000000 --steps 200
 //
 // Scenes:
-//  - servo_plate: shared/scenes/servo_plate (2500 spheres, hertz + history, five primitive
+//  - servo_plate: tests/data/scenes/servo_plate (2500 spheres, hertz + history, five primitive
 //    walls, the servo mesh plate), 20000 steps as LIGGGHTS 3.8 ran it (213 ns per particle-step).
 //  - bed_N: N spheres (r 2.5 mm, E 5 MPa, hertz + history, μ 0.5, e 0.4) in a simple cubic
 //    packing at 0.999 of the diameter (six contacts each) in a box with five walls, settling
@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   };
   const fs::path shared =
-      fs::path(SERVODEM_SOURCE_DIR).parent_path() / "shared" / "scenes" / "servo_plate";
+      fs::path(SERVODEM_SOURCE_DIR) / "tests" / "data" / "scenes" / "servo_plate";
   if ((only.empty() || only == "servo_plate") && fs::exists(shared)) {
     const fs::path dir = work / "servo_plate";
     fs::create_directories(dir);

@@ -52,11 +52,9 @@ void TempDir::copy_from_repo(const std::string& repo_path, const std::string& na
 std::string binary() { return SERVODEM_BINARY; }
 std::string repo_root() { return SERVODEM_SOURCE_DIR; }
 std::string shared_root() {
-  // A git worktree sits elsewhere: SERVODEM_E2E_SHARED names the folder then.
-  if (const char* env = std::getenv("SERVODEM_E2E_SHARED"); env && *env)
-    return fs::exists(env) ? std::string(env) : std::string();
-  const fs::path p = fs::path(SERVODEM_SOURCE_DIR).parent_path() / "shared";
-  return fs::exists(p) ? p.string() : std::string();
+  // The public reference scenes (servo_plate with LIGGGHTS 3.8's results) live in the
+  // repository, so these tests run from a fresh clone (and fail, not skip, if it is broken).
+  return (fs::path(SERVODEM_SOURCE_DIR) / "tests" / "data").string();
 }
 
 namespace {

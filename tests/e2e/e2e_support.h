@@ -38,8 +38,7 @@ class TempDir {
 std::string binary();
 /// Path of the repo root (for examples and shared data).
 std::string repo_root();
-/// Path of the read-only shared folder ($SERVODEM_E2E_SHARED, else ../shared beside the repo),
-/// or "" if absent.
+/// Path of the folder that holds the reference scenes (tests/data, with scenes/servo_plate).
 std::string shared_root();
 
 /// Runs `servodem ARGS` in `dir` with standard input from `stdin_text`.

@@ -1,4 +1,4 @@
-// The shared scene's in.settle runs unchanged except for a shorter settling run: insert/pack
+// The reference scene's in.settle runs unchanged except for a shorter settling run: insert/pack
 // must place all 2500 spheres (r 2.2 and 2.8 mm, 40/60 by mass) in one step, and the same
 // script run twice must print the same digits (fixed box).
 #include <doctest/doctest.h>
@@ -35,7 +35,7 @@ std::string shortened_settle(int steps) {
 
 TEST_CASE("in.settle inserts 2500 particles and runs, and two runs give identical digits") {
   if (e2e::shared_root().empty()) {
-    MESSAGE("no ../shared folder; skipped");
+    MESSAGE("no reference scene folder; skipped");
     return;
   }
   const std::string script = shortened_settle(2000);
