@@ -193,17 +193,26 @@ void NeighborSearch::build(const Particles& p, const Box& box, double max_radius
   ++builds;
 }
 
-bool NeighborSearch::moved_beyond_half_skin(const Particles& p) const {
+bool NeighborSearch::moved_beyond_half_skin(const Particles& p, const Box& box) const {
   if (x_at_build.size() != p.size()) return true;
-  const double limit = 0.25 * settings.skin * settings.skin;
+  double limit = 0.25 * settings.skin * settings.skin;
+  if (box.lo != box_lo_at_build || box.hi != box_hi_at_build) {
+    // LAMMPS 2013 (LIGGGHTS 3.8) squares the half of the reduced skin without clamping it at
+    // zero; the same here, so rebuilds fall on the same steps.
+    const double moved = norm(box.lo - box_lo_at_build) + norm(box.hi - box_hi_at_build);
+    const double half = 0.5 * (settings.skin - moved);
+    limit = half * half;
+  }
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i)
     if (norm2(p.x[i] - x_at_build[i]) > limit) return true;
   return false;
 }
 
-void NeighborSearch::record_build(const Particles& p, std::int64_t step) {
+void NeighborSearch::record_build(const Particles& p, const Box& box, std::int64_t step) {
   x_at_build = p.x;
+  box_lo_at_build = box.lo;
+  box_hi_at_build = box.hi;
   ids_at_build = p.id;
   last_build_step = step;
 }

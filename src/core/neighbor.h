@@ -203,6 +203,8 @@ class NeighborSearch {
   std::vector<Vec3> x_at_build;
   /// Ids at the last build, so history can follow particles through a reorder.
   std::vector<ParticleId> ids_at_build;
+  /// Box corners at the last build [m], for the half-skin check in a changing box.
+  Vec3 box_lo_at_build, box_hi_at_build;
   std::int64_t last_build_step = -1;
   std::int64_t builds = 0;
 
@@ -217,10 +219,12 @@ class NeighborSearch {
   /// (ri+rj)·cdf + skin), partners ascending. History is sized and zeroed; transfer it after.
   void build(const Particles& p, const Box& box, double max_radius, ContactTable& pairs,
              bool want_pairs);
-  /// Whether any particle moved more than half the skin since the last build.
-  bool moved_beyond_half_skin(const Particles& p) const;
-  /// Remembers positions and ids of this build.
-  void record_build(const Particles& p, std::int64_t step);
+  /// Whether any particle moved more than half the skin since the last build. A box that
+  /// changed since (fix deform) shortens the allowed move by the distance its lo and hi
+  /// corners moved, as LAMMPS does: periodic images come closer without moving.
+  bool moved_beyond_half_skin(const Particles& p, const Box& box) const;
+  /// Remembers positions, ids and the box of this build.
+  void record_build(const Particles& p, const Box& box, std::int64_t step);
 };
 
 /// Minimum-image displacement for periodic dimensions (`len` are the box lengths [m]).

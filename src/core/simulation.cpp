@@ -186,7 +186,7 @@ void Simulation::rebuild_neighbors(bool drop_separated_history, bool restart_ski
   remap.partners_are_particles = false;
   for (const auto& f : fixes) f->after_rebuild(*this, remap);
   if (restart_skin_check)
-    neighbor.record_build(particles, step);
+    neighbor.record_build(particles, box, step);
   else
     neighbor.ids_at_build = particles.id;  // the list's order, for the next transfer
   order_changed_ = false;
@@ -417,7 +417,7 @@ void Simulation::one_step() {
     const NeighborSettings& ns = neighbor.settings;
     const bool allowed =
         (step - neighbor.last_build_step) >= ns.delay && step % std::max(ns.every, 1) == 0;
-    if (allowed) rebuild = !ns.check || neighbor.moved_beyond_half_skin(particles);
+    if (allowed) rebuild = !ns.check || neighbor.moved_beyond_half_skin(particles, box);
   }
   const bool sort_due =
       neighbor.settings.sort_every > 0 && step % neighbor.settings.sort_every == 0;

@@ -179,6 +179,8 @@ class Simulation {
   /// Zeroes forces and computes pair and wall forces for the current state.
   void compute_forces(bool update_history);
 
+  /// Sets shrink-wrapped sides to the particles' and meshes' extent (padded as LIGGGHTS).
+  void update_shrink_wrap();
   /// Removes particles flagged `remove` (lost or deleted) and records the order change.
   void remove_particles(const std::vector<char>& remove);
 
@@ -187,7 +189,6 @@ class Simulation {
   void one_step();
   bool boundary_pass();  // wraps periodic particles, removes lost ones; true if removed
   void sort_particles();
-  void update_shrink_wrap();
   void check_finite_state() const;
   void prepare_stage_lists();
 

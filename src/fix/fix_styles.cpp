@@ -2,6 +2,7 @@
 
 #include "fix/adapt.h"
 #include "fix/check_timestep_gran.h"
+#include "fix/deform.h"
 #include "fix/gravity.h"
 #include "fix/insert_pack.h"
 #include "fix/insert_rate_region.h"
@@ -31,6 +32,7 @@ FixStyles fix_styles() {
       {"insert/rate/region", make_insert_rate_region},
       {"check/timestep/gran", make_check_timestep_gran},
       {"adapt", make_adapt},
+      {"deform", make_deform},
       {"wall/gran", make_wall_gran},
       {"mesh/surface", make_mesh_surface},
       {"mesh/surface/planar", make_mesh_surface},
@@ -42,33 +44,14 @@ FixStyles fix_styles() {
 }
 
 const std::vector<std::string>& liggghts_only_fix_styles() {
-  static const std::vector<std::string> names = {"addforce",
-                                                 "ave/atom",
-                                                 "ave/correlate",
-                                                 "ave/histo",
-                                                 "ave/spatial",
-                                                 "ave/time",
-                                                 "aveforce",
-                                                 "deform",
-                                                 "efield",
-                                                 "enforce2d",
-                                                 "freeze",
-                                                 "heat/gran",
-                                                 "heat/gran/conduction",
-                                                 "lineforce",
-                                                 "massflow/mesh",
-                                                 "momentum",
-                                                 "multisphere",
-                                                 "nve",
-                                                 "nve/limit",
-                                                 "planeforce",
-                                                 "property/atom",
-                                                 "rigid",
-                                                 "setforce",
-                                                 "spring",
-                                                 "store/state",
-                                                 "viscous",
-                                                 "wall/reflect"};
+  static const std::vector<std::string> names = {
+      "addforce",    "ave/atom",      "ave/correlate", "ave/histo",
+      "ave/spatial", "ave/time",      "aveforce",      "efield",
+      "enforce2d",   "freeze",        "heat/gran",     "heat/gran/conduction",
+      "lineforce",   "massflow/mesh", "momentum",      "multisphere",
+      "nve",         "nve/limit",     "planeforce",    "property/atom",
+      "rigid",       "setforce",      "spring",        "store/state",
+      "viscous",     "wall/reflect"};
   return names;
 }
 

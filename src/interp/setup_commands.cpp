@@ -56,23 +56,29 @@ void SimulationSession::cmd_atom_modify(Command& c) {
   }
 }
 
-void SimulationSession::cmd_boundary(Command& c) {
-  require_no_box(c);
+SimulationSession::Boundaries SimulationSession::read_boundary(script::ArgReader& args) {
+  Boundaries out{};
   for (int d = 0; d < 3; ++d) {
     const script::Word& w =
-        c.args.next(fmt::format("a boundary style for {} (p, f, s or m)", char('x' + d)));
+        args.next(fmt::format("a boundary style for {} (p, f, s or m)", char('x' + d)));
     if (w.text.size() < 1 || w.text.size() > 2)
-      c.args.fail(w, fmt::format("expected one or two of p, f, s, m, got '{}'", w.text));
+      args.fail(w, fmt::format("expected one or two of p, f, s, m, got '{}'", w.text));
     for (int side = 0; side < 2; ++side) {
       const char ch = w.text[w.text.size() == 1 ? 0 : static_cast<std::size_t>(side)];
       if (ch != 'p' && ch != 'f' && ch != 's' && ch != 'm')
-        c.args.fail(w, fmt::format("unknown boundary style '{}'; expected p, f, s or m", ch));
-      sim_.box.boundary[static_cast<std::size_t>(d)][static_cast<std::size_t>(side)] =
+        args.fail(w, fmt::format("unknown boundary style '{}'; expected p, f, s or m", ch));
+      out[static_cast<std::size_t>(d)][static_cast<std::size_t>(side)] =
           static_cast<core::BoundaryStyle>(ch);
     }
     if ((w.text[0] == 'p') != (w.text.back() == 'p'))
-      c.args.fail(w, "both sides of a periodic dimension must be periodic");
+      args.fail(w, "both sides of a periodic dimension must be periodic");
   }
+  return out;
+}
+
+void SimulationSession::cmd_boundary(Command& c) {
+  require_no_box(c);
+  sim_.box.boundary = read_boundary(c.args);
   c.args.expect_end();
 }
 

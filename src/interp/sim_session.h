@@ -48,6 +48,10 @@ class SimulationSession {
   void cmd_atom_style(Command& c);
   void cmd_atom_modify(Command& c);
   void cmd_boundary(Command& c);
+  using Boundaries = std::array<std::array<core::BoundaryStyle, 2>, 3>;
+  /// Three boundary words (`p`, `f`, `s`, `m`, one or two letters) for x, y, z.
+  static Boundaries read_boundary(script::ArgReader& args);
+  void cmd_change_box(Command& c);  // box_commands.cpp
   void cmd_newton(Command& c);
   void cmd_hard_particles(Command& c);  // and soft_particles
   void cmd_communicate(Command& c);

@@ -22,7 +22,7 @@ static_assert(sizeof(core::ParticleId) == 8);
 
 // meta 2: each fix of the list says whether it wrote a state section (so a missing one is found).
 constexpr std::uint32_t meta_version = 2, particles_version = 1, pair_version = 1,
-                        neighbor_version = 1;
+                        neighbor_version = 2;
 
 template <class T>
 void get_array(core::StateReader& r, std::vector<T>& v, std::size_t n) {
@@ -167,6 +167,10 @@ std::vector<OutSection> collect_restart_state(const core::Simulation& sim,
         w.put_vec3s(*ref);
       }
     }
+    // Version 2: the box at that build, from which a changing box (fix deform) shortens the
+    // half-skin trigger.
+    w.put_vec3(nb.box_lo_at_build);
+    w.put_vec3(nb.box_hi_at_build);
     out.push_back(std::move(s));
   }
   return out;
@@ -392,7 +396,17 @@ void restore_particles(core::Simulation& sim, const RestartFile& file, const Res
         io_error(fmt::format("{}: mesh '{}' has a non-finite build reference", nr.what(), id));
       sim.pending_build_references[id] = std::move(nodes);
     }
+    // Version 1 files come from boxes that never changed between builds.
+    Vec3 box_lo = sim.box.lo, box_hi = sim.box.hi;
+    if (ns->version >= 2) {
+      box_lo = nr.get_vec3();
+      box_hi = nr.get_vec3();
+    }
     expect_consumed(nr);
+    if (!all_finite({box_lo, box_hi}))
+      io_error(fmt::format("{}: a non-finite box at the last neighbour build", nr.what()));
+    sim.neighbor.box_lo_at_build = box_lo;
+    sim.neighbor.box_hi_at_build = box_hi;
     if (!all_finite(reference))
       io_error(fmt::format("{}: a non-finite build reference position", nr.what()));
     if (last_build > sim.step)

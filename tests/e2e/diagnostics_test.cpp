@@ -52,7 +52,7 @@ fix g all gravty 9.81 vector 0 0 -1
      R"X(in.4:3:11: error: unknown fix style 'gravty', did you mean 'gravity'?
 fix g all gravty 9.81 vector 0 0 -1
           ^~~~~~
-note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
+note: allowed: adapt, check/timestep/gran, deform, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
@@ -258,7 +258,7 @@ fix f all freeze
      R"X(in.28:3:11: error: LIGGGHTS 3.8 has 'fix freeze'; servodem does not yet
 fix f all freeze
           ^~~~~~
-note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
+note: allowed: adapt, check/timestep/gran, deform, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
@@ -296,7 +296,7 @@ note: allowed: custom, custom/vtk, mesh/stl, mesh/vtk
      R"X(in.32:1:1: error: LIGGGHTS 3.8 has 'delete_atoms'; servodem does not yet
 delete_atoms group all
 ^~~~~~~~~~~~
-note: allowed: atom_modify, atom_style, boundary, comm_modify, communicate, compute, create_atoms, create_box, dump, dump_modify, echo, fix, fix_modify, group, hard_particles, if, include, jump, label, log, neigh_modify, neighbor, newton, next, pair_coeff, pair_style, print, processors, quit, read_data, read_restart, region, reset_timestep, restart, run, set, shell, soft_particles, thermo, thermo_log, thermo_modify, thermo_style, timestep, uncompute, undump, unfix, units, variable, velocity, write_data, write_restart
+note: allowed: atom_modify, atom_style, boundary, change_box, comm_modify, communicate, compute, create_atoms, create_box, dump, dump_modify, echo, fix, fix_modify, group, hard_particles, if, include, jump, label, log, neigh_modify, neighbor, newton, next, pair_coeff, pair_style, print, processors, quit, read_data, read_restart, region, reset_timestep, restart, run, set, shell, soft_particles, thermo, thermo_log, thermo_modify, thermo_style, timestep, uncompute, undump, unfix, units, variable, velocity, write_data, write_restart
 )X"},
 };
 }  // namespace
