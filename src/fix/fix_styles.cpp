@@ -3,6 +3,7 @@
 #include "fix/adapt.h"
 #include "fix/addforce.h"
 #include "fix/check_timestep_gran.h"
+#include "fix/deform.h"
 #include "fix/freeze.h"
 #include "fix/gravity.h"
 #include "fix/insert_pack.h"
@@ -38,6 +39,7 @@ FixStyles fix_styles() {
       {"insert/rate/region", make_insert_rate_region},
       {"check/timestep/gran", make_check_timestep_gran},
       {"adapt", make_adapt},
+      {"deform", make_deform},
       {"wall/gran", make_wall_gran},
       {"mesh/surface", make_mesh_surface},
       {"mesh/surface/planar", make_mesh_surface},
@@ -62,7 +64,6 @@ const std::vector<std::string>& liggghts_only_fix_styles() {
                                                  "ave/spatial",
                                                  "ave/time",
                                                  "aveforce",
-                                                 "deform",
                                                  "efield",
                                                  "enforce2d",
                                                  "heat/gran",
