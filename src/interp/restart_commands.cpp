@@ -5,10 +5,12 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 
 #include "interp/sim_session.h"
 #include "io/dump_base.h"
+#include "io/liggghts_restart.h"
 #include "io/restart.h"
 #include "util/error.h"
 #include "util/stop_request.h"
@@ -85,6 +87,24 @@ std::optional<std::string> newest_matching(const std::string& pattern) {
     }
   }
   return best;
+}
+
+/// Whether `path` is a LIGGGHTS 3.8 restart file (its '%' form included) rather than one of
+/// servodem's; a modern LAMMPS file is an error here, anything else goes to servodem's reader,
+/// which says what is wrong with it.
+bool is_liggghts_restart(const std::string& path) {
+  if (path.find('%') != std::string::npos) return true;  // LIGGGHTS' one-file-per-processor form
+  std::ifstream in(path, std::ios::binary);
+  std::uint8_t head[32] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  const auto n = static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0));
+  if (io::looks_like_modern_lammps_restart(head, n))
+    io_error(fmt::format(
+        "restart file '{}' was written by a LAMMPS of 2014 or later; servodem reads its own "
+        "restart "
+        "files and those of LIGGGHTS-PUBLIC 3.8 (convert others with write_data and read_data)",
+        path));
+  return io::looks_like_liggghts_restart(head, n);
 }
 
 }  // namespace
@@ -187,6 +207,12 @@ void SimulationSession::cmd_read_restart(Command& c) {
   }
   if (!restart_) restart_ = std::make_shared<RestartState>();
   RestartState& r = *restart_;
+  bool liggghts = false;
+  at_location(file.span, [&] { liggghts = is_liggghts_restart(path); });
+  if (liggghts) {
+    read_liggghts_restart(file, path);
+    return;
+  }
   at_location(file.span, [&] {
     const io::RestartFile f = io::read_restart_file(path);
     r.meta = io::restore_meta(sim_, f);
@@ -213,6 +239,37 @@ void SimulationSession::cmd_read_restart(Command& c) {
                                sim_.box.lo.y, sim_.box.lo.z, sim_.box.hi.x, sim_.box.hi.y,
                                sim_.box.hi.z));
   console_.to_both(fmt::format("  {} atoms\n", sim_.particles.size()));
+}
+
+void SimulationSession::read_liggghts_restart(const script::Word& file, const std::string& path) {
+  RestartState& r = *restart_;
+  io::LiggghtsRestart f;
+  at_location(file.span, [&] {
+    f = io::read_liggghts_restart(path);
+    io::restore_liggghts_restart(sim_, f);
+  });
+  // Nothing for fixes to claim: every fix and the pair style start afresh.
+  r.meta = io::RestartMeta{};
+  r.meta.program_version = f.version;
+  r.meta.particles = static_cast<std::int64_t>(f.atoms.size());
+  r.path = path;
+  r.pending.clear();
+  r.pair_contacts = 0;
+  r.pair_history_size = 0;
+  pending_restart_ = true;
+  console_.to_both(
+      fmt::format("Reading restart file '{}' ({}) at step {}\n", path, f.version, sim_.step));
+  console_.to_both(fmt::format("  orthogonal box = ({} {} {}) to ({} {} {})\n", sim_.box.lo.x,
+                               sim_.box.lo.y, sim_.box.lo.z, sim_.box.hi.x, sim_.box.hi.y,
+                               sim_.box.hi.z));
+  console_.to_both(fmt::format("  {} atoms\n", sim_.particles.size()));
+  std::string states;
+  for (const std::string& s : f.fix_states) states += (states.empty() ? "" : ", ") + s;
+  console_.warning(fmt::format(
+      "restart file '{}' is LIGGGHTS': its contact history and fix states{} are not carried "
+      "over; contacts start afresh at the next run, and the time step is {} s unless the script "
+      "sets it",
+      path, states.empty() ? std::string() : " (" + states + ")", sim_.dt));
 }
 
 void SimulationSession::stop_run(const SourceSpan& at) {

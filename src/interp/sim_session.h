@@ -91,6 +91,8 @@ class SimulationSession {
   void cmd_write_restart(Command& c);
   void cmd_restart(Command& c);
   void cmd_read_restart(Command& c);
+  /// read_restart of a LIGGGHTS 3.8 file (its format detected by cmd_read_restart).
+  void read_liggghts_restart(const script::Word& file, const std::string& path);
   /// After `read_restart`: gives a newly defined fix its stored section (same ID and style).
   void claim_restart_state(core::Fix& f);
   /// At the first run after `read_restart`: warns about state nobody claimed.

@@ -8,7 +8,7 @@ import re
 
 class Case:
     def __init__(self, name, script, tutorial=None, folder=None, vars=None, checks=(),
-                 before=(), prepare=None, mpi=True, timeout=900):
+                 before=(), prepare=None, prepare_with="servodem", mpi=True, timeout=900):
         self.name = name
         self.script = script
         self.tutorial = tutorial  # folder under liggghts-doc's Tutorials_public
@@ -17,6 +17,9 @@ class Case:
         self.checks = list(checks)
         self.before = list(before)  # scripts each program runs first in the same folder
         self.prepare = prepare      # (script, vars) run once by servodem to make a shared state
+        # ... or by LIGGGHTS ("liggghts", "liggghts -np 2"): a state LIGGGHTS wrote, e.g. a
+        # restart file both programs read
+        self.prepare_with = prepare_with
         self.mpi = mpi
         self.timeout = timeout
 

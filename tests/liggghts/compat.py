@@ -90,12 +90,16 @@ def run_program(label, prefix, case, cwd):
 
 
 def prepare(src, dst, case, servodem):
-    """The case's folder as both programs start from it; `prepare` runs once, in servodem."""
+    """The case's folder as both programs start from it; `prepare` runs once, in servodem
+    (or in LIGGGHTS, serial or -np 2, as case.prepare_with says)."""
     shutil.copytree(src, dst)
     os.makedirs(os.path.join(dst, "post"), exist_ok=True)
-    if case.prepare:  # a state both programs start from, made by servodem (deterministic)
+    if case.prepare:  # a state both programs start from, made by one program (deterministic)
         script, prep_vars = case.prepare
-        cmd = [servodem, "-in", script, "-log", "log.prepare"]
+        program = {"servodem": [servodem], "liggghts": [shutil.which("liggghts")],
+                   "liggghts -np 2": [shutil.which("mpirun"), "--allow-run-as-root",
+                                      "--oversubscribe", "-np", "2", shutil.which("liggghts")]}
+        cmd = program[case.prepare_with] + ["-in", script, "-log", "log.prepare"]
         for k, v in prep_vars.items():
             cmd += ["-var", k, str(v)]
         rc = subprocess.run(cmd, cwd=dst, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT,
