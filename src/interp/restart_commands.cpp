@@ -60,8 +60,12 @@ class PeriodicRestart : public core::StepObserver {
 };
 
 // `read_restart file.*`: the file of that pattern with the largest step (LAMMPS semantics).
-std::optional<std::string> newest_matching(const std::string& pattern) {
-  const auto star = pattern.find('*');
+// With a '%' too (LIGGGHTS' one file per processor), the base files are searched.
+std::optional<std::string> newest_matching(const std::string& given) {
+  std::string pattern = given;
+  if (const auto percent = pattern.find('%'); percent != std::string::npos)
+    pattern.replace(percent, 1, "base");
+  const auto star = given.find('*');
   const std::filesystem::path p(pattern);
   const std::filesystem::path dir =
       p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
@@ -83,7 +87,7 @@ std::optional<std::string> newest_matching(const std::string& pattern) {
     const long long step = std::stoll(digits);
     if (step > best_step) {
       best_step = step;
-      best = pattern.substr(0, star) + digits + pattern.substr(star + 1);
+      best = given.substr(0, star) + digits + given.substr(star + 1);
     }
   }
   return best;

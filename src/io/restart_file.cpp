@@ -322,9 +322,9 @@ RestartFile parse_restart_image(const std::uint8_t* data, std::size_t size,
     if (size >= 8 && std::equal(file_magic.begin(), file_magic.begin() + 4, b))
       fail("wrong magic bytes at the start (corrupt file or another program's restart format)");
     fail(
-        "not a servodem restart file (wrong magic bytes at the start; LIGGGHTS/LAMMPS restart "
-        "files cannot be read "
-        "here: convert the state with write_data in LIGGGHTS and read_data here)");
+        "not a servodem restart file (wrong magic bytes at the start; the read_restart command "
+        "also reads LIGGGHTS 3.8 restart files, other LIGGGHTS/LAMMPS states travel by "
+        "write_data there and read_data here)");
   }
   if (size < header_size_v1 + 4)
     fail(fmt::format("the file ends inside its header ({} bytes): truncated", size));
