@@ -123,6 +123,7 @@ void DumpCustom::write_snapshot(core::Simulation& sim, const std::string& path) 
         p = integer[c] ? put_int(p, column[c][i]) : put_g(p, column[c][i]);
         *p++ = ' ';
       }
+      if (!trailing_space_ && ncol > 0) --p;
       *p++ = '\n';
       text_.resize(at + static_cast<std::size_t>(p - start_of_row));
       if (text_.size() > (1u << 20)) {

@@ -56,10 +56,13 @@ class DumpCustom : public ParticleDump {
   void run_end(core::Simulation& sim) override;
 
   /// The `ITEM:` header of a snapshot of `count` particles.
-  std::string header(const core::Simulation& sim, std::size_t count) const;
+  virtual std::string header(const core::Simulation& sim, std::size_t count) const;
 
  protected:
   void write_snapshot(core::Simulation& sim, const std::string& path) override;
+
+  /// Whether each row ends in a space after its last value (custom: yes; xyz: no).
+  bool trailing_space_ = true;
 
  private:
   OutputFile file_;          // the single file (not per-step patterns)

@@ -29,6 +29,11 @@ MeshResolver read_mesh_dump_words(DumpArgs& a, MeshVtkFields* fields) {
   while (!args.done()) {
     const script::Word& w = args.next("a mesh fix ID or keyword");
     bool keyword = false;
+    if (fields && w.text == "output") {
+      fields->interpolate =
+          args.choice("face or interpolate", {"face", "interpolate"}) == "interpolate";
+      continue;
+    }
     if (fields)
       for (const auto& [name, member] : keywords)
         if (w.text == name) {
@@ -40,6 +45,7 @@ MeshResolver read_mesh_dump_words(DumpArgs& a, MeshVtkFields* fields) {
       std::vector<std::string> names = a.meshes.ids(a.sim);
       if (fields)
         for (const auto& [name, member] : keywords) names.emplace_back(name);
+      if (fields) names.emplace_back("output");
       args.fail(w,
                 fmt::format("dump {}: '{}' is not a mesh fix{}{}", style, w.text,
                             fields ? " or a mesh/vtk keyword" : "", did_you_mean(w.text, names)));

@@ -53,7 +53,8 @@ void DumpMeshVtk::write_snapshot(core::Simulation& sim, const std::string& path)
       if (fields_.vel)
         vel.push_back((t.node_velocity(k, 0) + t.node_velocity(k, 1) + t.node_velocity(k, 2)) /
                       3.0);
-      if (fields_.id) meshid.push_back(static_cast<double>(t.file_index(k)));
+      // LIGGGHTS 3.8 numbers a mesh's triangles from 0 in file order.
+      if (fields_.id) meshid.push_back(static_cast<double>(t.file_index(k) - 1));
       if (fields_.area) area.push_back(a);
     }
   }
@@ -67,7 +68,8 @@ void DumpMeshVtk::write_snapshot(core::Simulation& sim, const std::string& path)
   if (fields_.area) scalars.push_back({"area", area});
   if (fields_.stresscomponents) vectors.push_back({"stress", stress});
   if (fields_.vel) vectors.push_back({"v", vel});
-  mesh::write_vtk_file(path, list, scalars, vectors, "LIGGGHTS mesh/VTK export (servodem)");
+  mesh::write_vtk_file(path, list, scalars, vectors, "LIGGGHTS mesh/VTK export (servodem)",
+                       fields_.interpolate ? mesh::VtkData::points : mesh::VtkData::cells);
   index_.add(path, sim.time());
 }
 

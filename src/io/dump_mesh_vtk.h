@@ -1,11 +1,12 @@
 #pragma once
-// `dump ID group mesh/vtk N post/mesh_*.vtk [stress] [stresscomponents] [vel] [id] [area]
-// [mesh-fix-IDs…]`: the meshes as a legacy VTK unstructured grid with per-triangle data named
-// as LIGGGHTS' face output names it:
+// `dump ID group mesh/vtk N post/mesh_*.vtk [output face|interpolate] [stress]
+// [stresscomponents] [vel] [id] [area] [mesh-fix-IDs…]`: the meshes as a legacy VTK
+// unstructured grid with per-triangle data (cell data; with `output interpolate` point data,
+// each corner carrying its triangle's value) named as LIGGGHTS' face output names it:
 //   stress           → pressure, shearstress: |normal| and tangential wall force per area [Pa]
 //   stresscomponents → stress: wall force per area, 3 components [Pa]
 //   vel              → v: mean of the corner velocities [m/s]
-//   id               → meshid: 1-based triangle position in its file
+//   id               → meshid: 0-based triangle position in its file (as 3.8 writes it)
 //   area             → area [m²]
 // Stress values need `stress on` on the mesh fix: for a mesh without, they are 0 and the run
 // start warns once. Per-step patterns also get a
@@ -17,6 +18,9 @@ namespace servodem::io {
 
 struct MeshVtkFields {
   bool stress = false, stresscomponents = false, vel = false, id = false, area = false;
+  /// `output interpolate`: the fields as point data on each triangle's corners (LIGGGHTS 3.8
+  /// writes each corner its triangle's value); `output face` (default): cell data.
+  bool interpolate = false;
 };
 
 class DumpMeshVtk : public Dump {

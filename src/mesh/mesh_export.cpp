@@ -114,7 +114,7 @@ void write_stl_file(const std::string& path, std::span<const TriMesh* const> mes
 
 void write_vtk_ascii(std::ostream& os, std::span<const TriMesh* const> meshes,
                      std::span<const CellScalars> scalars, std::span<const CellVectors> vectors,
-                     const std::string& title) {
+                     const std::string& title, VtkData on) {
   const std::size_t n = total_triangles(meshes);
   for (const auto& s : scalars)
     if (s.values.size() != n)
@@ -138,28 +138,34 @@ void write_vtk_ascii(std::ostream& os, std::span<const TriMesh* const> meshes,
     out += fmt::format("3 {} {} {}\n", 3 * c, 3 * c + 1, 3 * c + 2);
   out += fmt::format("CELL_TYPES {}\n", n);
   for (std::size_t c = 0; c < n; ++c) out += "5\n";
-  if (!scalars.empty() || !vectors.empty()) out += fmt::format("CELL_DATA {}\n", n);
+  const bool points = on == VtkData::points;
+  const int repeat = points ? 3 : 1;  // a triangle's value on each of its corners
+  if (!scalars.empty() || !vectors.empty())
+    out += fmt::format("{} {}\n", points ? "POINT_DATA" : "CELL_DATA", repeat * n);
   for (const auto& s : scalars) {
     out += fmt::format("SCALARS {} double 1\nLOOKUP_TABLE default\n", s.name);
-    for (double x : s.values) {
-      put(out, x);
-      out += '\n';
-    }
+    for (double x : s.values)
+      for (int r = 0; r < repeat; ++r) {
+        put(out, x);
+        out += '\n';
+      }
   }
   for (const auto& s : vectors) {
     out += fmt::format("VECTORS {} double\n", s.name);
-    for (const Vec3& x : s.values) {
-      put3(out, x);
-      out += '\n';
-    }
+    for (const Vec3& x : s.values)
+      for (int r = 0; r < repeat; ++r) {
+        put3(out, x);
+        out += '\n';
+      }
   }
   os << out;
 }
 
 void write_vtk_file(const std::string& path, std::span<const TriMesh* const> meshes,
                     std::span<const CellScalars> scalars, std::span<const CellVectors> vectors,
-                    const std::string& title) {
-  write_file(path, [&](std::ostream& os) { write_vtk_ascii(os, meshes, scalars, vectors, title); });
+                    const std::string& title, VtkData on) {
+  write_file(path,
+             [&](std::ostream& os) { write_vtk_ascii(os, meshes, scalars, vectors, title, on); });
 }
 
 }  // namespace servodem::mesh

@@ -35,19 +35,26 @@ struct CellVectors {
   std::span<const Vec3> values;
 };
 
+/// Where the per-triangle fields go: CELL_DATA (one value per triangle, `dump mesh/vtk output
+/// face`) or POINT_DATA (each triangle's value on its three corner points, `output
+/// interpolate`: the corners are not shared, so this is what LIGGGHTS 3.8 writes for it).
+enum class VtkData { cells, points };
+
 /// Legacy VTK ASCII: `# vtk DataFile Version 2.0`, `title`, ASCII, DATASET UNSTRUCTURED_GRID,
-/// POINTS (3 per triangle), CELLS (`3 i j k`), CELL_TYPES (5), then CELL_DATA with the given
-/// SCALARS (LOOKUP_TABLE default) and VECTORS blocks. Throws std::invalid_argument if a field
-/// size differs from the triangle count.
+/// POINTS (3 per triangle), CELLS (`3 i j k`), CELL_TYPES (5), then CELL_DATA (or POINT_DATA)
+/// with the given SCALARS (LOOKUP_TABLE default) and VECTORS blocks. Throws
+/// std::invalid_argument if a field size differs from the triangle count.
 void write_vtk_ascii(std::ostream& out, std::span<const TriMesh* const> meshes,
                      std::span<const CellScalars> scalars = {},
                      std::span<const CellVectors> vectors = {},
-                     const std::string& title = "servodem mesh/VTK export");
+                     const std::string& title = "servodem mesh/VTK export",
+                     VtkData on = VtkData::cells);
 
 /// The same to a file; throws Error(ErrorKind::io) naming the file when it cannot be written.
 void write_vtk_file(const std::string& path, std::span<const TriMesh* const> meshes,
                     std::span<const CellScalars> scalars = {},
                     std::span<const CellVectors> vectors = {},
-                    const std::string& title = "servodem mesh/VTK export");
+                    const std::string& title = "servodem mesh/VTK export",
+                    VtkData on = VtkData::cells);
 
 }  // namespace servodem::mesh

@@ -143,3 +143,26 @@ TEST_CASE("legacy VTK with per-triangle data") {
     CHECK(e.message().find("No such file or directory") != std::string::npos);
   }
 }
+
+TEST_CASE("legacy VTK point data: each triangle's value on its three corners") {
+  const sm::TriMesh m(mt::grid_corners(1, 1, 1.0, 0.0));
+  const sm::TriMesh* list[] = {&m};
+  const double area[] = {0.5, 0.25};
+  const Vec3 vel[] = {{1, 0, 0}, {0, 0.25, 0}};
+  const sm::CellScalars scalars[] = {{"area", area}};
+  const sm::CellVectors vectors[] = {{"v", vel}};
+  std::ostringstream os;
+  sm::write_vtk_ascii(os, list, scalars, vectors, "t", sm::VtkData::points);
+  const std::string s = os.str();
+  const auto data = s.find("POINT_DATA 6\n");
+  REQUIRE(data != std::string::npos);
+  CHECK(s.find("CELL_DATA") == std::string::npos);
+  CHECK(s.substr(data) ==
+        "POINT_DATA 6\n"
+        "SCALARS area double 1\nLOOKUP_TABLE default\n0.5\n0.5\n0.5\n0.25\n0.25\n0.25\n"
+        "VECTORS v double\n1 0 0\n1 0 0\n1 0 0\n0 0.25 0\n0 0.25 0\n0 0.25 0\n");
+  // The geometry is the face output's.
+  std::ostringstream faces;
+  sm::write_vtk_ascii(faces, list, scalars, vectors, "t");
+  CHECK(faces.str().substr(0, faces.str().find("CELL_DATA")) == s.substr(0, data));
+}
