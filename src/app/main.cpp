@@ -23,6 +23,7 @@
 #include "interp/interpreter.h"
 #include "interp/sim_session.h"
 #include "io/data_file.h"
+#include "io/liggghts_restart.h"
 #include "io/restart.h"
 #include "script/lexer.h"
 #include "util/console.h"
@@ -112,16 +113,25 @@ int restart_tool(int argc, char** argv) {
     return exit_code::usage;
   }
   try {
-    const io::RestartFile file = io::read_restart_file(argv[2]);
-    if (info) {
-      std::fputs(io::describe_restart(file).c_str(), stdout);
-      return exit_code::success;
-    }
     Console console;
     console.set_screen(nullptr);
     core::Simulation sim(console);
-    const io::RestartMeta meta = io::restore_meta(sim, file);
-    io::restore_particles(sim, file, meta);
+    if (io::is_liggghts_restart_path(argv[2])) {
+      const io::LiggghtsRestart file = io::read_liggghts_restart(argv[2]);
+      if (info) {
+        std::fputs(io::describe_liggghts_restart(file).c_str(), stdout);
+        return exit_code::success;
+      }
+      io::restore_liggghts_restart(sim, file);
+    } else {
+      const io::RestartFile file = io::read_restart_file(argv[2]);
+      if (info) {
+        std::fputs(io::describe_restart(file).c_str(), stdout);
+        return exit_code::success;
+      }
+      const io::RestartMeta meta = io::restore_meta(sim, file);
+      io::restore_particles(sim, file, meta);
+    }
     io::write_data(sim, argv[3], std::string(interp::program_version));
     std::printf("wrote %s: %zu atoms, %d atom type(s), step %lld, box (%s) from %s\n", argv[3],
                 sim.particles.size(), sim.ntypes, static_cast<long long>(sim.step),

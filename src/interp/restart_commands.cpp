@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 
 #include "interp/sim_session.h"
@@ -91,24 +90,6 @@ std::optional<std::string> newest_matching(const std::string& given) {
     }
   }
   return best;
-}
-
-/// Whether `path` is a LIGGGHTS 3.8 restart file (its '%' form included) rather than one of
-/// servodem's; a modern LAMMPS file is an error here, anything else goes to servodem's reader,
-/// which says what is wrong with it.
-bool is_liggghts_restart(const std::string& path) {
-  if (path.find('%') != std::string::npos) return true;  // LIGGGHTS' one-file-per-processor form
-  std::ifstream in(path, std::ios::binary);
-  std::uint8_t head[32] = {};
-  in.read(reinterpret_cast<char*>(head), sizeof head);
-  const auto n = static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0));
-  if (io::looks_like_modern_lammps_restart(head, n))
-    io_error(fmt::format(
-        "restart file '{}' was written by a LAMMPS of 2014 or later; servodem reads its own "
-        "restart "
-        "files and those of LIGGGHTS-PUBLIC 3.8 (convert others with write_data and read_data)",
-        path));
-  return io::looks_like_liggghts_restart(head, n);
 }
 
 }  // namespace
@@ -212,7 +193,7 @@ void SimulationSession::cmd_read_restart(Command& c) {
   if (!restart_) restart_ = std::make_shared<RestartState>();
   RestartState& r = *restart_;
   bool liggghts = false;
-  at_location(file.span, [&] { liggghts = is_liggghts_restart(path); });
+  at_location(file.span, [&] { liggghts = io::is_liggghts_restart_path(path); });
   if (liggghts) {
     read_liggghts_restart(file, path);
     return;

@@ -409,6 +409,48 @@ bool looks_like_modern_lammps_restart(const std::uint8_t* data, std::size_t size
   return size >= sizeof magic - 1 && std::memcmp(data, magic, sizeof magic - 1) == 0;
 }
 
+bool is_liggghts_restart_path(const std::string& path) {
+  if (path.find('%') != std::string::npos) return true;
+  std::ifstream in(path, std::ios::binary);
+  std::uint8_t head[32] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  const auto n = static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0));
+  if (looks_like_modern_lammps_restart(head, n))
+    io_error(fmt::format(
+        "restart file '{}' was written by a LAMMPS of 2014 or later; servodem reads its own "
+        "restart "
+        "files and those of LIGGGHTS-PUBLIC 3.8 (convert others with write_data and read_data)",
+        path));
+  return looks_like_liggghts_restart(head, n);
+}
+
+std::string describe_liggghts_restart(const LiggghtsRestart& r) {
+  std::string out = fmt::format("LIGGGHTS restart file {}\n", r.path);
+  out += fmt::format("written by     {}\n", r.version);
+  out += fmt::format("units          {}\n", r.units);
+  out += fmt::format("step           {} (no time step size stored)\n", r.step);
+  out += fmt::format("processors     {}\n", r.nprocs);
+  std::string boundary;
+  for (std::size_t d = 0; d < 3; ++d) {
+    if (d) boundary += ' ';
+    boundary += static_cast<char>(r.boundary[d][0]);
+    boundary += static_cast<char>(r.boundary[d][1]);
+  }
+  out += fmt::format("box            ({} {} {}) to ({} {} {}), boundary {}\n", r.lo.x, r.lo.y,
+                     r.lo.z, r.hi.x, r.hi.y, r.hi.z, boundary);
+  out += fmt::format("atom types     {}\n", r.ntypes);
+  out += fmt::format("atoms          {}\n", r.natoms);
+  std::string groups;
+  for (const auto& g : r.groups) groups += (groups.empty() ? "" : " ") + (g.empty() ? "(free)" : g);
+  out += fmt::format("groups         {}\n", groups);
+  out += fmt::format("pair style     {}\n", r.pair_style.empty() ? "(none)" : r.pair_style);
+  std::string fixes;
+  for (const auto& f : r.fix_states) fixes += (fixes.empty() ? "" : ", ") + f;
+  out +=
+      fmt::format("fix states     {} (not read by servodem)\n", fixes.empty() ? "(none)" : fixes);
+  return out;
+}
+
 LiggghtsRestart parse_liggghts_restart(const std::vector<std::uint8_t>& bytes,
                                        const std::string& path, const ChunkLoader& chunks) {
   LiggghtsRestart r;

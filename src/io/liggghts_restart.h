@@ -28,6 +28,11 @@ bool looks_like_liggghts_restart(const std::uint8_t* data, std::size_t size);
 /// a layout LIGGGHTS 3.8 does not write.
 bool looks_like_modern_lammps_restart(const std::uint8_t* data, std::size_t size);
 
+/// Whether the file at `path` is a LIGGGHTS 3.8 restart file (a name with '%' is LIGGGHTS'
+/// one-file-per-processor form) rather than one of servodem's. A modern LAMMPS restart file is
+/// an io error saying so; anything else is left to servodem's reader, which says what is wrong.
+bool is_liggghts_restart_path(const std::string& path);
+
 /// One atom record of atom style granular.
 struct LiggghtsAtom {
   core::ParticleId id = 0;
@@ -73,6 +78,9 @@ LiggghtsRestart parse_liggghts_restart(const std::vector<std::uint8_t>& bytes,
 /// Reads `path`: a single file, or with '%' in the name the base file (the '%' replaced by
 /// "base") and then one file per processor (the '%' replaced by 0, 1, …).
 LiggghtsRestart read_liggghts_restart(const std::string& path);
+
+/// A text description of the file for `servodem restart-info`.
+std::string describe_liggghts_restart(const LiggghtsRestart& file);
 
 /// Sets up an empty simulation from the file: units (as LIGGGHTS, the time step returns to the
 /// unit style's default only when the units change), box and boundary, types, step, groups and

@@ -106,3 +106,23 @@ TEST_CASE("a damaged LIGGGHTS restart file stops the script at read_restart with
   CHECK(p.exit_code == 5);
   CHECK(p.err.find("cannot open restart file 'p1'") != std::string::npos);
 }
+
+TEST_CASE("restart-info and restart2data take LIGGGHTS 3.8 restart files") {
+  e2e::TempDir dir;
+  write_bytes(dir, "lg.rst", liggghts_file(2));
+  const auto info = e2e::run(dir, {"restart-info", "lg.rst"});
+  REQUIRE_MESSAGE(info.exit_code == 0, info.err);
+  CHECK(info.out.find("LIGGGHTS restart file lg.rst\n") == 0);
+  CHECK(info.out.find("step           10000 (no time step size stored)\n") != std::string::npos);
+  CHECK(info.out.find("boundary pp ff fm\n") != std::string::npos);
+  CHECK(info.out.find("groups         all (free) hot\n") != std::string::npos);
+  CHECK(info.out.find("fix states     contacthistory (contacthistory) (not read by servodem)\n") !=
+        std::string::npos);
+  const auto data = e2e::run(dir, {"restart2data", "lg.rst", "lg.data"});
+  REQUIRE_MESSAGE(data.exit_code == 0, data.err);
+  const std::string text = dir.read("lg.data");
+  CHECK(text.find("3 atoms\n2 atom types\n") != std::string::npos);
+  // The atom of id 12 (type 2, diameter 6 mm, image -1 in y) as write_data writes it.
+  CHECK(text.find("\n12 2 6.0000000000000001e-03 1.5000000000000000e+03 ") != std::string::npos);
+  CHECK(text.find(" 0 -1 0\n") != std::string::npos);
+}
