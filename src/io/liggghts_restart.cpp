@@ -514,9 +514,10 @@ void restore_liggghts_restart(core::Simulation& sim, const LiggghtsRestart& file
     sim.dt = 1e-8;
   }
   sim.step = file.step;
-  // LIGGGHTS 3.8 stores no elapsed time: `time` counts from step 0 at the current dt.
+  // LIGGGHTS 3.8 stores no elapsed time: after read_restart its `time` starts at 0 at the
+  // file's step.
   sim.atime = 0;
-  sim.atimestep = 0;
+  sim.atimestep = file.step;
   sim.ntypes = file.ntypes;
   sim.box.lo = file.lo;
   sim.box.hi = file.hi;

@@ -83,8 +83,9 @@ LiggghtsRestart read_liggghts_restart(const std::string& path);
 std::string describe_liggghts_restart(const LiggghtsRestart& file);
 
 /// Sets up an empty simulation from the file: units (as LIGGGHTS, the time step returns to the
-/// unit style's default only when the units change), box and boundary, types, step, groups and
-/// the atoms (forces are not stored: the next run computes them).
+/// unit style's default only when the units change), box and boundary, types, step (the time
+/// is 0 there, as LIGGGHTS starts it), groups and the atoms (forces are not stored: the next
+/// run computes them).
 void restore_liggghts_restart(core::Simulation& sim, const LiggghtsRestart& file);
 
 }  // namespace servodem::io

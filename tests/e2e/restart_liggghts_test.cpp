@@ -34,7 +34,7 @@ pair_coeff * *
 timestep 1e-6
 fix integr all nve/sphere
 compute hot hot ke
-thermo_style custom step atoms ke c_hot
+thermo_style custom step time atoms ke c_hot
 thermo_modify format float %.15g
 run 0
 )";
@@ -56,6 +56,8 @@ void check_run(const e2e::RunResult& r) {
   const auto& row = blocks[0].rows[0];
   CHECK(row[static_cast<std::size_t>(blocks[0].column("Step"))] == 10000);
   CHECK(row[static_cast<std::size_t>(blocks[0].column("Atoms"))] == 3);
+  // As in LIGGGHTS, the time starts at 0 at the file's step.
+  CHECK(row[static_cast<std::size_t>(blocks[0].column("Time"))] == 0);
   CHECK(row[static_cast<std::size_t>(blocks[0].column("KinEng"))] ==
         doctest::Approx(ke_of(1)).epsilon(1e-13));
   CHECK(row[static_cast<std::size_t>(blocks[0].column("c_hot"))] ==

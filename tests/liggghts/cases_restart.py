@@ -25,8 +25,9 @@ SCENE = "tests/liggghts/scenes/restart_gas"
 
 def continuation_checks():
     exact = [Series(c, rel=0.0) for c in ("Atoms", "rsum", "msum", "Lx", "Ly", "Lz", "Xlo", "Zhi")]
-    close = [Series(c, rel=1e-12, floor=1e-3) for c in ("KinEng", "rke", "cm[1]", "cm[2]",
-                                                          "cm[3]")]
+    # The time starts at 0 at the restart step in both.
+    close = [Series(c, rel=1e-12, floor=1e-3) for c in ("Time", "KinEng", "rke", "cm[1]",
+                                                          "cm[2]", "cm[3]")]
     return exact + close
 
 
