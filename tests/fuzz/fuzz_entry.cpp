@@ -14,6 +14,7 @@
 #include "core/simulation.h"
 #include "interp/interpreter.h"
 #include "interp/sim_session.h"
+#include "io/liggghts_restart.h"
 #include "io/restart.h"
 #include "mesh/mesh_io.h"
 #include "script/lexer.h"
@@ -293,6 +294,24 @@ bool parses(const std::vector<std::uint8_t>& bytes) {
   }
 }
 
+// A LIGGGHTS 3.8 restart file: parsed, described and restored into a bare simulation.
+bool liggghts_parses(const std::vector<std::uint8_t>& bytes) {
+  try {
+    const io::LiggghtsRestart file = io::parse_liggghts_restart(bytes, "fuzz.restart");
+    (void)io::describe_liggghts_restart(file);
+    Console console;
+    console.set_screen(nullptr);
+    core::Simulation sim(console);
+    io::restore_liggghts_restart(sim, file);
+    return true;
+  } catch (const Error& e) {
+    (void)e.format();
+    return false;
+  } catch (const std::exception& e) {
+    finding("internal error (exit code 70)", e.what());
+  }
+}
+
 }  // namespace
 
 void run_mesh(const std::uint8_t* data, std::size_t size) {
@@ -330,6 +349,16 @@ void run_script(const std::uint8_t* data, std::size_t size) {
 void run_restart(const std::uint8_t* data, std::size_t size) {
   sandbox().reset();
   std::vector<std::uint8_t> bytes(data, data + size);
+  // LIGGGHTS' layout has no checksums to repair: its bytes go to the reader as they are.
+  if (io::looks_like_liggghts_restart(bytes.data(), bytes.size())) {
+    if (liggghts_parses(bytes)) {
+      Sandbox::write("fuzz.restart",
+                     std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+      run_text("in.restart", restart_script());
+    }
+    sandbox().leave();
+    return;
+  }
   parses(bytes);
   repair_checksums(bytes);
   if (parses(bytes)) {

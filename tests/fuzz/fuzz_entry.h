@@ -28,7 +28,9 @@ void run_script(const std::uint8_t* data, std::size_t size);
 /// The bytes as a restart file: parsed as they are, then with every checksum repaired (so
 /// mutations reach the section readers), restored into a bare simulation, described as
 /// `servodem restart-info` does, and read by a script (`read_restart`, the servo_plate fixes
-/// redefined, two steps).
+/// redefined, two steps). Bytes in LIGGGHTS 3.8's layout (no checksums) go to that reader as
+/// they are, then through the same script (seed: corpus/restart/liggghts-2proc.rst, written
+/// from tests/unit/io/liggghts_image.h).
 void run_restart(const std::uint8_t* data, std::size_t size);
 
 /// The bytes as a mesh file: read as STL (ASCII or binary), OBJ and legacy VTK, and every
