@@ -92,8 +92,9 @@ void SimulationSession::cmd_dump_modify(Command& c) {
   if (c.args.done()) c.args.fail_expected("a dump_modify keyword");
   io::DumpSettings& s = dump->settings();
   while (!c.args.done()) {
-    const std::string kw = c.args.choice(
-        "a dump_modify keyword", {"sort", "first", "pad", "every", "flush", "append", "label"});
+    const std::string kw =
+        c.args.choice("a dump_modify keyword",
+                      {"sort", "first", "pad", "every", "flush", "append", "label", "element"});
     if (kw == "sort") {
       const script::Word& w = c.args.next("'id' or 'off'");
       if (w.text == "id")
@@ -117,6 +118,17 @@ void SimulationSession::cmd_dump_modify(Command& c) {
       s.flush = c.args.yes_no();
     } else if (kw == "append") {
       s.append = c.args.yes_no();
+    } else if (kw == "element") {
+      // One name per atom type, written in place of the type number (xyz).
+      if (s.style != "xyz")
+        c.args.fail(c.args.previous(),
+                    fmt::format("dump_modify element applies to dump xyz, not {}", s.style));
+      std::vector<std::string> names;
+      for (int t = 1; t <= sim_.ntypes; ++t)
+        names.push_back(
+            c.args.next(fmt::format("an element name for atom type {} of {}", t, sim_.ntypes))
+                .text);
+      s.elements = std::move(names);
     } else {
       s.label = c.args.next("a label").text;
     }

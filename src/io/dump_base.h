@@ -27,6 +27,8 @@ struct DumpSettings {
   bool flush = true;           ///< `dump_modify flush`: flush after each snapshot
   bool append = false;         ///< `dump_modify append yes` (single-file text dumps)
   std::string label;           ///< `dump_modify label` (ITEM: LABEL in text dumps)
+  /// `dump_modify element`: a name per atom type, written instead of the type (xyz)
+  std::vector<std::string> elements;
 };
 
 /// Whether the pattern makes one file per snapshot.

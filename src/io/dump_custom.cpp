@@ -41,6 +41,19 @@ char* put_g(char* p, double v) {
 
 char* put_int(char* p, double v) { return std::to_chars(p, p + 24, static_cast<int>(v)).ptr; }
 
+namespace {
+
+// The element name of type `v` (1-based); a type beyond the list prints as its number.
+char* put_label(char* p, double v, const std::vector<std::string>& names) {
+  const int t = static_cast<int>(v);
+  if (t < 1 || static_cast<std::size_t>(t) > names.size()) return put_int(p, v);
+  const std::string& name = names[static_cast<std::size_t>(t) - 1];
+  std::memcpy(p, name.data(), name.size());
+  return p + name.size();
+}
+
+}  // namespace
+
 void append_g(std::string& out, double v) {
   char buf[32];
   out.append(buf, put_g(buf, v));
@@ -107,20 +120,26 @@ void DumpCustom::write_snapshot(core::Simulation& sim, const std::string& path) 
     text_.append(head.data(), head.data() + head.size());
     const std::size_t ncol = columns_.size();
     std::vector<const double*> column(ncol);
-    std::vector<char> integer(ncol);
+    // How each column prints: 0 %g, 1 integer, 2 the type's element name (xyz).
+    std::vector<char> kind(ncol);
+    const std::vector<std::string>& elements = settings_.elements;
     for (std::size_t c = 0; c < ncol; ++c) {
       column[c] = values_[c].data();
-      integer[c] = columns_[c].integer;
+      kind[c] = !elements.empty() && columns_[c].name == "type" ? 2 : columns_[c].integer ? 1 : 0;
     }
     // Each row goes straight into the buffer: room for the longest row first, then the real end.
-    const std::size_t row_max = 32 * ncol + 1;
+    std::size_t longest_name = 0;
+    for (const std::string& e : elements) longest_name = std::max(longest_name, e.size());
+    const std::size_t row_max = (32 + longest_name) * ncol + 1;
     for (std::uint32_t i : selected_) {
       const std::size_t at = text_.size();
       text_.resize(at + row_max);
       char* const start_of_row = text_.data() + at;
       char* p = start_of_row;
       for (std::size_t c = 0; c < ncol; ++c) {
-        p = integer[c] ? put_int(p, column[c][i]) : put_g(p, column[c][i]);
+        p = kind[c] == 0   ? put_g(p, column[c][i])
+            : kind[c] == 1 ? put_int(p, column[c][i])
+                           : put_label(p, column[c][i], elements);
         *p++ = ' ';
       }
       if (!trailing_space_ && ncol > 0) --p;

@@ -102,3 +102,23 @@ run 5
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("expected face or interpolate") != std::string::npos);
 }
+
+TEST_CASE("dump_modify element names the types in dump xyz") {
+  e2e::TempDir dir;
+  dir.write("floor.stl", floor_stl);
+  dir.write("in.x", scene + "dump a all xyz 5 a.xyz\ndump_modify a element Glass Steel\nrun 0\n");
+  const auto r = e2e::run(dir, {"-in", "in.x"});
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  CHECK(dir.read("a.xyz") ==
+        "3\nAtoms. Timestep: 0\nSteel 0.03 0.02 0.06\nGlass -0.01 0 0.07\n"
+        "Glass -0.03 0.01 0.05\n");
+  dir.write("in.few", scene + "dump a all xyz 5 a.xyz\ndump_modify a element Glass\n");
+  const auto few = e2e::run(dir, {"-in", "in.few"});
+  CHECK(few.exit_code == 2);
+  CHECK(few.err.find("expected an element name for atom type 2 of 2") != std::string::npos);
+  dir.write("in.custom", scene + "dump a all custom 5 a.txt id type\ndump_modify a element A B\n");
+  const auto custom = e2e::run(dir, {"-in", "in.custom"});
+  CHECK(custom.exit_code == 2);
+  CHECK(custom.err.find("dump_modify element applies to dump xyz, not custom") !=
+        std::string::npos);
+}
