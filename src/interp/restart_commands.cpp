@@ -1,6 +1,8 @@
 // Restart commands: `write_restart FILE`, `restart 0|N FILE|N FILE1 FILE2`, `read_restart
 // FILE`, and the LIGGGHTS redefinition semantics: after read_restart the script defines the
 // pair style and the fixes again, and a fix with the same ID and style takes its section.
+// read_restart also takes LIGGGHTS 3.8's restart files (io/liggghts_restart.h), told apart by
+// their first bytes: atoms and box only, every fix and contact starting afresh.
 
 #include <fmt/format.h>
 #include <algorithm>
