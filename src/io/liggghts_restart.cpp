@@ -181,9 +181,11 @@ void read_header(Cursor& c, LiggghtsRestart& r) {
       codes[flag - kBoundary00] = c.i32("a boundary code");
       boundary_of(codes[flag - kBoundary00], c);
     } else if (flag == kAtomStyle) {
+      // LIGGGHTS 3.8's sphere writes the same atom record as granular.
       const std::string style = c.str("the atom style");
-      if (style != "granular")
-        c.fail(fmt::format("atom style {} (servodem reads atom style granular)", style));
+      if (style != "granular" && style != "sphere")
+        c.fail(
+            fmt::format("atom style {} (servodem reads atom styles granular and sphere)", style));
       have_style = true;
     } else if (flag == kNatoms) {
       r.natoms = c.i64("the atom count");

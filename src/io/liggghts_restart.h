@@ -33,7 +33,7 @@ bool looks_like_modern_lammps_restart(const std::uint8_t* data, std::size_t size
 /// an io error saying so; anything else is left to servodem's reader, which says what is wrong.
 bool is_liggghts_restart_path(const std::string& path);
 
-/// One atom record of atom style granular.
+/// One atom record of atom style granular (or sphere: the same record in LIGGGHTS 3.8).
 struct LiggghtsAtom {
   core::ParticleId id = 0;
   int type = 0;

@@ -67,7 +67,8 @@ inline void put_atom(Bytes& o, const Atom& a) {
 /// processors' chunks of liggghts_atoms, unless `base` (the base file of the '%' form).
 inline std::vector<std::uint8_t> liggghts_file(
     int nprocs, bool base = false,
-    const std::string& version = "Version LIGGGHTS-PUBLIC 3.8.0, compiled 2022-01-26") {
+    const std::string& version = "Version LIGGGHTS-PUBLIC 3.8.0, compiled 2022-01-26",
+    const std::string& atom_style = "granular") {
   Bytes o;
   o.flag_s(0, version);
   o.flag_i(1, 4), o.flag_i(2, 4), o.flag_i(3, 8);
@@ -78,7 +79,7 @@ inline std::vector<std::uint8_t> liggghts_file(
   o.flag_i(13, 1), o.flag_i(14, 0), o.flag_i(15, 0);
   const int codes[6] = {0, 0, 1, 1, 1, 3};  // p p, f f, f m
   for (int k = 0; k < 6; ++k) o.flag_i(16 + k, codes[k]);
-  o.flag_s(22, "granular");
+  o.flag_s(22, atom_style);
   o.flag_b(23, static_cast<std::int64_t>(liggghts_atoms.size()));
   o.flag_i(24, 2);
   for (int k = 0; k < 12; ++k) k % 3 == 0 ? o.flag_b(25 + k, 0) : o.flag_i(25 + k, 0);

@@ -67,11 +67,19 @@ std::string error_of(const std::vector<std::uint8_t>& bytes) {
 
 }  // namespace
 
-TEST_CASE("a LIGGGHTS 3.8 restart file is read field by field, in one or two chunks") {
+TEST_CASE(
+    "a LIGGGHTS 3.8 restart file is read field by field, in one or two chunks, granular or "
+    "sphere") {
   const auto one = liggghts_file(1);
   CHECK(io::looks_like_liggghts_restart(one.data(), one.size()));
   check_contents(io::parse_liggghts_restart(one, "in.rst"));
   check_contents(io::parse_liggghts_restart(liggghts_file(2), "in.rst"));
+  // Atom style sphere writes the same records.
+  check_contents(io::parse_liggghts_restart(
+      liggghts_file(1, false, "Version LIGGGHTS-PUBLIC 3.8.0", "sphere"), "in.rst"));
+  CHECK(error_of(liggghts_file(1, false, "Version LIGGGHTS-PUBLIC 3.8.0", "bond"))
+            .find("atom style bond (servodem reads atom styles granular and sphere)") !=
+        std::string::npos);
 }
 
 TEST_CASE("the '%' form: a base file and one atom file per processor") {
