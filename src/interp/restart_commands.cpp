@@ -1,6 +1,8 @@
 // Restart commands: `write_restart FILE`, `restart 0|N FILE|N FILE1 FILE2`, `read_restart
 // FILE`, and the LIGGGHTS redefinition semantics: after read_restart the script defines the
 // pair style and the fixes again, and a fix with the same ID and style takes its section.
+// read_restart also takes LIGGGHTS 3.8's restart files (io/liggghts_restart.h), told apart by
+// their first bytes: atoms and box only, every fix and contact starting afresh.
 
 #include <fmt/format.h>
 #include <algorithm>
@@ -9,6 +11,7 @@
 
 #include "interp/sim_session.h"
 #include "io/dump_base.h"
+#include "io/liggghts_restart.h"
 #include "io/restart.h"
 #include "util/error.h"
 #include "util/stop_request.h"
@@ -58,8 +61,12 @@ class PeriodicRestart : public core::StepObserver {
 };
 
 // `read_restart file.*`: the file of that pattern with the largest step (LAMMPS semantics).
-std::optional<std::string> newest_matching(const std::string& pattern) {
-  const auto star = pattern.find('*');
+// With a '%' too (LIGGGHTS' one file per processor), the base files are searched.
+std::optional<std::string> newest_matching(const std::string& given) {
+  std::string pattern = given;
+  if (const auto percent = pattern.find('%'); percent != std::string::npos)
+    pattern.replace(percent, 1, "base");
+  const auto star = given.find('*');
   const std::filesystem::path p(pattern);
   const std::filesystem::path dir =
       p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
@@ -81,7 +88,7 @@ std::optional<std::string> newest_matching(const std::string& pattern) {
     const long long step = std::stoll(digits);
     if (step > best_step) {
       best_step = step;
-      best = pattern.substr(0, star) + digits + pattern.substr(star + 1);
+      best = given.substr(0, star) + digits + given.substr(star + 1);
     }
   }
   return best;
@@ -187,6 +194,12 @@ void SimulationSession::cmd_read_restart(Command& c) {
   }
   if (!restart_) restart_ = std::make_shared<RestartState>();
   RestartState& r = *restart_;
+  bool liggghts = false;
+  at_location(file.span, [&] { liggghts = io::is_liggghts_restart_path(path); });
+  if (liggghts) {
+    read_liggghts_restart(file, path);
+    return;
+  }
   at_location(file.span, [&] {
     const io::RestartFile f = io::read_restart_file(path);
     r.meta = io::restore_meta(sim_, f);
@@ -213,6 +226,37 @@ void SimulationSession::cmd_read_restart(Command& c) {
                                sim_.box.lo.y, sim_.box.lo.z, sim_.box.hi.x, sim_.box.hi.y,
                                sim_.box.hi.z));
   console_.to_both(fmt::format("  {} atoms\n", sim_.particles.size()));
+}
+
+void SimulationSession::read_liggghts_restart(const script::Word& file, const std::string& path) {
+  RestartState& r = *restart_;
+  io::LiggghtsRestart f;
+  at_location(file.span, [&] {
+    f = io::read_liggghts_restart(path);
+    io::restore_liggghts_restart(sim_, f);
+  });
+  // Nothing for fixes to claim: every fix and the pair style start afresh.
+  r.meta = io::RestartMeta{};
+  r.meta.program_version = f.version;
+  r.meta.particles = static_cast<std::int64_t>(f.atoms.size());
+  r.path = path;
+  r.pending.clear();
+  r.pair_contacts = 0;
+  r.pair_history_size = 0;
+  pending_restart_ = true;
+  console_.to_both(
+      fmt::format("Reading restart file '{}' ({}) at step {}\n", path, f.version, sim_.step));
+  console_.to_both(fmt::format("  orthogonal box = ({} {} {}) to ({} {} {})\n", sim_.box.lo.x,
+                               sim_.box.lo.y, sim_.box.lo.z, sim_.box.hi.x, sim_.box.hi.y,
+                               sim_.box.hi.z));
+  console_.to_both(fmt::format("  {} atoms\n", sim_.particles.size()));
+  std::string states;
+  for (const std::string& s : f.fix_states) states += (states.empty() ? "" : ", ") + s;
+  console_.warning(fmt::format(
+      "restart file '{}' is LIGGGHTS': its contact history and fix states{} are not carried "
+      "over; contacts start afresh at the next run, and the time step is {} s unless the script "
+      "sets it",
+      path, states.empty() ? std::string() : " (" + states + ")", sim_.dt));
 }
 
 void SimulationSession::stop_run(const SourceSpan& at) {
