@@ -32,6 +32,8 @@ struct BasicContactGeometry {
   D delta_n = 0;      ///< overlap R_i + R_j - dist (> 0) [m]
   D r_eff = 0;        ///< R* = Ri·Rj/(Ri+Rj); walls: R_i [m]
   D m_eff = 0;        ///< m* = mi·mj/(mi+mj); walls: m_i [kg]
+  D mi = 0;           ///< mass of i (epsd rolling inertia) [kg]
+  D mj = 0;           ///< mass of j; walls: 0 [kg]
   D ci = 0;           ///< lever arm R_i - δn/2 [m]
   D cj = 0;           ///< lever arm R_j - δn/2; walls: 0 [m]
   D ri = 0;           ///< radius of i [m]
@@ -55,6 +57,8 @@ SERVODEM_FORCE_INLINE ContactGeometry wall_geometry(const Vec3& n, double delta_
   g.delta_n = delta_n;
   g.r_eff = ri;
   g.m_eff = mi;
+  g.mi = mi;
+  g.mj = 0;
   g.ci = ri - 0.5 * delta_n;
   g.cj = 0;
   g.ri = ri;

@@ -73,7 +73,7 @@ struct ContactLaw {
     Vec3Of<D> torque_i{}, torque_j{};
     Tangential::template apply<IsWall>(p, g, shear, k.kt, k.gamma_t, fn_friction, history,
                                        update_history, force, torque_i, torque_j);
-    RollingLaw<R>::template apply<IsWall, rolling_offset>(settings, p, g, k.kt, fn.elastic,
+    RollingLaw<R>::template apply<IsWall, rolling_offset>(settings, p, g, k, fn.elastic,
                                                           fn_friction, dt, history, update_history,
                                                           torque_i, torque_j);
 
@@ -103,16 +103,17 @@ decltype(auto) pick_model(ModelList<First, Rest...>, E value, F&& f) {
 
 /// Calls `f.template operator()<Law>()` with the ContactLaw that `settings` selects, e.g.
 /// `with_contact_law<false>(s, [&]<class Law>() { run_pairs<Law>(…); })`. Call it once per
-/// run (or per force pass), not per contact. Every combination of the models listed in
-/// model.h is instantiated.
+/// run (or per force pass), not per contact. Every combination of the kernels listed in
+/// model.h is instantiated (hertz/stiffness runs the hooke/stiffness kernel, epsd3 epsd's).
 template <bool IsWall, class F>
 decltype(auto) with_contact_law(const ModelSettings& settings, F&& f) {
   return detail::pick_model(
-      NormalModels{}, settings.normal, [&]<NormalModel N>() -> decltype(auto) {
+      NormalModels{}, normal_kernel(settings.normal), [&]<NormalModel N>() -> decltype(auto) {
         return detail::pick_model(
             TangentialModels{}, settings.tangential, [&]<TangentialModel T>() -> decltype(auto) {
               return detail::pick_model(
-                  RollingModels{}, settings.rolling, [&]<RollingModel R>() -> decltype(auto) {
+                  RollingModels{}, rolling_kernel(settings.rolling),
+                  [&]<RollingModel R>() -> decltype(auto) {
                     return detail::pick_model(
                         CohesionModels{}, settings.cohesion,
                         [&]<CohesionModel C>() -> decltype(auto) {

@@ -25,12 +25,20 @@ struct TypePairMatrix {
 /// Everything the script supplied for the contact laws, before checking. Per-type vectors are
 /// indexed by type-1; an empty vector or matrix means the property was not defined.
 struct MaterialProperties {
-  std::vector<double> youngs_modulus;        ///< `youngsModulus` per type [Pa]
-  std::vector<double> poisson_ratio;         ///< `poissonsRatio` per type [-]
-  TypePairMatrix restitution;                ///< `coefficientRestitution` [-]
-  TypePairMatrix friction;                   ///< `coefficientFriction` μ [-]
-  TypePairMatrix rolling_friction;           ///< `coefficientRollingFriction` μ_r [-]
-  TypePairMatrix cohesion_energy_density;    ///< `cohesionEnergyDensity` k_coh [J/m^3]
+  std::vector<double> youngs_modulus;      ///< `youngsModulus` per type [Pa]
+  std::vector<double> poisson_ratio;       ///< `poissonsRatio` per type [-]
+  TypePairMatrix restitution;              ///< `coefficientRestitution` [-]
+  TypePairMatrix friction;                 ///< `coefficientFriction` μ [-]
+  TypePairMatrix rolling_friction;         ///< `coefficientRollingFriction` μ_r [-]
+  TypePairMatrix cohesion_energy_density;  ///< `cohesionEnergyDensity` k_coh [J/m^3]
+  /// `coefficientRollingViscousDamping` η_r (epsd, epsd3) [-]
+  TypePairMatrix rolling_viscous_damping;
+  bool has_rolling_stiffness = false;  ///< `rollingStiffness` defined (epsd3)
+  double rolling_stiffness = 0.0;      ///< `rollingStiffness`: kr = it·kn·μr²·R*² (epsd3) [-]
+  /// hooke/stiffness, hertz/stiffness: `kn`, `kt` (hooke [N/m], hertz [N/m^2]), and `gamman`,
+  /// `gammat` (hooke [1/s], hertz [1/(m s)]) or, with absolute_damping, `gamman_abs`,
+  /// `gammat_abs` (hooke [kg/s]).
+  TypePairMatrix kn, kt, gamman, gammat;
   bool has_characteristic_velocity = false;  ///< `characteristicVelocity` defined
   double characteristic_velocity = 0.0;      ///< `characteristicVelocity` V [m/s] (hooke)
   bool soft_particles = false;               ///< `soft_particles yes`: allow Y < 5e6 Pa
@@ -57,6 +65,14 @@ struct PairCoeffs {
   double hooke_v2 = 0.0;
   /// hooke: -2β (≥ 0), so γn = hooke_damp·sqrt(m*·kn) [-]
   double hooke_damp = 0.0;
+  /// hooke/stiffness, hertz/stiffness: the script's kn, kt, gamman, gammat (units as
+  /// MaterialProperties::kn …), used as given.
+  double stiff_kn = 0.0, stiff_kt = 0.0, stiff_gamma_n = 0.0, stiff_gamma_t = 0.0;
+  /// epsd, epsd3: kr = roll_stiffness·kn·μr²·R*² (2.25 for epsd, `rollingStiffness` for
+  /// epsd3) [-]
+  double roll_stiffness = 0.0;
+  /// epsd, epsd3: `coefficientRollingViscousDamping` η_r, Cr = η_r·2·sqrt(I·kr) [-]
+  double roll_visc = 0.0;
 };
 
 /// Coefficients of one type pair computed from the raw per-type values; no range checks.

@@ -1,5 +1,6 @@
 #pragma once
-// Normal sub-models of the contact law (`model hertz|hooke`), on one contact (double) or two
+// Normal sub-models of the contact law (`model hertz|hooke|hooke/stiffness|hertz/stiffness`),
+// on one contact (double) or two
 // (Pd2 lanes): the stiffness and damping of a touching contact, then the normal force.
 // A new normal model is one NormalLaw specialisation here, its NormalModel value and its word.
 
@@ -64,6 +65,41 @@ struct NormalLaw<NormalModel::hooke> {
     k.gamma_n = coef(p, &PairCoeffs::hooke_damp) * lane_sqrt(g.m_eff * k.kn);
     k.gamma_t = settings.tangential_damping ? k.gamma_n : D(0.0);
     shear.length();
+    return k;
+  }
+};
+
+/// hooke/stiffness and hertz/stiffness: the script's kn, kt, gamman, gammat per type pair.
+/// hooke/stiffness: kn, kt as given, γ = m*·gamma (absolute_damping: γ = gamma_abs).
+/// hertz/stiffness: each times sqrt(R*·δn), γ = sqrt(R*·δn)·m*·gamma. `settings.normal` says
+/// which (a run-constant branch: the two share this kernel, see model.h).
+template <>
+struct NormalLaw<NormalModel::hooke_stiffness> {
+  template <class D, class Coeffs, class Shear>
+  static SERVODEM_FORCE_INLINE NormalStiffness<D> stiffness(const ModelSettings& settings,
+                                                            const Coeffs& p,
+                                                            const BasicContactGeometry<D>& g,
+                                                            Shear& shear) {
+    NormalStiffness<D> k;
+    const D kn = coef(p, &PairCoeffs::stiff_kn);
+    const D kt = coef(p, &PairCoeffs::stiff_kt);
+    const D gamma_n = coef(p, &PairCoeffs::stiff_gamma_n);
+    const D gamma_t = coef(p, &PairCoeffs::stiff_gamma_t);
+    if (settings.normal == NormalModel::hertz_stiffness) {
+      const D poly = shear.root_and_length(g.r_eff * g.delta_n);
+      const D poly_m = poly * g.m_eff;
+      k.kn = poly * kn;
+      k.kt = poly * kt;
+      k.gamma_n = poly_m * gamma_n;
+      k.gamma_t = poly_m * gamma_t;
+    } else {
+      shear.length();
+      k.kn = kn;
+      k.kt = kt;
+      k.gamma_n = settings.absolute_damping ? gamma_n : g.m_eff * gamma_n;
+      k.gamma_t = settings.absolute_damping ? gamma_t : g.m_eff * gamma_t;
+    }
+    if (!settings.tangential_damping) k.gamma_t = D(0.0);
     return k;
   }
 };

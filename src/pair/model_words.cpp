@@ -27,16 +27,22 @@ struct ModelWord {
   E model;
 };
 
-constexpr ModelWord<NormalModel> normal_words[] = {{"hertz", NormalModel::hertz},
-                                                   {"hooke", NormalModel::hooke}};
+constexpr ModelWord<NormalModel> normal_words[] = {
+    {"hertz", NormalModel::hertz},
+    {"hooke", NormalModel::hooke},
+    {"hertz/stiffness", NormalModel::hertz_stiffness},
+    {"hooke/stiffness", NormalModel::hooke_stiffness}};
 constexpr ModelWord<TangentialModel> tangential_words[] = {
     {"no_history", TangentialModel::no_history},
     {"history", TangentialModel::history},
     {"off", TangentialModel::off}};
-constexpr ModelWord<CohesionModel> cohesion_words[] = {{"off", CohesionModel::off},
-                                                       {"sjkr", CohesionModel::sjkr}};
-constexpr ModelWord<RollingModel> rolling_words[] = {
-    {"off", RollingModel::off}, {"cdt", RollingModel::cdt}, {"epsd2", RollingModel::epsd2}};
+constexpr ModelWord<CohesionModel> cohesion_words[] = {
+    {"off", CohesionModel::off}, {"sjkr", CohesionModel::sjkr}, {"sjkr2", CohesionModel::sjkr2}};
+constexpr ModelWord<RollingModel> rolling_words[] = {{"off", RollingModel::off},
+                                                     {"cdt", RollingModel::cdt},
+                                                     {"epsd", RollingModel::epsd},
+                                                     {"epsd2", RollingModel::epsd2},
+                                                     {"epsd3", RollingModel::epsd3}};
 
 /// Reads one of the table's words and returns its model.
 template <class E, std::size_t K>
@@ -53,7 +59,8 @@ E choose_model(script::ArgReader& args, std::string_view what, const ModelWord<E
 
 ModelSettings parse_model_words(script::ArgReader& args) {
   ModelSettings s;
-  if (!args.accept("model")) args.fail_expected("'model' followed by hertz or hooke");
+  if (!args.accept("model"))
+    args.fail_expected("'model' followed by hertz, hooke, hertz/stiffness or hooke/stiffness");
   s.normal = choose_model(args, "a normal model", normal_words);
   while (!args.done()) {
     if (args.accept("tangential")) {
@@ -73,8 +80,8 @@ ModelSettings parse_model_words(script::ArgReader& args) {
 
 const std::vector<std::string>& model_setting_names() {
   static const std::vector<std::string> names{
-      "tangential_damping", "limitForce",     "ktToKnUser",    "torsionTorque",
-      "tangential_reduce",  "soft_particles", "hard_particles"};
+      "tangential_damping", "limitForce",     "ktToKnUser",     "torsionTorque",
+      "tangential_reduce",  "soft_particles", "hard_particles", "absolute_damping"};
   return names;
 }
 
@@ -100,8 +107,13 @@ int parse_model_settings(script::ArgReader& args, ModelSettings& s,
       target = &s.soft_particles;
     else if (word == "hard_particles")
       target = &s.hard_particles;
+    else if (word == "absolute_damping")
+      target = &s.absolute_damping;
     else
       break;
+    // LIGGGHTS registers absolute_damping with hooke/stiffness only (hertz/stiffness has none).
+    if (target == &s.absolute_damping && s.normal != NormalModel::hooke_stiffness)
+      args.fail(args.peek(), "absolute_damping is a setting of model hooke/stiffness only");
     args.next("a setting");
     const std::string value =
         args.choice("'on' or 'off' ('yes' or 'no')", {"on", "off", "yes", "no"});
@@ -173,15 +185,33 @@ contact::MaterialTable build_materials(const core::Simulation& sim, const ModelS
                                        const std::string& caller) {
   const int ntypes = sim.ntypes;
   contact::MaterialProperties props;
-  props.youngs_modulus = per_type(sim, "youngsModulus", ntypes, caller, true);
-  props.poisson_ratio = per_type(sim, "poissonsRatio", ntypes, caller, true);
-  props.restitution = per_pair(sim, "coefficientRestitution", ntypes, caller, true);
   props.friction = per_pair(sim, "coefficientFriction", ntypes, caller,
                             settings.tangential != TangentialModel::off);
   props.rolling_friction = per_pair(sim, "coefficientRollingFriction", ntypes, caller,
                                     settings.rolling != RollingModel::off);
   props.cohesion_energy_density = per_pair(sim, "cohesionEnergyDensity", ntypes, caller,
                                            settings.cohesion != CohesionModel::off);
+  const bool epsd =
+      settings.rolling == RollingModel::epsd || settings.rolling == RollingModel::epsd3;
+  props.rolling_viscous_damping =
+      per_pair(sim, "coefficientRollingViscousDamping", ntypes, caller, epsd);
+  if (settings.rolling == RollingModel::epsd3) {
+    const core::GlobalProperty* k =
+        find_checked(sim, "rollingStiffness", {"scalar"}, "scalar …", caller, true);
+    props.has_rolling_stiffness = true;
+    props.rolling_stiffness = k->values.empty() ? 0.0 : k->values[0];
+  }
+  if (contact::is_stiffness_model(settings.normal)) {
+    const bool abs = settings.absolute_damping;
+    props.kn = per_pair(sim, "kn", ntypes, caller, true);
+    props.kt = per_pair(sim, "kt", ntypes, caller, true);
+    props.gamman = per_pair(sim, abs ? "gamman_abs" : "gamman", ntypes, caller, true);
+    props.gammat = per_pair(sim, abs ? "gammat_abs" : "gammat", ntypes, caller, true);
+  } else {
+    props.youngs_modulus = per_type(sim, "youngsModulus", ntypes, caller, true);
+    props.poisson_ratio = per_type(sim, "poissonsRatio", ntypes, caller, true);
+    props.restitution = per_pair(sim, "coefficientRestitution", ntypes, caller, true);
+  }
   if (const core::GlobalProperty* v = sim.find_property("characteristicVelocity")) {
     props.has_characteristic_velocity = true;
     props.characteristic_velocity = v->values.empty() ? 0.0 : v->values[0];

@@ -126,6 +126,8 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
       const Pd2 radsum = ri + rj;
       g.r_eff = (ri * rj) / radsum;
       g.m_eff = (mi * mj) / (mi + mj);
+      g.mi = mi;
+      g.mj = mj;
       const Pd2 dist = lane_sqrt(rsq);
       const Pd2 inv = 1.0 / dist;
       g.n = d * inv;

@@ -125,7 +125,7 @@ set atom 1 diameter -1
      R"X(in.13:1:23: error: expected a normal model after 'model', got 'hertzz', did you mean 'hertz'?
 pair_style gran model hertzz
                       ^~~~~~
-note: allowed: hertz, hooke
+note: allowed: hertz, hooke, hertz/stiffness, hooke/stiffness
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box

@@ -38,6 +38,8 @@ ContactGeometry random_geometry(std::mt19937_64& rng) {
   ContactGeometry g;
   g.r_eff = ri * rj / (ri + rj);
   g.m_eff = mi * mj / (mi + mj);
+  g.mi = mi;
+  g.mj = mj;
   g.n = d;
   g.delta_n = ri + rj - dist;
   g.ci = ri - 0.5 * g.delta_n;
@@ -60,6 +62,8 @@ BasicContactGeometry<Pd2> pack(const ContactGeometry& a, const ContactGeometry& 
   g.delta_n = Pd2(a.delta_n, b.delta_n);
   g.r_eff = Pd2(a.r_eff, b.r_eff);
   g.m_eff = Pd2(a.m_eff, b.m_eff);
+  g.mi = Pd2(a.mi, b.mi);
+  g.mj = Pd2(a.mj, b.mj);
   g.ci = Pd2(a.ci, b.ci);
   g.cj = Pd2(a.cj, b.cj);
   g.ri = Pd2(a.ri, b.ri);
@@ -78,11 +82,13 @@ struct Case {
 
 std::vector<Case> all_cases() {
   std::vector<Case> cases;
-  for (NormalModel nm : {NormalModel::hertz, NormalModel::hooke})
+  for (NormalModel nm : {NormalModel::hertz, NormalModel::hooke, NormalModel::hooke_stiffness,
+                         NormalModel::hertz_stiffness})
     for (TangentialModel tm :
          {TangentialModel::off, TangentialModel::no_history, TangentialModel::history})
-      for (RollingModel rm : {RollingModel::off, RollingModel::cdt, RollingModel::epsd2})
-        for (CohesionModel cm : {CohesionModel::off, CohesionModel::sjkr})
+      for (RollingModel rm : {RollingModel::off, RollingModel::cdt, RollingModel::epsd2,
+                              RollingModel::epsd, RollingModel::epsd3})
+        for (CohesionModel cm : {CohesionModel::off, CohesionModel::sjkr, CohesionModel::sjkr2})
           for (int flags = 0; flags < 4; ++flags) {
             ModelSettings s;
             s.normal = nm;
@@ -94,6 +100,7 @@ std::vector<Case> all_cases() {
             s.torsion_torque = flags & 2;
             s.tangential_reduce = flags & 1;
             s.kt_to_kn_user = flags & 2;
+            s.absolute_damping = flags & 1;
             cases.push_back({"normal " + std::to_string(int(nm)) + " tangential " +
                                  std::to_string(int(tm)) + " rolling " + std::to_string(int(rm)) +
                                  " cohesion " + std::to_string(int(cm)) + " flags " +
@@ -115,11 +122,19 @@ TEST_CASE("two-lane contact law: each lane is the scalar law's bits") {
       constexpr int hs = Law::history_size;
       for (int trial = 0; trial < 200; ++trial) {
         // Two type pairs: the lanes read different coefficients.
-        const std::array<PairCoeffs, 2> coeffs{
+        std::array<PairCoeffs, 2> coeffs{
             make_pair_coeffs(5e6 + 1e8 * u(rng), 0.3 * u(rng), 2e7, 0.25, 0.2 + 0.7 * u(rng),
                              u(rng), 0.3 * u(rng), 1e5 * u(rng), 1.0),
             make_pair_coeffs(1e7, 0.3, 3e7 + 1e8 * u(rng), 0.2, 0.9, 0.1 * u(rng), 0.1,
                              3e5 * u(rng), 0.5)};
+        for (PairCoeffs& pc : coeffs) {  // the /stiffness and epsd coefficients
+          pc.stiff_kn = 1e3 + 1e4 * u(rng);
+          pc.stiff_kt = 1e3 * u(rng);
+          pc.stiff_gamma_n = 100.0 * u(rng);
+          pc.stiff_gamma_t = 50.0 * u(rng);
+          pc.roll_stiffness = 0.5 + 2.0 * u(rng);
+          pc.roll_visc = u(rng);
+        }
         const ContactGeometry g0 = random_geometry(rng), g1 = random_geometry(rng);
         // History: fresh, small or large against the Coulomb cap (both branches).
         std::array<double, 6> h0{}, h1{};

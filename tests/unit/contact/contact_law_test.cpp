@@ -191,7 +191,13 @@ TEST_CASE("swapping i and j negates the force bit for bit, for every pair law") 
   auto random_vec = [&](double scale) {
     return Vec3{uniform(-scale, scale), uniform(-scale, scale), uniform(-scale, scale)};
   };
-  const PairCoeffs p = make_pair_coeffs(7e7, 0.3, 2e8, 0.25, 0.37, 0.41, 0.13, 3e4, 1.3);
+  PairCoeffs p = make_pair_coeffs(7e7, 0.3, 2e8, 0.25, 0.37, 0.41, 0.13, 3e4, 1.3);
+  p.stiff_kn = 2e3;  // hooke/stiffness [N/m], read as [N/m^2] by hertz/stiffness
+  p.stiff_kt = 7e2;
+  p.stiff_gamma_n = 30.0;
+  p.stiff_gamma_t = 11.0;
+  p.roll_stiffness = 1.7;
+  p.roll_visc = 0.4;
   int compared = 0;
   for (int sample = 0; sample < 40; ++sample) {
     const double ri = uniform(0.002, 0.01), rj = uniform(0.002, 0.01);
@@ -207,6 +213,8 @@ TEST_CASE("swapping i and j negates the force bit for bit, for every pair law") 
     g.delta_n = ri + rj - dist;
     g.r_eff = ri * rj / (ri + rj);
     g.m_eff = mi * mj / (mi + mj);
+    g.mi = mi;
+    g.mj = mj;
     g.ci = ri - 0.5 * g.delta_n;
     g.cj = rj - 0.5 * g.delta_n;
     g.ri = ri;
@@ -219,15 +227,18 @@ TEST_CASE("swapping i and j negates the force bit for bit, for every pair law") 
     h.n = -g.n;
     std::swap(h.ci, h.cj);
     std::swap(h.ri, h.rj);
+    std::swap(h.mi, h.mj);
     h.v_rel = -g.v_rel;
     std::swap(h.omega_i, h.omega_j);
     double hist0[6];
     for (double& v : hist0) v = uniform(-1e-5, 1e-5);
-    for (NormalModel nm : {NormalModel::hertz, NormalModel::hooke})
+    for (NormalModel nm : {NormalModel::hertz, NormalModel::hooke, NormalModel::hooke_stiffness,
+                           NormalModel::hertz_stiffness})
       for (TangentialModel tm :
            {TangentialModel::off, TangentialModel::no_history, TangentialModel::history})
-        for (RollingModel rm : {RollingModel::off, RollingModel::cdt, RollingModel::epsd2})
-          for (CohesionModel cm : {CohesionModel::off, CohesionModel::sjkr})
+        for (RollingModel rm : {RollingModel::off, RollingModel::cdt, RollingModel::epsd2,
+                                RollingModel::epsd, RollingModel::epsd3})
+          for (CohesionModel cm : {CohesionModel::off, CohesionModel::sjkr, CohesionModel::sjkr2})
             for (bool reduce : {false, true}) {
               ModelSettings s;
               s.normal = nm;
@@ -256,7 +267,7 @@ TEST_CASE("swapping i and j negates the force bit for bit, for every pair law") 
               ++compared;
             }
   }
-  CHECK(compared == 40 * 72);
+  CHECK(compared == 40 * 360);
 }
 
 namespace {

@@ -154,3 +154,54 @@ TEST_CASE("missing or short properties") {
   CHECK(build_error(m, hooke) ==
         "characteristicVelocity >= 1e-2 required for SI units (have 0.001)");
 }
+
+TEST_CASE("the /stiffness models read kn, kt, gamman, gammat and no elastic constants") {
+  ModelSettings s;
+  s.normal = NormalModel::hooke_stiffness;
+  s.tangential = TangentialModel::history;
+  MaterialProperties m;  // no youngsModulus, poissonsRatio or coefficientRestitution
+  m.friction = matrix(2, {0.5, 0.4, 0.4, 0.3});
+  m.kn = matrix(2, {1e3, 2e3, 2e3, 3e3});
+  m.kt = matrix(2, {4e2, 5e2, 5e2, 6e2});
+  m.gamman = matrix(2, {10, 20, 20, 30});
+  m.gammat = matrix(2, {1, 2, 2, 3});
+  const MaterialTable t = MaterialTable::build(m, s, 2, "pair gran");
+  CHECK(t.pair(1, 2).stiff_kn == 2e3);
+  CHECK(t.pair(2, 2).stiff_kt == 6e2);
+  CHECK(t.pair(2, 1).stiff_gamma_n == 20);
+  CHECK(t.pair(1, 1).stiff_gamma_t == 1);
+  CHECK(t.pair(1, 2).mu == 0.4);
+
+  m.gamman = {};
+  CHECK(build_error(m, s) ==
+        "Could not locate a fix/property storing value(s) for gamman as requested by pair gran.");
+  s.absolute_damping = true;  // the same table under the _abs names
+  CHECK(build_error(m, s) ==
+        "Could not locate a fix/property storing value(s) for gamman_abs as requested by pair "
+        "gran.");
+  s.normal = NormalModel::hertz_stiffness;
+  m.kn = {};
+  CHECK(build_error(m, s) ==
+        "Could not locate a fix/property storing value(s) for kn as requested by pair gran.");
+}
+
+TEST_CASE("epsd and epsd3 need the rolling damping, epsd3 a rollingStiffness >= 1 in SI") {
+  ModelSettings s = full_models();
+  s.rolling = RollingModel::epsd;
+  MaterialProperties m = two_types();
+  CHECK(build_error(m, s) ==
+        "Could not locate a fix/property storing value(s) for coefficientRollingViscousDamping "
+        "as requested by pair gran.");
+  m.rolling_viscous_damping = matrix(2, {0.3, 0.2, 0.2, 0.1});
+  CHECK(MaterialTable::build(m, s, 2, "pair gran").pair(1, 2).roll_stiffness == 2.25);
+  CHECK(MaterialTable::build(m, s, 2, "pair gran").pair(1, 2).roll_visc == 0.2);
+  s.rolling = RollingModel::epsd3;
+  CHECK(build_error(m, s) ==
+        "Could not locate a fix/property storing value(s) for rollingStiffness as requested by "
+        "pair gran.");
+  m.has_rolling_stiffness = true;
+  m.rolling_stiffness = 0.8;
+  CHECK(build_error(m, s) == "rollingStiffness >= 1 required for SI units (have 0.8)");
+  m.rolling_stiffness = 1.6;
+  CHECK(MaterialTable::build(m, s, 2, "pair gran").pair(2, 2).roll_stiffness == 1.6);
+}

@@ -45,6 +45,8 @@ bool contact_geometry(const Sphere& a, const Sphere& b, ContactGeometry& g, doub
     g.delta_n = overlap;
     g.r_eff = a.r;
     g.m_eff = a.m;
+    g.mi = a.m;
+    g.mj = 0.0;
     g.ci = a.r - 0.5 * overlap;
     g.cj = 0.0;
     g.ri = a.r;
@@ -61,6 +63,8 @@ bool contact_geometry(const Sphere& a, const Sphere& b, ContactGeometry& g, doub
     g.delta_n = overlap;
     g.r_eff = a.r * b.r / (a.r + b.r);
     g.m_eff = a.m * b.m / (a.m + b.m);
+    g.mi = a.m;
+    g.mj = b.m;
     g.ci = a.r - 0.5 * overlap;
     g.cj = b.r - 0.5 * overlap;
     g.ri = a.r;
