@@ -4,6 +4,10 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
+
+#include <sys/stat.h>
 
 #include "script/style_table.h"
 #include "util/error.h"
@@ -364,10 +368,42 @@ void Interpreter::cmd_next(Command& c) {
   if (variables_.next(c.args)) skip_next_jump_ = true;
 }
 
+// `shell cd DIR` and `shell mkdir DIR...` are done here, without starting a program; every
+// other use of `shell` would run one, which a script must not make servodem do. `cd` moves the
+// process's working directory, so every later relative path (include, log, dumps, read_data,
+// restart files) resolves from there, as in LIGGGHTS. LIGGGHTS 3.8 ignores a failed cd or
+// mkdir; servodem stops at the word, since the script would go on writing elsewhere.
 void Interpreter::cmd_shell(Command& c) {
-  script_error(
-      c.name.span,
-      "the shell command is not supported: servodem does not run programs named in scripts");
+  const script::Word& sub = c.args.next("'cd' or 'mkdir' after 'shell'");
+  if (sub.text == "cd") {
+    const script::Word& dir = c.args.next("a directory after 'shell cd'");
+    c.args.expect_end();
+    std::error_code ec;
+    std::filesystem::current_path(dir.text, ec);
+    if (ec)
+      script_error(dir.span, fmt::format("shell cd: cannot change to directory '{}': {}", dir.text,
+                                         ec.message()));
+    return;
+  }
+  if (sub.text == "mkdir") {
+    if (c.args.done()) c.args.fail_expected("a directory after 'shell mkdir'");
+    while (!c.args.done()) {
+      const script::Word& dir = c.args.next("a directory");
+      // rwxr-x---, the mode LIGGGHTS creates directories with; an existing one is fine.
+      if (::mkdir(dir.text.c_str(), S_IRWXU | S_IRGRP | S_IXGRP) == 0) continue;
+      const int err = errno;
+      std::error_code ec;
+      if (err == EEXIST && std::filesystem::is_directory(dir.text, ec)) continue;
+      script_error(dir.span,
+                   fmt::format("shell mkdir: cannot create directory '{}': {}", dir.text,
+                               err == EEXIST ? "a file of that name exists" : std::strerror(err)));
+    }
+    return;
+  }
+  script_error(sub.span,
+               fmt::format("'shell {}' is not supported: servodem does not run programs named in "
+                           "scripts; it does 'shell cd DIR' and 'shell mkdir DIR...' itself",
+                           sub.text));
 }
 
 }  // namespace servodem::interp

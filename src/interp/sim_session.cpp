@@ -84,6 +84,7 @@ void SimulationSession::register_commands() {
       {"unfix", &SimulationSession::cmd_unfix, false},
       {"fix_modify", &SimulationSession::cmd_fix_modify, true},
       {"compute", &SimulationSession::cmd_compute, true},
+      {"compute_modify", &SimulationSession::cmd_compute_modify, true},
       {"uncompute", &SimulationSession::cmd_uncompute, true},
       {"thermo", &SimulationSession::cmd_thermo, true},
       {"thermo_style", &SimulationSession::cmd_thermo_style, true},

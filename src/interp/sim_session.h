@@ -70,6 +70,7 @@ class SimulationSession {
   void cmd_unfix(Command& c);
   void cmd_fix_modify(Command& c);
   void cmd_compute(Command& c);
+  void cmd_compute_modify(Command& c);
   void cmd_uncompute(Command& c);
 
   // thermo and run commands (run_commands.cpp)

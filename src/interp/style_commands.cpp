@@ -1,4 +1,5 @@
-// The style commands: pair_style, pair_coeff, fix, unfix, fix_modify, compute, uncompute.
+// The style commands: pair_style, pair_coeff, fix, unfix, fix_modify, compute, compute_modify,
+// uncompute.
 
 #include <fmt/format.h>
 
@@ -148,6 +149,44 @@ void SimulationSession::cmd_uncompute(Command& c) {
       return;
     }
   c.args.fail(id, fmt::format("could not find compute ID '{}' to delete", id.text));
+}
+
+// LIGGGHTS 3.8's compute_modify keywords are `extra N` and `dynamic yes|no`; they set the
+// degrees of freedom of a temperature compute, and servodem has none (no thermo temp), so
+// they are checked and otherwise change nothing. `thermo_temp` is the compute LIGGGHTS makes
+// for thermo output: changing it warns there, and here.
+void SimulationSession::cmd_compute_modify(Command& c) {
+  const script::Word& id = c.args.next("a compute ID");
+  bool found = id.text == "thermo_temp";
+  std::vector<std::string> ids{"thermo_temp"};
+  for (const auto& compute : sim_.computes) {
+    found = found || compute->id == id.text;
+    ids.push_back(compute->id);
+  }
+  if (!found)
+    c.args.fail(id, fmt::format("could not find compute ID '{}' to modify{}", id.text,
+                                did_you_mean(id.text, ids)));
+  if (id.text == "thermo_temp")
+    console_.warning_at(id.span,
+                        "thermo_temp, the temperature compute of LIGGGHTS' thermo output, is "
+                        "deprecated there and due to be removed; servodem prints no temperature, "
+                        "so this changes nothing");
+  if (c.args.done()) c.args.fail_expected("a compute_modify keyword (extra, dynamic)");
+  while (!c.args.done()) {
+    const script::Word& key = c.args.next("a compute_modify keyword (extra, dynamic)");
+    if (key.text == "extra") {
+      c.args.number("the number of extra degrees of freedom");
+    } else if (key.text == "dynamic" || key.text == "dynamic/dof") {
+      c.args.yes_no();
+      if (key.text == "dynamic/dof")
+        console_.warning_at(key.span,
+                            "servodem extension: LIGGGHTS 3.8 rejects 'dynamic/dof' (a later "
+                            "LAMMPS name); write 'dynamic', which both programs read");
+    } else {
+      c.args.fail(key, fmt::format("unknown compute_modify keyword '{}'{}", key.text,
+                                   did_you_mean(key.text, {"extra", "dynamic", "dynamic/dof"})));
+    }
+  }
 }
 
 }  // namespace servodem::interp

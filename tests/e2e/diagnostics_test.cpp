@@ -296,7 +296,7 @@ note: allowed: custom, custom/vtk, mesh/stl, mesh/vtk
      R"X(in.32:1:1: error: LIGGGHTS 3.8 has 'delete_atoms'; servodem does not yet
 delete_atoms group all
 ^~~~~~~~~~~~
-note: allowed: atom_modify, atom_style, boundary, comm_modify, communicate, compute, create_atoms, create_box, dump, dump_modify, echo, fix, fix_modify, group, hard_particles, if, include, jump, label, log, neigh_modify, neighbor, newton, next, pair_coeff, pair_style, print, processors, quit, read_data, read_restart, region, reset_timestep, restart, run, set, shell, soft_particles, thermo, thermo_log, thermo_modify, thermo_style, timestep, uncompute, undump, unfix, units, variable, velocity, write_data, write_restart
+note: allowed: atom_modify, atom_style, boundary, comm_modify, communicate, compute, compute_modify, create_atoms, create_box, dump, dump_modify, echo, fix, fix_modify, group, hard_particles, if, include, jump, label, log, neigh_modify, neighbor, newton, next, pair_coeff, pair_style, print, processors, quit, read_data, read_restart, region, reset_timestep, restart, run, set, shell, soft_particles, thermo, thermo_log, thermo_modify, thermo_style, timestep, uncompute, undump, unfix, units, variable, velocity, write_data, write_restart
 )X"},
 };
 }  // namespace

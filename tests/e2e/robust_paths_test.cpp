@@ -106,6 +106,6 @@ TEST_CASE("shell is refused: scripts come from other people") {
   dir.write("in.x", "shell touch pwned\n");
   const e2e::RunResult r = e2e::run(dir, {"-in", "in.x", "-log", "none"});
   CHECK(r.exit_code == 2);
-  CHECK(r.err.find("the shell command is not supported") != std::string::npos);
+  CHECK(r.err.find("'shell touch' is not supported") != std::string::npos);
   CHECK(!dir.exists("pwned"));
 }

@@ -8,7 +8,7 @@ sum, which can pass through zero). With -np 2 LIGGGHTS sums the same few forces 
 is held to 1e-6.
 """
 
-from checks import Case, Last, Series
+from checks import Case, Files, Last, Lines, Series
 
 _FOLDER = "tests/liggghts/scenes/contact"
 
@@ -34,3 +34,11 @@ CASES = [
     _impact("contact_rolling_epsd3", "in.epsd3"),
     _impact("contact_cohesion_sjkr2", "in.sjkr2"),
 ]
+
+# shell mkdir/cd and compute_modify: the same files land in the same folders, the run agrees.
+CASES.append(
+    Case("shell_cd_mkdir_compute_modify", "in.shell", folder=_FOLDER,
+         vars={"nsteps": 2000, "every": 100},
+         checks=[Series("KinEng", rel=1e-8, mpi=False), Series("KinEng", rel=1e-6),
+                 Files("post/dumps/d*.txt"), Files("post/printed.txt"),
+                 Files("back.txt"), Lines(r"^(in post|back)$")]))

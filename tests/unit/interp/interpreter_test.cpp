@@ -252,10 +252,10 @@ TEST_CASE("script errors with their full messages") {
         "note: allowed: comm_modify, communicate, echo, fix, if, include, jump, label, log, next, "
         "print, processors, quit, run, shell, thermo, units, variable\n");
   CHECK(h.error("shell rm -rf x\n") ==
-        "in.main:1:1: error: the shell command is not supported: servodem does not run programs "
-        "named in scripts\n"
+        "in.main:1:7: error: 'shell rm' is not supported: servodem does not run programs named "
+        "in scripts; it does 'shell cd DIR' and 'shell mkdir DIR...' itself\n"
         "shell rm -rf x\n"
-        "^~~~~\n");
+        "      ^~\n");
   CHECK(h.error("variable i loop 0\n") ==
         "in.main:1:17: error: loop count must be at least 1, got 0\n"
         "variable i loop 0\n"
