@@ -1,7 +1,7 @@
 #pragma once
 // Normal sub-models of the contact law (`model hertz|hooke|hooke/stiffness|hertz/stiffness`),
-// on one contact (double) or two
-// (Pd2 lanes): the stiffness and damping of a touching contact, then the normal force.
+// on one contact (double) or two (Pd2 lanes): the stiffness and damping of a touching contact,
+// then the normal force.
 // A new normal model is one NormalLaw specialisation here, its NormalModel value and its word.
 
 #include "contact/contact_geometry.h"
