@@ -147,6 +147,8 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
                       frozen_meff(mass, p.mask.data(), freeze_bit, i1, j1));
       else
         g.m_eff = (mi * mj) / (mi + mj);
+      g.mi = mi;
+      g.mj = mj;
       const Pd2 dist = lane_sqrt(rsq);
       const Pd2 inv = 1.0 / dist;
       g.n = d * inv;
