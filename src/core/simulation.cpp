@@ -367,6 +367,7 @@ void Simulation::setup_run(const RunOptions& options) {
     setup_error("run: no simulation box; define one with create_box or read_data first");
   if (pair) pair->init(*this);
   for (const auto& f : fixes) f->init(*this);
+  for (const auto& c : computes) c->init(*this);
   prepare_stage_lists();
   const int hs = pair ? pair->history_size() : 0;
   if (pair_contacts.history_size != hs) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/contact_report.h"
 #include "core/contact_table.h"
 #include "core/state_io.h"
 #include "util/source.h"
@@ -85,6 +86,13 @@ class Fix {
 
   virtual std::size_t memory_bytes() const { return 0; }
 
+  /// A granular wall on meshes (compute wall/gran/local reports the last one defined).
+  virtual bool is_mesh_wall() const { return false; }
+  /// Doubles of contact history per wall contact.
+  virtual int wall_history_size() const { return 0; }
+  /// Evaluates every touching wall contact now (see core/contact_report.h), in table order.
+  virtual void report_wall_contacts(Simulation&, const WallContactVisitor&) {}
+
   std::string id;
   std::string style;
   std::uint32_t groupbit;
@@ -106,6 +114,14 @@ class Compute {
   virtual int peratom_columns() const { return 0; }
   /// Fills one per-particle column (0-based) indexed by local particle index.
   virtual void peratom(Simulation&, int /*column*/, std::vector<double>& /*out*/) {}
+  /// Local output (one row per contact): number of columns (0 = none).
+  virtual int local_columns() const { return 0; }
+  /// Evaluates the rows of the current step (once per step, whoever asks) and returns them
+  /// row-major, local_columns() values per row.
+  virtual const std::vector<double>& local_rows(Simulation&) {
+    static const std::vector<double> none;
+    return none;
+  }
 
   std::string id;
   std::string style;
@@ -124,6 +140,9 @@ class PairStyle {
   /// Adds pair forces and torques; `update_history` is false in setup passes.
   virtual void compute(Simulation&, bool update_history) = 0;
   virtual bool has_restart_state() const { return false; }
+  /// Evaluates every touching pair now (see core/contact_report.h), in pair-list order; false
+  /// if the style cannot.
+  virtual bool report_contacts(Simulation&, const PairContactVisitor&) { return false; }
   std::string style = "gran";
   SourceSpan defined_at;
 };

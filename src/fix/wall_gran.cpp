@@ -327,8 +327,8 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
   touching_ = touching;
 }
 
-template <class Law>
-void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
+template <class Law, bool Report, class Sink>
+void WallGran::mesh_contacts(core::Simulation& sim, bool update_history, Sink&& sink) {
   core::Particles& p = sim.particles;
   constexpr int hs = Law::history_size;
   const contact::PairCoeffs* coeffs = materials_.data();
@@ -364,7 +364,8 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
       MeshSurface& ms = *meshes_[static_cast<std::size_t>(m)];
       const double reach = ms.moving() ? skin : 0.0;
       const bool near = mesh::closest_point(ms.mesh(), cand.tri, xi, ri, cand.c, reach);
-      if (near && reach > 0.0) ms.note_in_reach();
+      if constexpr (!Report)
+        if (near && reach > 0.0) ms.note_in_reach();
       cand.touching = near && cand.c.distance < 0.0;
       cand.keep = cand.touching;
       face_touches += cand.touching && cand.c.feature == mesh::feature_face;
@@ -428,14 +429,57 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
       g = contact::wall_geometry(n, -cand.c.distance, dist, ri, p.mass[i],
                                  p.v[i] - tm.velocity_at(cand.tri, cand.c.bary), p.omega[i]);
       const contact::PairCoeffs& c = coeffs[(p.type[i] - 1) * ntypes + (ms.type() - 1)];
-      Law::evaluate(params_.settings, c, g, sim.dt, hist, update_history, res);
-      p.f[i] += res.force_i;
-      p.torque[i] += res.torque_i;
-      if (ms.stress_enabled() && (p.mask[i] & ms.groupbit))
-        ms.add_contact(cand.tri, res.force_i, xi + cand.c.delta, res.kn, res.gamma_n);
+      sink(ms, cand.mesh_index, cand.tri, i, xi + cand.c.delta, g, c, hist, res);
     }
   }
-  touching_ = touching;
+  if constexpr (!Report) touching_ = touching;
+}
+
+template <class Law>
+void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
+  core::Particles& p = sim.particles;
+  const double dt = sim.dt;
+  mesh_contacts<Law, false>(sim, update_history,
+                            [&](MeshSurface& ms, int, int tri, std::uint32_t i, const Vec3& point,
+                                const contact::ContactGeometry& g, const contact::PairCoeffs& c,
+                                double* hist, contact::ContactResult& res) {
+                              Law::evaluate(params_.settings, c, g, dt, hist, update_history, res);
+                              p.f[i] += res.force_i;
+                              p.torque[i] += res.torque_i;
+                              if (ms.stress_enabled() && (p.mask[i] & ms.groupbit))
+                                ms.add_contact(tri, res.force_i, point, res.kn, res.gamma_n);
+                            });
+}
+
+void WallGran::report_wall_contacts(core::Simulation& sim, const core::WallContactVisitor& visit) {
+  if (!params_.is_mesh) return;
+  const core::Particles& p = sim.particles;
+  const double dt = sim.dt;
+  double history[6];
+  core::WallContactReport out;
+  contact::with_contact_law<true>(params_.settings, [&]<class Law>() {
+    // Without updating history (a copy, so the table stays as the step left it).
+    mesh_contacts<Law, true>(
+        sim, false,
+        [&](MeshSurface& ms, int mesh_index, int tri, std::uint32_t i, const Vec3& point,
+            const contact::ContactGeometry& g, const contact::PairCoeffs& c, double* hist,
+            contact::ContactResult& res) {
+          constexpr int lhs = Law::history_size;
+          if constexpr (lhs > 0) std::copy_n(hist, lhs, history);
+          Law::evaluate(params_.settings, c, g, dt, lhs > 0 ? history : nullptr, false, res);
+          out.mesh_index = mesh_index;
+          out.tri = tri;
+          out.i = i;
+          out.contact_point = point;
+          out.wall_velocity = p.v[i] - g.v_rel;
+          out.force_i = res.force_i;
+          out.torque_i = res.torque_i;
+          out.history = lhs > 0 ? history : nullptr;
+          out.dist = g.dist;
+          (void)ms;
+          visit(out);
+        });
+  });
 }
 
 void WallGran::compute(core::Simulation& sim, bool update_history) {

@@ -46,6 +46,10 @@ class WallGran : public core::Fix {
   void setup_force(core::Simulation& sim) override { compute(sim, false); }
   void after_rebuild(core::Simulation& sim, const core::IndexRemap& remap) override;
   std::size_t memory_bytes() const override { return table_.memory_bytes(); }
+  bool is_mesh_wall() const override { return params_.is_mesh; }
+  int wall_history_size() const override { return params_.settings.history_size(); }
+  /// Mesh walls: every kept contact evaluated again now, as the force pass selects them.
+  void report_wall_contacts(core::Simulation& sim, const core::WallContactVisitor& visit) override;
 
   /// Restart: the live contact history keyed by particle id and (mesh, triangle id), plus the
   /// mesh list with triangle counts so a redefinition with another mesh is caught.
@@ -70,6 +74,10 @@ class WallGran : public core::Fix {
   void primitive_forces(core::Simulation& sim, bool update_history);
   template <class Law>
   void mesh_forces(core::Simulation& sim, bool update_history);
+  /// The mesh contact pass: selects the touching contacts and hands each to `sink`;
+  /// `Report`: an output pass, which leaves the wall's counters alone.
+  template <class Law, bool Report, class Sink>
+  void mesh_contacts(core::Simulation& sim, bool update_history, Sink&& sink);
   /// Signed distance data of a particle to the primitive: fills n (into the particle) and
   /// returns the centre-to-wall distance [m].
   double primitive_distance(const Vec3& x, Vec3& n) const;

@@ -2,6 +2,7 @@
 
 #include "io/dump_custom.h"
 #include "io/dump_custom_vtk.h"
+#include "io/dump_local.h"
 #include "io/dump_mesh_stl.h"
 #include "io/dump_mesh_vtk.h"
 
@@ -9,16 +10,15 @@ namespace servodem::io {
 
 DumpStyles dump_styles() {
   return {
-      {"custom", make_dump_custom},
-      {"custom/vtk", make_dump_custom_vtk},
-      {"mesh/stl", make_dump_mesh_stl},
+      {"custom", make_dump_custom},     {"custom/vtk", make_dump_custom_vtk},
+      {"local", make_dump_local},       {"mesh/stl", make_dump_mesh_stl},
       {"mesh/vtk", make_dump_mesh_vtk},
   };
 }
 
 const std::vector<std::string>& liggghts_only_dump_styles() {
   static const std::vector<std::string> names = {
-      "atom",          "cfg",   "dcd", "decomposition/vtk", "image", "local", "local/gran/vtk",
+      "atom",          "cfg",   "dcd", "decomposition/vtk", "image", "local/gran/vtk",
       "mesh/gran/VTK", "movie", "xyz"};
   return names;
 }

@@ -24,6 +24,9 @@ class PairGran : public core::PairStyle {
   int history_size() const override { return params_.settings.history_size(); }
   void init(core::Simulation& sim) override;
   void compute(core::Simulation& sim, bool update_history) override;
+  /// Evaluates the touching pairs again without adding forces or updating history
+  /// (pair_gran_report.cpp).
+  bool report_contacts(core::Simulation& sim, const core::PairContactVisitor& visit) override;
   const contact::ModelSettings& settings() const { return params_.settings; }
   const contact::MaterialTable& materials() const { return materials_; }
 

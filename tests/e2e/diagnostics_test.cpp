@@ -262,13 +262,13 @@ note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/reg
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
-compute c all contact/atom
+compute c all msd
 )X",
      2,
-     R"X(in.29:3:15: error: LIGGGHTS 3.8 has 'compute contact/atom'; servodem does not yet
-compute c all contact/atom
-              ^~~~~~~~~~~~
-note: allowed: com, erotate/sphere, ke, property/atom, reduce
+     R"X(in.29:3:15: error: LIGGGHTS 3.8 has 'compute msd'; servodem does not yet
+compute c all msd
+              ^~~
+note: allowed: com, contact/atom, erotate/sphere, ke, pair/gran/local, property/atom, reduce, wall/gran/local
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
@@ -288,7 +288,7 @@ dump d all custum 1 out.txt id
      R"X(in.31:3:12: error: expected a dump style after 'all', got 'custum', did you mean 'custom'?
 dump d all custum 1 out.txt id
            ^~~~~~
-note: allowed: custom, custom/vtk, mesh/stl, mesh/vtk
+note: allowed: custom, custom/vtk, local, mesh/stl, mesh/vtk
 )X"},
     {R"X(delete_atoms group all
 )X",
