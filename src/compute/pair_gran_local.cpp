@@ -13,6 +13,27 @@ int GranLocalParams::columns() const {
          3 * torque + (history ? history_size : 0) + contact_area + delta;
 }
 
+GranLocalOffsets GranLocalParams::offsets() const {
+  GranLocalOffsets o;
+  int at = 0;
+  const auto place = [&](bool on, int& offset, int width) {
+    if (!on) return;
+    offset = at;
+    at += width;
+  };
+  place(pos, o.pos, 6);
+  place(vel, o.vel, 6);
+  place(id, o.id, 3);
+  place(force, o.force, 3);
+  place(force_normal, o.force_normal, 3);
+  place(force_tangential, o.force_tangential, 3);
+  place(torque, o.torque, 3);
+  place(history && history_size > 0, o.history, history_size);
+  place(contact_area, o.contact_area, 1);
+  place(delta, o.delta, 1);
+  return o;
+}
+
 namespace {
 
 /// The mesh wall fix a wall/gran/local compute reports: the last one defined (LIGGGHTS).

@@ -20,6 +20,12 @@
 
 namespace servodem::compute {
 
+/// Where each group of columns starts in a row (0-based; -1 when not written).
+struct GranLocalOffsets {
+  int pos = -1, vel = -1, id = -1, force = -1, force_normal = -1, force_tangential = -1,
+      torque = -1, history = -1, contact_area = -1, delta = -1;
+};
+
 /// Which groups of columns a local compute writes (LIGGGHTS' keyword flags).
 struct GranLocalParams {
   bool wall = false;  ///< wall/gran/local
@@ -29,6 +35,8 @@ struct GranLocalParams {
   std::string wall_fix;  ///< wall/gran/local: the mesh wall's fix ID
   /// Columns per row.
   int columns() const;
+  /// The first column of each group.
+  GranLocalOffsets offsets() const;
 };
 
 class ComputeGranLocal : public core::Compute {

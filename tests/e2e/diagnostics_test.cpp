@@ -288,7 +288,7 @@ dump d all custum 1 out.txt id
      R"X(in.31:3:12: error: expected a dump style after 'all', got 'custum', did you mean 'custom'?
 dump d all custum 1 out.txt id
            ^~~~~~
-note: allowed: custom, custom/vtk, local, mesh/stl, mesh/vtk
+note: allowed: custom, custom/vtk, local, local/gran/vtk, mesh/stl, mesh/vtk
 )X"},
     {R"X(delete_atoms group all
 )X",
