@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <iterator>
 #include <optional>
@@ -33,10 +34,77 @@ void ParticleDump::gather(core::Simulation& sim) {
   }
 }
 
-// std::to_chars with a precision is specified to print as printf does with that precision, and
-// costs about a third of the instructions of fmt's runtime-parsed "{:g}".
-char* put_g(char* p, double v) {
+namespace {
+
+// Exact powers of ten (every one up to 1e22 is a double without rounding).
+constexpr double exact_pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                  1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                  1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// std::to_chars with a precision is specified to print as printf does with that precision.
+char* put_g_exact(char* p, double v) {
   return std::to_chars(p, p + 32, v, std::chars_format::general, 6).ptr;
+}
+
+}  // namespace
+
+// printf's %g, fast: the six significant digits come from one correctly rounded scaling by an
+// exact power of ten; when that lands within 1e-6 of a rounding tie (or the magnitude is out of
+// the exact range) the exact formatter decides. A third of the time of to_chars, which
+// dominates dump local's cost (25 columns of thousands of contacts).
+char* put_g(char* p, double v) {
+  const double a = std::fabs(v);
+  if (!(a >= 1e-16 && a < 1e16)) return put_g_exact(p, v);
+  // The binary exponent gives the decimal one to within one (a in [2^(e2-1), 2^e2)); exact
+  // comparisons with powers of ten settle it.
+  std::uint64_t bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  const int e2 = static_cast<int>((bits >> 52) & 0x7ffu) - 1022;
+  int e10 = static_cast<int>(std::floor((e2 - 1) * 0.30102999566398120));
+  if (e10 >= 0 ? a < exact_pow10[e10] : a * exact_pow10[-e10] < 1.0) --e10;
+  if (e10 + 1 >= 0 ? a >= exact_pow10[e10 + 1] : a * exact_pow10[-(e10 + 1)] >= 1.0) ++e10;
+  // a·10^(5-e10) in [1e5, 1e6), rounded once (multiplying or dividing by an exact power).
+  const int shift = 5 - e10;
+  const double scaled = shift >= 0 ? a * exact_pow10[shift] : a / exact_pow10[-shift];
+  if (!(scaled >= 1e5 && scaled < 1e6)) return put_g_exact(p, v);  // e10 misjudged
+  const double floor_scaled = std::floor(scaled);
+  const double frac = scaled - floor_scaled;
+  if (std::fabs(frac - 0.5) < 1e-6) return put_g_exact(p, v);
+  auto digits = static_cast<std::uint32_t>(floor_scaled) + (frac > 0.5 ? 1u : 0u);
+  if (digits >= 1000000u) {  // rounded up to the next power of ten
+    digits /= 10u;
+    ++e10;
+  }
+  char d[6];
+  for (int k = 5; k >= 0; --k, digits /= 10u) d[k] = static_cast<char>('0' + digits % 10u);
+  int last = 5;  // the last significant digit kept (%g drops trailing zeros)
+  while (last > 0 && d[last] == '0') --last;
+  if (v < 0) *p++ = '-';
+  if (e10 < -4 || e10 >= 6) {
+    *p++ = d[0];
+    if (last > 0) {
+      *p++ = '.';
+      for (int k = 1; k <= last; ++k) *p++ = d[k];
+    }
+    *p++ = 'e';
+    *p++ = e10 < 0 ? '-' : '+';
+    const int e = e10 < 0 ? -e10 : e10;
+    if (e >= 100) *p++ = static_cast<char>('0' + e / 100);
+    *p++ = static_cast<char>('0' + (e / 10) % 10);
+    *p++ = static_cast<char>('0' + e % 10);
+  } else if (e10 >= 0) {
+    for (int k = 0; k <= e10; ++k) *p++ = d[k];
+    if (last > e10) {
+      *p++ = '.';
+      for (int k = e10 + 1; k <= last; ++k) *p++ = d[k];
+    }
+  } else {
+    *p++ = '0';
+    *p++ = '.';
+    for (int k = 0; k < -e10 - 1; ++k) *p++ = '0';
+    for (int k = 0; k <= last; ++k) *p++ = d[k];
+  }
+  return p;
 }
 
 char* put_int(char* p, double v) { return std::to_chars(p, p + 24, static_cast<int>(v)).ptr; }
