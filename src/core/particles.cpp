@@ -108,6 +108,13 @@ void Particles::rebuild_map() {
   for (std::size_t i = 0; i < id.size(); ++i) set_index(id[i], i);
 }
 
+void Particles::renumber(const std::vector<ParticleId>& new_ids) {
+  id = new_ids;
+  max_id_ = 0;
+  for (const ParticleId pid : id) max_id_ = std::max(max_id_, pid);
+  rebuild_map();
+}
+
 std::size_t Particles::memory_bytes() const {
   const std::size_t n = x.capacity();
   return n * (5 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(int) + sizeof(std::uint32_t) +

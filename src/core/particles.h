@@ -58,6 +58,8 @@ class Particles {
     return it == sparse_map_.end() ? -1 : it->second;
   }
   void rebuild_map();
+  /// Gives particle i the id `new_ids[i]` (delete_atoms' `compress`); max_id follows.
+  void renumber(const std::vector<ParticleId>& new_ids);
   /// Whether ids are looked up in a hash map (ids far above the particle count) rather than
   /// the dense array.
   bool sparse_ids() const { return sparse_ids_; }

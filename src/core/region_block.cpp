@@ -3,6 +3,7 @@
 #include "core/region_styles.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 
 namespace servodem::core {
 
@@ -11,10 +12,16 @@ bool BlockRegion::interior(const Vec3& p) const {
          p.z <= hi_.z;
 }
 
-bool BlockRegion::contains_sphere(const Vec3& c, double r) const {
-  if (side_out) return !interior(c);  // approximate for the rare outside case
+bool BlockRegion::fits_inside(const Vec3& c, double r) const {
   return c.x - r >= lo_.x && c.x + r <= hi_.x && c.y - r >= lo_.y && c.y + r <= hi_.y &&
          c.z - r >= lo_.z && c.z + r <= hi_.z;
+}
+
+bool BlockRegion::fits_outside(const Vec3& c, double r) const {
+  if (interior(c)) return false;
+  Vec3 gap;  // from the nearest point of the block [m]
+  for (int d = 0; d < 3; ++d) gap[d] = std::max({lo_[d] - c[d], 0.0, c[d] - hi_[d]});
+  return norm2(gap) >= r * r;
 }
 
 bool BlockRegion::bounding_box(Vec3& lo, Vec3& hi) const {

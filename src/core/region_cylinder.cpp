@@ -3,6 +3,8 @@
 #include "core/region_styles.h"
 
 #include <fmt/format.h>
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 namespace servodem::core {
@@ -31,13 +33,22 @@ bool CylinderRegion::interior(const Vec3& p) const {
   return da * da + db * db <= radius_ * radius_ && axial >= lo_ && axial <= hi_;
 }
 
-bool CylinderRegion::contains_sphere(const Vec3& c, double r) const {
-  if (side_out) return !interior(c);
+bool CylinderRegion::fits_inside(const Vec3& c, double r) const {
   double a, b, axial;
   split(dim_, c, a, b, axial);
   const double da = a - c1_, db = b - c2_;
   const double inner = radius_ - r;
   return inner >= 0 && da * da + db * db <= inner * inner && axial - r >= lo_ && axial + r <= hi_;
+}
+
+bool CylinderRegion::fits_outside(const Vec3& c, double r) const {
+  if (interior(c)) return false;
+  double a, b, axial;
+  split(dim_, c, a, b, axial);
+  // Distance to the solid cylinder in the (radial, axial) half plane.
+  const double dr = std::max(std::hypot(a - c1_, b - c2_) - radius_, 0.0);
+  const double da = std::max({lo_ - axial, 0.0, axial - hi_});
+  return dr * dr + da * da >= r * r;
 }
 
 bool CylinderRegion::bounding_box(Vec3& lo, Vec3& hi) const {

@@ -8,10 +8,14 @@
 namespace servodem::core {
 
 bool SphereRegion::interior(const Vec3& p) const { return norm2(p - centre_) <= radius_ * radius_; }
-bool SphereRegion::contains_sphere(const Vec3& c, double r) const {
-  if (side_out) return !interior(c);
+bool SphereRegion::fits_inside(const Vec3& c, double r) const {
   const double inner = radius_ - r;
   return inner >= 0 && norm2(c - centre_) <= inner * inner;
+}
+
+bool SphereRegion::fits_outside(const Vec3& c, double r) const {
+  const double outer = radius_ + r;
+  return !interior(c) && norm2(c - centre_) >= outer * outer;
 }
 
 bool SphereRegion::bounding_box(Vec3& lo, Vec3& hi) const {

@@ -8,15 +8,15 @@ namespace servodem::core {
 
 RegionStyles region_styles() {
   return {
-      {"block", make_region_block},
-      {"cylinder", make_region_cylinder},
-      {"sphere", make_region_sphere},
+      {"block", make_region_block},       {"cone", make_region_cone},
+      {"cylinder", make_region_cylinder}, {"intersect", make_region_intersect},
+      {"plane", make_region_plane},       {"prism", make_region_prism},
+      {"sphere", make_region_sphere},     {"union", make_region_union},
   };
 }
 
 const std::vector<std::string>& liggghts_only_region_styles() {
-  static const std::vector<std::string> names = {"cone",  "intersect", "mesh/tet", "plane",
-                                                 "prism", "union",     "wedge"};
+  static const std::vector<std::string> names = {"mesh/tet", "wedge"};
   return names;
 }
 

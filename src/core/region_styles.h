@@ -2,6 +2,7 @@
 // The region style table: one row per `region ID STYLE …`, each pointing at the factory in
 // the file named after the style (`block` → region_block.cpp).
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@ namespace servodem::core {
 struct RegionArgs {
   const Box& box;           ///< for INF and EDGE bounds
   script::ArgReader& args;  ///< positioned after the style word
+  /// The regions defined so far, for union and intersect (null: none).
+  const std::map<std::string, std::unique_ptr<Region>>* regions = nullptr;
 };
 
 using RegionFactory = std::function<std::unique_ptr<Region>(RegionArgs&)>;
@@ -36,5 +39,10 @@ void read_region_keywords(Region& region, script::ArgReader& args);
 std::unique_ptr<Region> make_region_block(RegionArgs& a);
 std::unique_ptr<Region> make_region_cylinder(RegionArgs& a);
 std::unique_ptr<Region> make_region_sphere(RegionArgs& a);
+std::unique_ptr<Region> make_region_cone(RegionArgs& a);
+std::unique_ptr<Region> make_region_prism(RegionArgs& a);
+std::unique_ptr<Region> make_region_plane(RegionArgs& a);
+std::unique_ptr<Region> make_region_union(RegionArgs& a);
+std::unique_ptr<Region> make_region_intersect(RegionArgs& a);
 
 }  // namespace servodem::core

@@ -1,5 +1,7 @@
 #include "core/simulation.h"
 
+#include <unordered_map>
+
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
@@ -216,6 +218,20 @@ void Simulation::compute_forces(bool update_history) {
 
 void Simulation::remove_particles(const std::vector<char>& remove) {
   particles.remove_if_flagged(remove);
+  order_changed_ = true;
+  rebuild_requested_ = true;
+}
+
+void Simulation::renumber_particles(const std::vector<ParticleId>& new_ids) {
+  std::unordered_map<ParticleId, ParticleId> to_new;
+  to_new.reserve(new_ids.size());
+  for (std::size_t i = 0; i < new_ids.size(); ++i) to_new[particles.id[i]] = new_ids[i];
+  // A particle removed since the build keeps id 0, which no particle has.
+  for (ParticleId& pid : neighbor.ids_at_build) {
+    const auto it = to_new.find(pid);
+    pid = it == to_new.end() ? 0 : it->second;
+  }
+  particles.renumber(new_ids);
   order_changed_ = true;
   rebuild_requested_ = true;
 }

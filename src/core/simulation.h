@@ -181,6 +181,10 @@ class Simulation {
 
   /// Removes particles flagged `remove` (lost or deleted) and records the order change.
   void remove_particles(const std::vector<char>& remove);
+  /// Gives local particle i the id `new_ids[i]` (delete_atoms' `compress yes`). The
+  /// neighbour list's record of ids is translated too, so contact history still follows
+  /// each particle at the next rebuild.
+  void renumber_particles(const std::vector<ParticleId>& new_ids);
 
  private:
   void setup_run(const RunOptions& options);

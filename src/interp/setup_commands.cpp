@@ -1,6 +1,6 @@
 // The set-up commands: units, atom_style, atom_modify, boundary, newton, communicate, region,
-// create_box, create_atoms, read_data, write_data, set, group, timestep, neighbor, neigh_modify,
-// velocity.
+// create_box, read_data, write_data, set, group, timestep, neighbor, neigh_modify
+// (create_atoms, delete_atoms and velocity are in particle_commands.cpp).
 
 #include <fmt/format.h>
 #include <cmath>
@@ -104,7 +104,7 @@ void SimulationSession::cmd_region(Command& c) {
   const core::RegionFactory& make = script::read_style(
       c.args, "a region style", "region", region_styles_, core::liggghts_only_region_styles());
   const std::string style = c.args.previous().text;
-  core::RegionArgs args{sim_.box, c.args};
+  core::RegionArgs args{sim_.box, c.args, &sim_.regions};
   std::unique_ptr<core::Region> region = make(args);
   core::read_region_keywords(*region, c.args);
   region->id = id.text;
@@ -133,34 +133,6 @@ void SimulationSession::cmd_create_box(Command& c) {
   sim_.ntypes = static_cast<int>(n);
   console_.to_both(fmt::format("Created orthogonal box = ({} {} {}) to ({} {} {})\n", lo.x, lo.y,
                                lo.z, hi.x, hi.y, hi.z));
-}
-
-void SimulationSession::cmd_create_atoms(Command& c) {
-  require_box(c);
-  const long long type = c.args.integer("an atom type");
-  if (type < 1 || type > sim_.ntypes)
-    c.args.fail(c.args.previous(), fmt::format("atom type {} is outside 1..{}", type, sim_.ntypes));
-  c.args.choice("a create_atoms style", {"single"});
-  const Vec3 x = c.args.vec3("a coordinate");
-  while (!c.args.done()) {
-    const std::string kw = c.args.choice("a create_atoms keyword", {"units", "remap"});
-    if (kw == "units") {
-      if (c.args.choice("'box' or 'lattice'", {"box", "lattice"}) == "lattice")
-        c.args.fail(c.args.previous(), "units lattice is not supported; use units box");
-    } else {
-      c.args.yes_no();
-    }
-  }
-  int created = 0;
-  bool inside = true;
-  for (int d = 0; d < 3; ++d) inside = inside && x[d] >= sim_.box.lo[d] && x[d] < sim_.box.hi[d];
-  if (inside) {
-    // LIGGGHTS' defaults for a new granular atom: radius 0.5, density 1.
-    sim_.particles.add(sim_.particles.max_id() + 1, static_cast<int>(type), x, 0.5, 1.0);
-    sim_.request_rebuild();
-    created = 1;
-  }
-  console_.to_both(fmt::format("Created {} atoms\n", created));
 }
 
 void SimulationSession::cmd_read_data(Command& c) {
@@ -369,43 +341,6 @@ void SimulationSession::cmd_neigh_modify(Command& c) {
     } else {
       c.args.number("a value");  // one/page/binsize: sizes of LAMMPS' pages, not needed here
     }
-  }
-}
-
-void SimulationSession::cmd_velocity(Command& c) {
-  require_box(c);
-  const script::Word& group = c.args.next("a group ID");
-  const std::uint32_t bit = fix::group_bit_or_error(sim_, group, c.args);
-  const std::string style = c.args.choice("a velocity style", {"set", "zero"});
-  core::Particles& p = sim_.particles;
-  if (style == "zero") {
-    const std::string what = c.args.choice("'linear' or 'angular'", {"linear", "angular"});
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.mask[i] & bit) (what == "linear" ? p.v[i] : p.omega[i]) = Vec3{};
-  } else {
-    double comp[3];
-    bool given[3];
-    for (int d = 0; d < 3; ++d) {
-      const script::Word& w = c.args.next("a velocity component or NULL");
-      given[d] = w.text != "NULL";
-      if (given[d]) {
-        auto v = parse_double(w.text);
-        if (!v)
-          c.args.fail(w, fmt::format("expected a velocity component or NULL, got '{}'", w.text));
-        comp[d] = *v;
-      }
-    }
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.mask[i] & bit)
-        for (int d = 0; d < 3; ++d)
-          if (given[d]) p.v[i][d] = comp[d];
-  }
-  while (!c.args.done()) {
-    const std::string kw = c.args.choice("a velocity keyword", {"units", "sum"});
-    if (kw == "units")
-      c.args.choice("'box'", {"box"});
-    else
-      c.args.yes_no();
   }
 }
 

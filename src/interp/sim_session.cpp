@@ -71,6 +71,7 @@ void SimulationSession::register_commands() {
       {"region", &SimulationSession::cmd_region, true},
       {"create_box", &SimulationSession::cmd_create_box, false},
       {"create_atoms", &SimulationSession::cmd_create_atoms, false},
+      {"delete_atoms", &SimulationSession::cmd_delete_atoms, false},
       {"read_data", &SimulationSession::cmd_read_data, false},
       {"write_data", &SimulationSession::cmd_write_data, true},
       {"set", &SimulationSession::cmd_set, false},
@@ -100,9 +101,9 @@ void SimulationSession::register_commands() {
       {"read_restart", &SimulationSession::cmd_read_restart, true},
   };
   // LIGGGHTS 3.8 commands servodem does not have yet.
-  interp_.set_liggghts_only_commands({"bond_coeff", "bond_style", "change_box", "delete_atoms",
-                                      "delete_bonds", "dimension", "displace_atoms", "lattice",
-                                      "mass", "min_modify", "min_style", "minimize", "read_dump",
+  interp_.set_liggghts_only_commands({"bond_coeff", "bond_style", "change_box", "delete_bonds",
+                                      "dimension", "displace_atoms", "lattice", "mass",
+                                      "min_modify", "min_style", "minimize", "read_dump",
                                       "replicate", "rerun", "run_style", "write_dump"});
   for (const Row& r : rows) {
     Handler h = r.handler;

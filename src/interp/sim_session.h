@@ -1,8 +1,9 @@
 #pragma once
 // The simulation commands of the script language, bound to one Simulation. The command table
 // is register_commands() in sim_session.cpp; the handlers live by concern in
-// setup_commands.cpp, style_commands.cpp, run_commands.cpp, output_commands.cpp and
-// restart_commands.cpp; formula_context.cpp lets formulas read the simulation.
+// setup_commands.cpp, particle_commands.cpp, style_commands.cpp, run_commands.cpp,
+// output_commands.cpp and restart_commands.cpp; formula_context.cpp lets formulas read the
+// simulation.
 
 #include <limits>
 #include <map>
@@ -53,7 +54,8 @@ class SimulationSession {
   void cmd_communicate(Command& c);
   void cmd_region(Command& c);
   void cmd_create_box(Command& c);
-  void cmd_create_atoms(Command& c);
+  void cmd_create_atoms(Command& c);  // particle_commands.cpp, as delete_atoms and velocity
+  void cmd_delete_atoms(Command& c);
   void cmd_read_data(Command& c);
   void cmd_write_data(Command& c);
   void cmd_set(Command& c);
@@ -62,6 +64,10 @@ class SimulationSession {
   void cmd_neighbor(Command& c);
   void cmd_neigh_modify(Command& c);
   void cmd_velocity(Command& c);
+  /// delete_atoms overlap: which particles go (LIGGGHTS' order-dependent rule).
+  std::vector<char> overlap_deletions(double cut, std::uint32_t bit1, std::uint32_t bit2) const;
+  /// velocity zero linear|angular on a group.
+  void zero_group_motion(Command& c, std::uint32_t bit, bool linear);
 
   // style commands (style_commands.cpp)
   void cmd_pair_style(Command& c);

@@ -272,13 +272,13 @@ note: allowed: com, erotate/sphere, ke, property/atom, reduce
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
-region r cone z 0 0 1 0 0 1
+region r wedge z 0 0 1 0 0 1
 )X",
      2,
-     R"X(in.30:3:10: error: LIGGGHTS 3.8 has 'region cone'; servodem does not yet
-region r cone z 0 0 1 0 0 1
-         ^~~~
-note: allowed: block, cylinder, sphere
+     R"X(in.30:3:10: error: LIGGGHTS 3.8 has 'region wedge'; servodem does not yet
+region r wedge z 0 0 1 0 0 1
+         ^~~~~
+note: allowed: block, cone, cylinder, intersect, plane, prism, sphere, union
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
@@ -290,13 +290,13 @@ dump d all custum 1 out.txt id
            ^~~~~~
 note: allowed: custom, custom/vtk, mesh/stl, mesh/vtk
 )X"},
-    {R"X(delete_atoms group all
+    {R"X(displace_atoms all move 0 0 1
 )X",
      2,
-     R"X(in.32:1:1: error: LIGGGHTS 3.8 has 'delete_atoms'; servodem does not yet
-delete_atoms group all
-^~~~~~~~~~~~
-note: allowed: atom_modify, atom_style, boundary, comm_modify, communicate, compute, create_atoms, create_box, dump, dump_modify, echo, fix, fix_modify, group, hard_particles, if, include, jump, label, log, neigh_modify, neighbor, newton, next, pair_coeff, pair_style, print, processors, quit, read_data, read_restart, region, reset_timestep, restart, run, set, shell, soft_particles, thermo, thermo_log, thermo_modify, thermo_style, timestep, uncompute, undump, unfix, units, variable, velocity, write_data, write_restart
+     R"X(in.32:1:1: error: LIGGGHTS 3.8 has 'displace_atoms'; servodem does not yet
+displace_atoms all move 0 0 1
+^~~~~~~~~~~~~~
+note: allowed: atom_modify, atom_style, boundary, comm_modify, communicate, compute, create_atoms, create_box, delete_atoms, dump, dump_modify, echo, fix, fix_modify, group, hard_particles, if, include, jump, label, log, neigh_modify, neighbor, newton, next, pair_coeff, pair_style, print, processors, quit, read_data, read_restart, region, reset_timestep, restart, run, set, shell, soft_particles, thermo, thermo_log, thermo_modify, thermo_style, timestep, uncompute, undump, unfix, units, variable, velocity, write_data, write_restart
 )X"},
 };
 }  // namespace
