@@ -46,8 +46,8 @@ class DumpRows(Check):
 CASES = [
     # 729 fixed points: group counts of 4 cones (one side out, one with lo > hi: empty), 2
     # prisms, a plane, 2 unions and 2 intersections (parts with their own side), then velocity
-    # set/ramp with sum yes and units box, velocity zero angular/linear, as sums and group
-    # means printed by both to 12 digits.
+    # set/ramp with sum yes and units box, set from atom- and equal-style variables, velocity
+    # zero angular/linear, as sums and group means printed by both to 12 digits.
     Case("regions_groups_velocity", "in.groups", folder=SCENE,
          checks=[Lines(r"atoms in group"),
                  Series("v[1]", rel=1e-9), Series("v[2]", rel=1e-9), Series("v[3]", rel=1e-9),
@@ -65,7 +65,8 @@ CASES = [
     Case("regions_create_atoms_random", "in.random", folder=SCENE,
          checks=[Lines(r"atoms in group|^Created \d+ atoms"), Last("Atoms", rel=0.0),
                  Series("xc", rel=1e-9), Series("zc", rel=1e-9)]),
-    # insert/pack all_in yes into a cone and a tilted prism: the target counts are reached.
+    # insert/pack all_in yes into a cone and a tilted prism, insert/rate/region all_in yes into
+    # a union of two balls: the target counts are reached, and the particles are where asked.
     Case("regions_insert_cone_prism", "in.insert", folder=SCENE,
          checks=[Last("Atoms", rel=0.0), Lines(r"atoms in group")]),
 ]

@@ -185,6 +185,27 @@ TEST_CASE("region union and intersect: sides of the parts, boxes, volumes") {
   CHECK(outside->contains_sphere({0.75, 2, 0}, 0.3));
 }
 
+TEST_CASE("region block, cylinder, sphere: whole spheres outside (side out) are exact") {
+  auto b = make("block 0 1 0 1 0 1 side out");
+  CHECK(b->contains_sphere({1.5, 0.5, 0.5}, 0.5));
+  CHECK_FALSE(b->contains_sphere({1.5, 0.5, 0.5}, 0.51));
+  // Off an edge: (1.3, 1.4) is 0.5 from the edge (1, 1).
+  CHECK(b->contains_sphere({1.3, 1.4, 0.5}, 0.49));
+  CHECK_FALSE(b->contains_sphere({1.3, 1.4, 0.5}, 0.51));
+  CHECK_FALSE(b->contains_sphere({0.5, 0.5, 0.5}, 0.01));
+  auto c = make("cylinder z 0 0 1 0 1 side out");
+  CHECK(c->contains_sphere({1.5, 0, 0.5}, 0.5));
+  CHECK_FALSE(c->contains_sphere({1.5, 0, 0.5}, 0.51));
+  CHECK(c->contains_sphere({0, 0, 1.5}, 0.5));
+  CHECK_FALSE(c->contains_sphere({0, 0, 1.5}, 0.51));
+  // Off the rim: (1.3, 0, 1.4) is 0.5 from the rim point (1, 0, 1).
+  CHECK(c->contains_sphere({1.3, 0, 1.4}, 0.49));
+  CHECK_FALSE(c->contains_sphere({1.3, 0, 1.4}, 0.51));
+  auto s = make("sphere 0 0 0 1 side out");
+  CHECK(s->contains_sphere({2, 0, 0}, 1));
+  CHECK_FALSE(s->contains_sphere({2, 0, 0}, 1.01));
+}
+
 TEST_CASE("region factories: LIGGGHTS' argument rules") {
   std::map<std::string, std::unique_ptr<Region>> regions;
   regions["a"] = make("sphere 0 0 0 1");
