@@ -60,6 +60,10 @@ CASES = [
     Case("regions_delete_atoms", "in.delete", folder=SCENE,
          checks=[Lines(r"^Deleted \d+ atoms", mpi=False), Last("Atoms", rel=0.0, mpi=False),
                  DumpRows("survivors*.dump", rel=1e-6, mpi=False)]),
+    # The same across periodic faces (pairs with a ghost: only the smaller id may go).
+    Case("regions_delete_atoms_periodic", "in.delete_periodic", folder=SCENE,
+         checks=[Lines(r"^Deleted \d+ atoms", mpi=False), Last("Atoms", rel=0.0, mpi=False),
+                 DumpRows("survivors*.dump", rel=1e-6, mpi=False)]),
     # create_atoms random into a cone and a prism: LIGGGHTS 3.8 seeds Park-Miller with N,
     # as servodem does, so the points (and group counts over them) are the same.
     Case("regions_create_atoms_random", "in.random", folder=SCENE,

@@ -1,8 +1,10 @@
 # 729 particles on a 9 x 9 x 9 grid of spacing 0.22 m in the box -1..1, each moved by up
-# to 0.04 m by smooth functions of its index: neighbours 0.14 to 0.30 m apart.
+# to 0.04 m by smooth functions of its index: neighbours 0.14 to 0.30 m apart. bxy: the
+# boundary style of x and y (f, or p for periodic).
+variable	bxy index f
 atom_style	granular
 atom_modify	map array
-boundary	f f f
+boundary	${bxy} ${bxy} f
 newton		off
 communicate	single vel yes
 units		si
