@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/region_styles.h"
+#include "util/strings.h"
 
 namespace servodem::core {
 
@@ -90,7 +91,27 @@ std::unique_ptr<Region> make_region_cone(RegionArgs& a) {
   if (rlo == 0 && rhi == 0)
     args.fail(args.previous(), "illegal radius in region cone: both radii are 0");
   const int axis = dim[0] - 'x';
-  const double lo = region_bound(a, axis, 0), hi = region_bound(a, axis, 1);
+  const bool lo_edge = !args.done() && args.peek().text == "EDGE";
+  const double lo = region_bound(a, axis, 0);
+  // LIGGGHTS 3.8's cone reads its high end with two slips, kept so scripts give the same
+  // region: a low end of EDGE makes the high end the box face whatever is written, and on
+  // the y axis an INF high end is the box face too.
+  const script::Word& hw = args.next("the high end of the cone");
+  double hi;
+  if (hw.text == "INF" || lo_edge) {
+    if (!a.box.defined)
+      args.fail(hw, fmt::format("'{}' can only be used once the box exists", hw.text));
+    hi = hw.text == "INF" && axis != 1 ? 1e300 : a.box.hi[axis];
+  } else {
+    auto v = parse_double(hw.text);
+    if (!v)
+      args.fail(hw,
+                fmt::format("expected a number for the high end of the cone, got '{}'{}", hw.text,
+                            hw.text == "EDGE" ? " (LIGGGHTS 3.8 takes EDGE here only when "
+                                                "the low end is EDGE too)"
+                                              : ""));
+    hi = *v;
+  }
   if (lo == hi) args.fail(args.previous(), "illegal cone length in region cone: lo = hi");
   return std::make_unique<ConeRegion>(axis, c1, c2, rlo, rhi, lo, hi);
 }

@@ -221,6 +221,15 @@ TEST_CASE("region factories: LIGGGHTS' argument rules") {
   box.defined = true;
   box.lo = {-1, -1, -1};
   box.hi = {1, 1, 1};
+  // LIGGGHTS 3.8's cone: the high end is the box face after lo EDGE, and for INF on y.
+  Vec3 lo, hi;
+  REQUIRE(make("cone y 0 0 0.2 0.9 EDGE 0", nullptr, &box)->bounding_box(lo, hi));
+  CHECK(hi.y == 1.0);
+  REQUIRE(make("cone y 0 0 0.2 0.9 -0.5 INF", nullptr, &box)->bounding_box(lo, hi));
+  CHECK(hi.y == 1.0);
+  REQUIRE(make("cone z 0 0 0.2 0.9 -0.5 INF", nullptr, &box)->bounding_box(lo, hi));
+  CHECK(hi.z == 1e300);
+  CHECK_THROWS(make("cone z 0 0 0.2 0.9 -0.5 EDGE", nullptr, &box));
   // Tilts need each sheared dimension bounded at one end at least.
   CHECK_NOTHROW(make("prism -1 1 INF 1 -1 1 0.1 0.2 0.3", nullptr, &box));
   try {
