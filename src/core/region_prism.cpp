@@ -43,10 +43,12 @@ PrismRegion::PrismRegion(const Vec3& lo, const Vec3& hi, double xy, double xz, d
   hinv_[1][1] = 1.0 / h11;
   hinv_[1][2] = -h12 / (h11 * h22);
   hinv_[2][2] = 1.0 / h22;
-  // Edges are scaled to unit length first: an INF bound (1e300) would overflow the products.
-  const auto unit = [](const Vec3& v) { return v / norm(v); };
-  const Vec3 ua = unit(a_), ub = unit(b_ / std::max(std::abs(b_.x), b_.y)),
-             uc = unit(c_ / std::max({std::abs(c_.x), std::abs(c_.y), c_.z}));
+  // Scaled by the largest component first, so an INF edge (2e20 m) squares without overflow.
+  const auto unit = [](Vec3 v) {
+    v = v / std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    return v / norm(v);
+  };
+  const Vec3 ua = unit(a_), ub = unit(b_), uc = unit(c_);
   face_[0] = unit(cross(ua, ub));
   face_[1] = -face_[0];
   face_[2] = unit(cross(uc, ua));
@@ -95,9 +97,11 @@ double PrismRegion::volume() const { return a_.x * b_.y * c_.z; }
 std::unique_ptr<Region> make_region_prism(RegionArgs& a) {
   script::ArgReader& args = a.args;
   Vec3 lo, hi;
+  // INF is LIGGGHTS' 1e20 m here (its prism's BIG), so edge products stay finite.
+  constexpr double big = 1e20;
   for (int d = 0; d < 3; ++d) {
-    lo[d] = region_bound(a, d, 0);
-    hi[d] = region_bound(a, d, 1);
+    lo[d] = std::max(region_bound(a, d, 0), -big);
+    hi[d] = std::min(region_bound(a, d, 1), big);
     if (lo[d] >= hi[d])
       args.fail(args.previous(),
                 fmt::format("illegal region prism: {}lo >= {}hi", char('x' + d), char('x' + d)));
@@ -109,7 +113,7 @@ std::unique_ptr<Region> make_region_prism(RegionArgs& a) {
     tilt[k] = args.number(fmt::format("the {} tilt", names[k]));
     // A shear along a dimension infinite at both ends has no defined edge (LIGGGHTS' rule).
     for (int d : dims[k])
-      if (tilt[k] != 0.0 && lo[d] == -1e300 && hi[d] == 1e300)
+      if (tilt[k] != 0.0 && lo[d] == -big && hi[d] == big)
         args.fail(args.previous(),
                   fmt::format("illegal region prism: a non-zero {} tilt needs {} bounded at one "
                               "end at least",

@@ -226,12 +226,14 @@ void Simulation::renumber_particles(const std::vector<ParticleId>& new_ids) {
   std::unordered_map<ParticleId, ParticleId> to_new;
   to_new.reserve(new_ids.size());
   for (std::size_t i = 0; i < new_ids.size(); ++i) to_new[particles.id[i]] = new_ids[i];
-  // A particle removed since the build keeps id 0, which no particle has.
-  for (ParticleId& pid : neighbor.ids_at_build) {
-    const auto it = to_new.find(pid);
-    pid = it == to_new.end() ? 0 : it->second;
-  }
+  // A particle removed since the build gets id 0, which no particle has.
+  const auto new_id = [&to_new](std::int64_t old) -> std::int64_t {
+    const auto it = to_new.find(old);
+    return it == to_new.end() ? 0 : it->second;
+  };
+  for (ParticleId& pid : neighbor.ids_at_build) pid = new_id(pid);
   particles.renumber(new_ids);
+  for (const auto& f : fixes) f->ids_renumbered(new_id);
   order_changed_ = true;
   rebuild_requested_ = true;
 }

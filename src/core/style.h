@@ -3,6 +3,7 @@
 // calls each fix only at the stages it declares, so a scene pays only for what it uses.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,9 @@ class Fix {
   virtual bool needs_rebuild(const Simulation&) const { return false; }
   /// After a neighbour rebuild; `remap` tells how local indices changed since the last one.
   virtual void after_rebuild(Simulation&, const IndexRemap&) {}
+  /// After delete_atoms' `compress yes` renumbered the particles: `new_id(old id)` is the
+  /// survivor's new id, 0 for a removed particle. Fixes that hold particles by id follow.
+  virtual void ids_renumbered(const std::function<std::int64_t(std::int64_t)>& /*new_id*/) {}
   /// Setup-force pass at run start (walls compute their forces without history update).
   virtual void setup_force(Simulation&) {}
   /// Extent of geometry the fix owns (mesh nodes) for shrink-wrapped boxes [m].

@@ -196,6 +196,15 @@ void InsertStream::on_placed(core::Simulation& sim, std::size_t i) {
                       sim.step + static_cast<std::int64_t>(std::max(0.0, std::min(steps, 1e15)))});
 }
 
+void InsertStream::ids_renumbered(const std::function<std::int64_t(std::int64_t)>& new_id) {
+  std::size_t kept = 0;
+  for (StreamFlight& fl : flights_) {
+    fl.id = new_id(fl.id);
+    if (fl.id != 0) flights_[kept++] = fl;
+  }
+  flights_.resize(kept);
+}
+
 void InsertStream::end_of_step(core::Simulation& sim) {
   if (flights_.empty()) return;
   core::Particles& p = sim.particles;

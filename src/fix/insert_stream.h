@@ -92,6 +92,8 @@ class InsertStream : public InsertionStyle<InsertStreamParams> {
   /// force; releases those reaching the face with `vel` and `omega`.
   void end_of_step(core::Simulation& sim) override;
   const std::vector<StreamFlight>& in_flight() const { return flights_; }
+  /// Flights follow their particles' new ids; a removed particle's flight ends.
+  void ids_renumbered(const std::function<std::int64_t(std::int64_t)>& new_id) override;
 
  private:
   // Where: the prism; when: every period_ steps (fixed at the first init), what the feed owes.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
@@ -112,4 +113,55 @@ TEST_CASE("delete_atoms with compress keeps the contact history of the particles
   for (std::size_t k = 0; k < a[1].rows.size(); ++k)
     for (std::size_t col = 1; col < 4; ++col)
       CHECK(b[1].rows[k][col] == doctest::Approx(a[1].rows[k][col]).epsilon(1e-12));
+}
+
+TEST_CASE("delete_atoms with compress: insert/stream flights follow the new ids") {
+  // A resting particle (id 1) is deleted while streamed particles are between the
+  // insertion prism and the face: renumbered, they must still fly and be released as if
+  // nothing had happened (the resting one has no energy).
+  const auto script = [](const std::string& extra) {
+    return R"(atom_style granular
+atom_modify map array
+boundary f f f
+units si
+region domain block 0 0.05 0 0.05 0 0.1 units box
+create_box 1 domain
+neighbor 0.001 bin
+neigh_modify delay 0
+create_atoms 1 single 0.002 0.002 0.002
+set atom 1 diameter 0.002 density 2500
+group far id 1
+)" + scenes::contact_block() +
+           R"(timestep 1e-5
+fix face all mesh/surface/planar file face.stl type 1
+fix pts all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.001
+fix pdd all particledistribution/discrete 32452843 1 pts 1.0
+fix ins all insert/stream seed 32452867 distributiontemplate pdd nparticles 200 particlerate 20000 &
+    insert_every 100 overlapcheck yes vel constant 0 0 -1 insertion_face face extrude_length 0.01
+fix integr all nve/sphere
+thermo_style custom step atoms ke
+thermo_modify format float %.17g
+thermo 50
+run 450
+)" + extra +
+           "run 900\n";
+  };
+  e2e::TempDir dir;
+  dir.write("face.stl", scenes::insertion_face_stl);
+  dir.write("in.keep", script("group far delete\n"));
+  dir.write("in.delete", script("delete_atoms group far\ngroup far delete\n"));
+  const auto keep = e2e::run(dir, {"-in", "in.keep"});
+  const auto del = e2e::run(dir, {"-in", "in.delete"});
+  INFO(keep.err, del.err);
+  REQUIRE(keep.exit_code == 0);
+  REQUIRE(del.exit_code == 0);
+  const auto a = e2e::thermo_blocks(keep.log);
+  const auto b = e2e::thermo_blocks(del.log);
+  REQUIRE(a.size() == 2);
+  REQUIRE(b.size() == 2);
+  REQUIRE(a[1].rows.size() == b[1].rows.size());
+  for (std::size_t k = 0; k < a[1].rows.size(); ++k) {
+    CHECK(b[1].rows[k][1] == a[1].rows[k][1] - 1);                              // atoms
+    CHECK(b[1].rows[k][2] == doctest::Approx(a[1].rows[k][2]).epsilon(1e-12));  // ke
+  }
 }

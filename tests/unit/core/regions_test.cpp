@@ -232,6 +232,14 @@ TEST_CASE("region factories: LIGGGHTS' argument rules") {
   CHECK_THROWS(make("cone z 0 0 0.2 0.9 -0.5 EDGE", nullptr, &box));
   // Tilts need each sheared dimension bounded at one end at least.
   CHECK_NOTHROW(make("prism -1 1 INF 1 -1 1 0.1 0.2 0.3", nullptr, &box));
+  // An INF bound is LIGGGHTS' 1e20 m: faces and distances stay finite (its round-off at
+  // the far end, where yhi - 1e20 is lost, is LIGGGHTS' too).
+  auto tall = make("prism -1 1 INF 1 -1 1 0.1 0 0", nullptr, &box);
+  CHECK(tall->inside({0, -1e6, 0}));
+  CHECK(tall->contains_sphere({0, -5, 0}, 0.5));
+  CHECK_FALSE(tall->contains_sphere({0, -5, 0}, 1.01));
+  CHECK(tall->avoids_sphere({0, -5, 1.6}, 0.5));
+  CHECK_FALSE(tall->avoids_sphere({0, -5, 1.6}, 0.7));
   try {
     make("prism INF INF 0 1 0 1 0.1 0 0", nullptr, &box);
     CHECK(false);
