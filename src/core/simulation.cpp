@@ -1,5 +1,7 @@
 #include "core/simulation.h"
 
+#include <unordered_map>
+
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
@@ -216,6 +218,22 @@ void Simulation::compute_forces(bool update_history) {
 
 void Simulation::remove_particles(const std::vector<char>& remove) {
   particles.remove_if_flagged(remove);
+  order_changed_ = true;
+  rebuild_requested_ = true;
+}
+
+void Simulation::renumber_particles(const std::vector<ParticleId>& new_ids) {
+  std::unordered_map<ParticleId, ParticleId> to_new;
+  to_new.reserve(new_ids.size());
+  for (std::size_t i = 0; i < new_ids.size(); ++i) to_new[particles.id[i]] = new_ids[i];
+  // A particle removed since the build gets id 0, which no particle has.
+  const auto new_id = [&to_new](std::int64_t old) -> std::int64_t {
+    const auto it = to_new.find(old);
+    return it == to_new.end() ? 0 : it->second;
+  };
+  for (ParticleId& pid : neighbor.ids_at_build) pid = new_id(pid);
+  particles.renumber(new_ids);
+  for (const auto& f : fixes) f->ids_renumbered(new_id);
   order_changed_ = true;
   rebuild_requested_ = true;
 }
