@@ -5,6 +5,7 @@
 #include "compute/ke.h"
 #include "compute/property_atom.h"
 #include "compute/reduce.h"
+#include "compute/stress_atom.h"
 
 namespace servodem::compute {
 
@@ -15,6 +16,8 @@ ComputeStyles compute_styles() {
       {"erotate/sphere", make_erotate_sphere},
       {"property/atom", make_property_atom},
       {"reduce", make_reduce},
+      {"reduce/region", make_reduce_region},
+      {"stress/atom", make_stress_atom},
   };
 }
 
@@ -32,8 +35,6 @@ const std::vector<std::string>& liggghts_only_compute_styles() {
                                                  "pressure",
                                                  "property/local",
                                                  "rdf",
-                                                 "reduce/region",
-                                                 "stress/atom",
                                                  "temp",
                                                  "wall/gran/local"};
   return names;

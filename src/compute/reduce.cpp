@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/lookup.h"
 #include "util/strings.h"
 
 namespace servodem::compute {
@@ -17,6 +18,7 @@ double ComputeReduce::reduce(core::Simulation& sim, std::size_t input) {
   if (mode_ == Mode::max) acc = -std::numeric_limits<double>::max();
   for (std::size_t i = 0; i < p.size() && i < scratch_.size(); ++i) {
     if (!(p.mask[i] & groupbit)) continue;
+    if (region_ && !region_->inside(p.x[i])) continue;
     const double v = scratch_[i];
     switch (mode_) {
       case Mode::sum:
@@ -36,7 +38,9 @@ double ComputeReduce::reduce(core::Simulation& sim, std::size_t input) {
   return mode_ == Mode::ave ? acc / static_cast<double>(count) : acc;
 }
 
-std::unique_ptr<core::Compute> make_reduce(ComputeArgs& a) {
+namespace {
+
+std::unique_ptr<core::Compute> reduce_over(ComputeArgs& a, const core::Region* region) {
   script::ArgReader& args = a.args;
   const std::string mode = args.choice("a reduce mode", {"sum", "min", "max", "ave"});
   const ComputeReduce::Mode m = mode == "sum"   ? ComputeReduce::Mode::sum
@@ -67,7 +71,18 @@ std::unique_ptr<core::Compute> make_reduce(ComputeArgs& a) {
     }
   }
   if (inputs.empty()) args.fail_expected("a per-particle input");
-  return std::make_unique<ComputeReduce>(a.id, a.groupbit, m, std::move(inputs));
+  return std::make_unique<ComputeReduce>(a.id, a.groupbit, m, std::move(inputs), region);
+}
+
+}  // namespace
+
+std::unique_ptr<core::Compute> make_reduce(ComputeArgs& a) { return reduce_over(a, nullptr); }
+
+std::unique_ptr<core::Compute> make_reduce_region(ComputeArgs& a) {
+  const script::Word& w = a.args.next("a region ID");
+  const core::Region& region = core::region_or_error(
+      a.sim, w.text, w.span, fmt::format("region '{}' does not exist", w.text));
+  return reduce_over(a, &region);
 }
 
 }  // namespace servodem::compute

@@ -64,6 +64,9 @@ class StepObserver {
   virtual void run_end(Simulation&) {}
 };
 
+/// One particle's pair virial [N·m]: xx yy zz xy xz yz (LAMMPS' vatom order).
+using PairVirial = std::array<double, 6>;
+
 enum class LostPolicy { ignore, warn, error };
 
 struct RunOptions {
@@ -137,6 +140,12 @@ class Simulation {
   Timing timing;
   std::chrono::steady_clock::time_point run_started;
   std::int64_t run_neighbor_builds = 0;
+  /// Per-particle pair virial Σ ½ d⊗F over each particle's contacts, d = x_i - x_j (LAMMPS'
+  /// per-atom virial), tallied by the pair pass while `tally_pair_virial` is set (a compute
+  /// stress/atom exists); indexed by local particle index of that pass.
+  std::vector<PairVirial> pair_virial;
+  bool tally_pair_virial = false;
+  std::int64_t pair_virial_step = -1;  ///< the step pair_virial was tallied on (-1: never)
   /// Touching particle pairs in the last force pass (for the contacts-per-particle figure).
   std::int64_t touching_pairs = 0;
 

@@ -106,6 +106,8 @@ class Compute {
   virtual int peratom_columns() const { return 0; }
   /// Fills one per-particle column (0-based) indexed by local particle index.
   virtual void peratom(Simulation&, int /*column*/, std::vector<double>& /*out*/) {}
+  /// Whether the pair pass must tally the per-particle virial (Simulation::pair_virial).
+  virtual bool needs_pair_virial() const { return false; }
 
   std::string id;
   std::string style;

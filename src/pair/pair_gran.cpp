@@ -80,7 +80,21 @@ SERVODEM_FORCE_INLINE void add_lane(Vec3* __restrict f, Vec3* __restrict torque,
   }
 }
 
-template <class Law, bool Periodic>
+/// Adds one contact's share of the per-particle virial (LAMMPS' ev_tally_xyz with newton off):
+/// half of d⊗F to each particle, d = x_i - x_j [m], F the force on i [N].
+SERVODEM_FORCE_INLINE void tally_virial(core::PairVirial* __restrict w, std::uint32_t i,
+                                        std::uint32_t j, const Vec3& d, const Vec3& force) {
+  const double v[6] = {0.5 * d.x * force.x, 0.5 * d.y * force.y, 0.5 * d.z * force.z,
+                       0.5 * d.x * force.y, 0.5 * d.x * force.z, 0.5 * d.y * force.z};
+  for (int c = 0; c < 6; ++c) {
+    w[i][c] += v[c];
+    w[j][c] += v[c];
+  }
+}
+
+// Virial: also tally the per-particle virial (only while a compute stress/atom exists, so a
+// scene without one pays nothing per contact).
+template <class Law, bool Periodic, bool Virial>
 void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings,
                    const contact::MaterialTable& materials, bool update_history) {
   core::Particles& p = sim.particles;
@@ -106,6 +120,11 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
   const core::Box box = sim.box;
   const contact::ModelSettings local_settings = settings;
   const bool clear_apart = update_history && !sim.neighbor.settings.history_until_rebuild();
+  core::PairVirial* __restrict virial = nullptr;
+  if constexpr (Virial) {
+    sim.pair_virial.assign(n, core::PairVirial{});
+    virial = sim.pair_virial.data();
+  }
 
   TouchingBlock block;
   std::size_t pending = 0;  // touching contacts in the block
@@ -146,8 +165,10 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
       Law::evaluate(local_settings, pc, g, dt, h, update_history, r);
       // Lane 0 first: list order. Lane 1 of an odd block's last pair is padding.
       add_lane<0>(f, torque, i0, j0, r.force_i, r.torque_i, r.torque_j);
+      if constexpr (Virial) tally_virial(virial, i0, j0, d.lane0(), r.force_i.lane0());
       if (b + 1 == count) break;
       add_lane<1>(f, torque, i1, j1, r.force_i, r.torque_i, r.torque_j);
+      if constexpr (Virial) tally_virial(virial, i1, j1, d.lane1(), r.force_i.lane1());
     }
   };
 
@@ -192,12 +213,20 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
 
 void PairGran::compute(core::Simulation& sim, bool update_history) {
   const bool periodic = sim.box.any_periodic();
+  const bool virial = sim.tally_pair_virial;
   contact::with_contact_law<false>(params_.settings, [&]<class Law>() {
-    if (periodic)
-      compute_pairs<Law, true>(sim, params_.settings, materials_, update_history);
-    else
-      compute_pairs<Law, false>(sim, params_.settings, materials_, update_history);
+    if (virial) {
+      if (periodic)
+        compute_pairs<Law, true, true>(sim, params_.settings, materials_, update_history);
+      else
+        compute_pairs<Law, false, true>(sim, params_.settings, materials_, update_history);
+    } else if (periodic) {
+      compute_pairs<Law, true, false>(sim, params_.settings, materials_, update_history);
+    } else {
+      compute_pairs<Law, false, false>(sim, params_.settings, materials_, update_history);
+    }
   });
+  if (virial) sim.pair_virial_step = sim.step;
 }
 
 }  // namespace servodem::pair
