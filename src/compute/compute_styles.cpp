@@ -3,9 +3,11 @@
 #include "compute/com.h"
 #include "compute/erotate_sphere.h"
 #include "compute/ke.h"
+#include "compute/pe.h"
 #include "compute/property_atom.h"
 #include "compute/reduce.h"
 #include "compute/stress_atom.h"
+#include "compute/temp.h"
 
 namespace servodem::compute {
 
@@ -18,6 +20,8 @@ ComputeStyles compute_styles() {
       {"reduce", make_reduce},
       {"reduce/region", make_reduce_region},
       {"stress/atom", make_stress_atom},
+      {"pe", make_pe},
+      {"temp", make_temp},
   };
 }
 
@@ -31,11 +35,9 @@ const std::vector<std::string>& liggghts_only_compute_styles() {
                                                  "msd",
                                                  "nparticles/tracer/region",
                                                  "pair/gran/local",
-                                                 "pe",
                                                  "pressure",
                                                  "property/local",
                                                  "rdf",
-                                                 "temp",
                                                  "wall/gran/local"};
   return names;
 }

@@ -369,6 +369,7 @@ void Simulation::setup_run(const RunOptions& options) {
   for (const auto& f : fixes) f->init(*this);
   prepare_stage_lists();
   tally_pair_virial = false;
+  for (const auto& c : computes) c->init(*this);
   for (const auto& c : computes) tally_pair_virial = tally_pair_virial || c->needs_pair_virial();
   // A stress/atom defined since the last force pass: the setup pass tallies its virial.
   if (tally_pair_virial && pair && pair_virial_step != step) forces_current = false;

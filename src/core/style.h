@@ -89,6 +89,9 @@ class Fix {
   std::string style;
   std::uint32_t groupbit;
   SourceSpan defined_at;
+  /// `fix_modify ID energy yes`: compute pe adds this fix's scalar (gravity: its potential
+  /// energy [J]), as LIGGGHTS' thermo_energy.
+  bool thermo_energy = false;
 };
 
 class Compute {

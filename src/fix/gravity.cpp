@@ -57,6 +57,16 @@ void Gravity::post_force(core::Simulation& sim) {
   }
 }
 
+double Gravity::scalar(core::Simulation& sim) {
+  // At the positions of the last force pass: final_integrate moves no particle, so at output
+  // this is the energy the force pass would tally.
+  const core::Particles& p = sim.particles;
+  double e = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.mask[i] & groupbit) e -= p.mass[i] * dot(acceleration_, p.x[i]);
+  return e;
+}
+
 std::unique_ptr<core::Fix> make_gravity(FixArgs& a) {
   return std::make_unique<Gravity>(a.id, a.groupbit, parse_gravity(a));
 }

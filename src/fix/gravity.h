@@ -19,6 +19,9 @@ class Gravity : public core::Fix {
   void init(core::Simulation& sim) override;
   void post_force(core::Simulation& sim) override;
   void setup_force(core::Simulation& sim) override { post_force(sim); }
+  /// f_ID: the group's potential energy -Σ m g·x [J] (zero at the origin), as LIGGGHTS.
+  bool has_scalar() const override { return true; }
+  double scalar(core::Simulation& sim) override;
   int vector_size() const override { return 3; }
   double vector(core::Simulation&, int i) override { return acceleration_[i]; }
   /// Acceleration g·direction [m/s^2].

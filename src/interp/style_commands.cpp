@@ -109,7 +109,7 @@ void SimulationSession::cmd_fix_modify(Command& c) {
     const script::Word& option = c.args.peek();
     if (option.text == "energy") {
       c.args.next("energy");
-      c.args.yes_no();
+      f->thermo_energy = c.args.yes_no();
       continue;
     }
     if (modifiable && modifiable->modify_option(c.args)) continue;

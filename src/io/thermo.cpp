@@ -119,8 +119,9 @@ ThermoColumn make_thermo_column(core::Simulation& sim, const std::string& keywor
   // "c_ID" / "f_ID[3]" / "v_name": prefix, id, index (0 scalar).
   const auto ref = keyword.size() >= 3 ? script::parse_reference(keyword) : std::nullopt;
   if (!ref || !ref->well_formed || ref->id.empty()) {
+    const std::string hint = script::missing_thermo_keyword_hint(keyword);
     error(fmt::format("unknown thermo keyword '{}'{}", keyword,
-                      did_you_mean(keyword, thermo_keyword_names())));
+                      hint.empty() ? did_you_mean(keyword, thermo_keyword_names()) : hint));
     return c;
   }
   const char prefix = ref->prefix;

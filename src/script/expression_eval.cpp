@@ -8,6 +8,7 @@
 
 #include "script/expression.h"
 #include "script/expression_tree.h"
+#include "script/reference.h"
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -182,7 +183,8 @@ class Evaluator {
     if (auto v = ctx_.thermo_keyword(n.name, n.span)) return *v;
     if (t_.kind == FormulaKind::atom)
       script_error(n.span, fmt::format("unknown particle field or thermo keyword '{}'", n.name));
-    script_error(n.span, fmt::format("unknown thermo keyword '{}' in formula", n.name));
+    script_error(n.span, fmt::format("unknown thermo keyword '{}' in formula{}", n.name,
+                                     missing_thermo_keyword_hint(n.name)));
   }
 
   static double binary(const Node& n, double a, double b) {

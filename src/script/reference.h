@@ -18,4 +18,9 @@ struct Reference {
 /// Splits a word that starts with `c_`, `f_` or `v_`; nullopt for any other word.
 std::optional<Reference> parse_reference(std::string_view word);
 
+/// For the energy, temperature and pressure keywords LIGGGHTS 3.8 lacks in granular scripts
+/// (pe, etotal, temp, press, evdwl, …): "; LIGGGHTS 3.8 has none: use …" naming the computes that
+/// do the job; "" for any other word.
+std::string missing_thermo_keyword_hint(std::string_view keyword);
+
 }  // namespace servodem::script

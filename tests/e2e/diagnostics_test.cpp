@@ -268,7 +268,7 @@ compute c all contact/atom
      R"X(in.29:3:15: error: LIGGGHTS 3.8 has 'compute contact/atom'; servodem does not yet
 compute c all contact/atom
               ^~~~~~~~~~~~
-note: allowed: com, erotate/sphere, ke, property/atom, reduce, reduce/region, stress/atom
+note: allowed: com, erotate/sphere, ke, pe, property/atom, reduce, reduce/region, stress/atom, temp
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box

@@ -15,4 +15,10 @@ CASES = [
          prepare=("in.bed", {}),
          checks=[Series("KinEng", rel=1e-6)] +
                 [Series(c, rel=1e-6, floor=1e-9) for c in STRESS_COLUMNS]),
+    # compute temp (3N - 3 degrees of freedom) and pe (gravity's energy by fix_modify energy
+    # yes; none with keywords): 1e-6 relative at every printed step.
+    Case("temp_pe_bed", "in.energy", folder="tests/liggghts/scenes/stress_bed",
+         prepare=("in.bed", {}),
+         checks=[Series(c, rel=1e-6, floor=1e-12)
+                 for c in ["KinEng", "t", "th", "p", "pp", "grav", "etot"]]),
 ]
