@@ -84,6 +84,9 @@ class Fix {
   virtual void set_build_reference(std::vector<Vec3> /*positions*/) {}
 
   virtual std::size_t memory_bytes() const { return 0; }
+  /// The global output is valid on multiples of this step count only (fix ave/time's Nfreq):
+  /// thermo and variables must ask for it then.
+  virtual std::int64_t global_freq() const { return 1; }
 
   std::string id;
   std::string style;

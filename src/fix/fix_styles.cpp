@@ -1,6 +1,7 @@
 #include "fix/fix_styles.h"
 
 #include "fix/adapt.h"
+#include "fix/ave_time.h"
 #include "fix/check_timestep_gran.h"
 #include "fix/gravity.h"
 #include "fix/insert_pack.h"
@@ -38,37 +39,19 @@ FixStyles fix_styles() {
       {"mesh/surface/stress/servo", make_mesh_surface_stress_servo},
       {"move/mesh", make_move_mesh},
       {"print", make_print},
+      {"ave/time", make_ave_time},
   };
 }
 
 const std::vector<std::string>& liggghts_only_fix_styles() {
-  static const std::vector<std::string> names = {"addforce",
-                                                 "ave/atom",
-                                                 "ave/correlate",
-                                                 "ave/histo",
-                                                 "ave/spatial",
-                                                 "ave/time",
-                                                 "aveforce",
-                                                 "deform",
-                                                 "efield",
-                                                 "enforce2d",
-                                                 "freeze",
-                                                 "heat/gran",
-                                                 "heat/gran/conduction",
-                                                 "lineforce",
-                                                 "massflow/mesh",
-                                                 "momentum",
-                                                 "multisphere",
-                                                 "nve",
-                                                 "nve/limit",
-                                                 "planeforce",
-                                                 "property/atom",
-                                                 "rigid",
-                                                 "setforce",
-                                                 "spring",
-                                                 "store/state",
-                                                 "viscous",
-                                                 "wall/reflect"};
+  static const std::vector<std::string> names = {
+      "addforce",    "ave/atom",      "ave/correlate", "ave/histo",
+      "ave/spatial", "aveforce",      "deform",        "efield",
+      "enforce2d",   "freeze",        "heat/gran",     "heat/gran/conduction",
+      "lineforce",   "massflow/mesh", "momentum",      "multisphere",
+      "nve",         "nve/limit",     "planeforce",    "property/atom",
+      "rigid",       "setforce",      "spring",        "store/state",
+      "viscous",     "wall/reflect"};
   return names;
 }
 

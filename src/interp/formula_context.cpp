@@ -28,7 +28,12 @@ class FormulaContext : public script::ExpressionContext {
     return global_value(sim_.find_compute(std::string(id)), "compute", id, index, where);
   }
   double fix_value(std::string_view id, int index, const SourceSpan& where) override {
-    return global_value(sim_.find_fix(std::string(id)), "fix", id, index, where);
+    core::Fix* f = sim_.find_fix(std::string(id));
+    if (f && sim_.step % f->global_freq() != 0)
+      script_error(where, fmt::format("fix '{}' in a variable is not computed at a compatible "
+                                      "time: its output is valid every {} steps, this is step {}",
+                                      id, f->global_freq(), sim_.step));
+    return global_value(f, "fix", id, index, where);
   }
   double atom_value_by_id(std::string_view field, long long id, const SourceSpan& where) override {
     const std::int64_t i = sim_.particles.index_of(id);

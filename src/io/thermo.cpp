@@ -166,9 +166,19 @@ ThermoColumn make_thermo_column(core::Simulation& sim, const std::string& keywor
 void Thermo::configure(core::Simulation& sim,
                        const std::function<void(std::size_t, const std::string&)>& error) {
   columns_.clear();
-  for (std::size_t k = 0; k < settings_.keywords.size(); ++k)
+  for (std::size_t k = 0; k < settings_.keywords.size(); ++k) {
     columns_.push_back(make_thermo_column(sim, settings_.keywords[k],
                                           [&](const std::string& msg) { error(k, msg); }));
+    // A fix whose output is valid every N steps only (ave/time's Nfreq): thermo must print on
+    // its multiples, as LIGGGHTS 3.8 requires.
+    const auto ref = script::parse_reference(settings_.keywords[k]);
+    if (!ref || ref->prefix != 'f' || !settings_.every_variable.empty()) continue;
+    const core::Fix* f = sim.find_fix(ref->id);
+    if (f && settings_.every % f->global_freq() != 0)
+      error(k, fmt::format("thermo and fix '{}' are not computed at compatible times: thermo "
+                           "every {} steps, the fix's output is valid every {}",
+                           f->id, settings_.every, f->global_freq()));
+  }
 }
 
 std::int64_t Thermo::next_print(core::Simulation& sim) const {
