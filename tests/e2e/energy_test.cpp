@@ -78,7 +78,7 @@ compute q one pe
   CHECK(r.err.find("in.pe:13:15: error: compute pe must use group all") != std::string::npos);
 }
 
-TEST_CASE("thermo keywords pe, etotal, temp, press: LIGGGHTS 3.8 has none, the error names the computes") {
+TEST_CASE("thermo pe, etotal, temp, press: LIGGGHTS 3.8 has none, the error names computes") {
   e2e::TempDir dir;
   const char* const head = R"(units si
 atom_style granular
@@ -96,10 +96,9 @@ create_box 1 box
     dir.write("in.k", std::string(head) + "thermo_style custom step " + c.first + "\n");
     const auto r = e2e::run(dir, {"-in", "in.k"});
     CHECK(r.exit_code != 0);
-    const std::string expected = std::string("in.k:6:26: error: unknown thermo keyword '") +
-                                 c.first +
-                                 "'; LIGGGHTS 3.8 has no such keyword for granular scripts: " +
-                                 c.second;
+    const std::string expected =
+        std::string("in.k:6:26: error: unknown thermo keyword '") + c.first +
+        "'; LIGGGHTS 3.8 has no such keyword for granular scripts: " + c.second;
     CHECK_MESSAGE(r.err.find(expected) != std::string::npos, r.err);
   }
 }
