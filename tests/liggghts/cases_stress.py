@@ -81,4 +81,11 @@ CASES = [
                 [SameFile(f) for f in ["at.txt", "av.txt", "ax.txt"]] +
                 # fix print writes 15 digits, the last of which differ by summation order.
                 [SameFile("print.txt", rel=1e-12)]),
+    # The same with a servo plate pressing on the bed: both programs leave the mesh contacts
+    # out of stress/atom. The plate's trajectories agree to 1e-9 up to step 400 (they part
+    # later, as in servo_plate), so 1e-6 over those steps.
+    Case("stress_atom_mesh", "in.stress_mesh", folder="tests/liggghts/scenes/stress_bed",
+         prepare=("in.bed", {}),
+         checks=[Series(c, rel=1e-6, floor=1e-9, mpi=False)
+                 for c in ["KinEng", "servo[9]", "r[1]", "r[2]", "r[3]"]]),
 ]
