@@ -82,11 +82,13 @@ std::function<std::vector<double>(core::Simulation&)> value_input(FixArgs& a, co
     // Looked up at each sample: a compute or fix may be redefined between runs.
     if (is_compute) {
       core::Compute* c = s.find_compute(id);
+      if (!c) setup_error(fmt::format("fix ave/time: compute '{}' no longer exists", id));
       for (int r = 0; r < rows; ++r)
         out[static_cast<std::size_t>(r)] =
             rows > 1 || index > 0 ? c->vector(s, index > 0 ? index - 1 : r) : c->scalar(s);
     } else {
       core::Fix* f = s.find_fix(id);
+      if (!f) setup_error(fmt::format("fix ave/time: fix '{}' no longer exists", id));
       for (int r = 0; r < rows; ++r)
         out[static_cast<std::size_t>(r)] =
             rows > 1 || index > 0 ? f->vector(s, index > 0 ? index - 1 : r) : f->scalar(s);
