@@ -5,8 +5,11 @@
 #include "compute/erotate_sphere.h"
 #include "compute/ke.h"
 #include "compute/pair_gran_local.h"
+#include "compute/pe.h"
 #include "compute/property_atom.h"
 #include "compute/reduce.h"
+#include "compute/stress_atom.h"
+#include "compute/temp.h"
 #include "compute/wall_gran_local.h"
 
 namespace servodem::compute {
@@ -21,6 +24,10 @@ ComputeStyles compute_styles() {
       {"property/atom", make_property_atom},
       {"reduce", make_reduce},
       {"wall/gran/local", make_wall_gran_local},
+      {"reduce/region", make_reduce_region},
+      {"stress/atom", make_stress_atom},
+      {"pe", make_pe},
+      {"temp", make_temp},
   };
 }
 
@@ -32,13 +39,9 @@ const std::vector<std::string>& liggghts_only_compute_styles() {
                                                  "ke/atom",
                                                  "msd",
                                                  "nparticles/tracer/region",
-                                                 "pe",
                                                  "pressure",
                                                  "property/local",
-                                                 "rdf",
-                                                 "reduce/region",
-                                                 "stress/atom",
-                                                 "temp"};
+                                                 "rdf"};
   return names;
 }
 

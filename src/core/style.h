@@ -89,6 +89,9 @@ class Fix {
   virtual void set_build_reference(std::vector<Vec3> /*positions*/) {}
 
   virtual std::size_t memory_bytes() const { return 0; }
+  /// The global output is valid on multiples of this step count only (fix ave/time's Nfreq):
+  /// thermo and variables must ask for it then.
+  virtual std::int64_t global_freq() const { return 1; }
 
   /// A granular wall on meshes (compute wall/gran/local reports the last one defined).
   virtual bool is_mesh_wall() const { return false; }
@@ -101,6 +104,9 @@ class Fix {
   std::string style;
   std::uint32_t groupbit;
   SourceSpan defined_at;
+  /// `fix_modify ID energy yes`: compute pe adds this fix's scalar (gravity: its potential
+  /// energy [J]), as LIGGGHTS' thermo_energy.
+  bool thermo_energy = false;
 };
 
 class Compute {
@@ -126,6 +132,8 @@ class Compute {
     static const std::vector<double> none;
     return none;
   }
+  /// Whether the pair pass must tally the per-particle virial (Simulation::pair_virial).
+  virtual bool needs_pair_virial() const { return false; }
 
   std::string id;
   std::string style;

@@ -2,6 +2,7 @@
 
 #include "fix/adapt.h"
 #include "fix/addforce.h"
+#include "fix/ave_time.h"
 #include "fix/check_timestep_gran.h"
 #include "fix/deform.h"
 #include "fix/freeze.h"
@@ -54,31 +55,16 @@ FixStyles fix_styles() {
       {"nve", make_nve},
       {"nve/limit", make_nve_limit},
       {"move", make_move},
+      {"ave/time", make_ave_time},
   };
 }
 
 const std::vector<std::string>& liggghts_only_fix_styles() {
-  static const std::vector<std::string> names = {"ave/atom",
-                                                 "ave/correlate",
-                                                 "ave/histo",
-                                                 "ave/spatial",
-                                                 "ave/time",
-                                                 "aveforce",
-                                                 "efield",
-                                                 "enforce2d",
-                                                 "heat/gran",
-                                                 "heat/gran/conduction",
-                                                 "lineforce",
-                                                 "massflow/mesh",
-                                                 "momentum",
-                                                 "multisphere",
-                                                 "planeforce",
-                                                 "property/atom",
-                                                 "rigid",
-                                                 "spring",
-                                                 "store/state",
-                                                 "wall/reflect",
-                                                 "wall/region"};
+  static const std::vector<std::string> names = {
+      "ave/atom",      "ave/correlate", "ave/histo",   "ave/spatial",          "aveforce",
+      "efield",        "enforce2d",     "heat/gran",   "heat/gran/conduction", "lineforce",
+      "massflow/mesh", "momentum",      "multisphere", "planeforce",           "property/atom",
+      "rigid",         "spring",        "store/state", "wall/reflect",         "wall/region"};
   return names;
 }
 

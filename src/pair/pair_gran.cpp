@@ -96,7 +96,23 @@ inline double frozen_meff(const double* mass, const std::uint32_t* mask, std::ui
   return meff;
 }
 
-template <class Law, bool Periodic, bool Freeze>
+/// Adds one contact's share of the per-particle virial (LAMMPS' ev_tally_xyz with newton off):
+/// half of d⊗F to each particle, d = x_i - x_j [m], F the force on i [N].
+SERVODEM_FORCE_INLINE void tally_virial(core::PairVirial* __restrict w, std::uint32_t i,
+                                        std::uint32_t j, const Vec3& d, const Vec3& force) {
+  const double v[6] = {0.5 * d.x * force.x, 0.5 * d.y * force.y, 0.5 * d.z * force.z,
+                       0.5 * d.x * force.y, 0.5 * d.x * force.z, 0.5 * d.y * force.z};
+  for (int c = 0; c < 6; ++c) {
+    w[i][c] += v[c];
+    w[j][c] += v[c];
+  }
+}
+
+// Extras: the rare per-contact work, a fix freeze's effective mass and the per-particle virial
+// of a compute stress/atom, each checked at run time inside; a scene with neither runs the
+// instantiation without them and pays nothing per contact (one flag keeps the number of
+// instantiations, already one per contact model, from doubling again).
+template <class Law, bool Periodic, bool Extras>
 void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings,
                    const contact::MaterialTable& materials, bool update_history,
                    std::uint32_t freeze_bit) {
@@ -123,6 +139,12 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
   const core::Box box = sim.box;
   const contact::ModelSettings local_settings = settings;
   const bool clear_apart = update_history && !sim.neighbor.settings.history_until_rebuild();
+  constexpr bool Freeze = Extras;
+  core::PairVirial* __restrict virial = nullptr;
+  if (Extras && sim.tally_pair_virial) {
+    sim.pair_virial.assign(n, core::PairVirial{});
+    virial = sim.pair_virial.data();
+  }
 
   TouchingBlock block;
   std::size_t pending = 0;  // touching contacts in the block
@@ -169,8 +191,10 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
       Law::evaluate(local_settings, pc, g, dt, h, update_history, r);
       // Lane 0 first: list order. Lane 1 of an odd block's last pair is padding.
       add_lane<0>(f, torque, i0, j0, r.force_i, r.torque_i, r.torque_j);
+      if (Extras && virial) tally_virial(virial, i0, j0, d.lane0(), r.force_i.lane0());
       if (b + 1 == count) break;
       add_lane<1>(f, torque, i1, j1, r.force_i, r.torque_i, r.torque_j);
+      if (Extras && virial) tally_virial(virial, i1, j1, d.lane1(), r.force_i.lane1());
     }
   };
 
@@ -216,8 +240,9 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
 void PairGran::compute(core::Simulation& sim, bool update_history) {
   const bool periodic = sim.box.any_periodic();
   const std::uint32_t fb = freeze_groupbit_;
+  const bool virial = sim.tally_pair_virial;
   contact::with_contact_law<false>(params_.settings, [&]<class Law>() {
-    if (fb) {
+    if (fb || virial) {
       if (periodic)
         compute_pairs<Law, true, true>(sim, params_.settings, materials_, update_history, fb);
       else
@@ -228,6 +253,7 @@ void PairGran::compute(core::Simulation& sim, bool update_history) {
       compute_pairs<Law, false, false>(sim, params_.settings, materials_, update_history, 0);
     }
   });
+  if (virial) sim.pair_virial_step = sim.step;
 }
 
 }  // namespace servodem::pair
