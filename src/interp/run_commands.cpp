@@ -32,12 +32,12 @@ void SimulationSession::cmd_thermo_style(Command& c) {
   std::vector<std::string> keywords;
   std::vector<SourceSpan> keyword_spans;
   if (style == "one" || style == "multi") {
+    // LIGGGHTS 3.8's `one` and `multi` show the same keywords, in two layouts.
     keywords = {"step", "atoms", "ke", "cpu"};
     c.args.expect_end();
   } else {
     while (!c.args.done()) {
       const script::Word& w = c.args.next("a thermo keyword");
-      // Check now, so the error points at the word.
       // Check now, so the error points at the word; references to fixes, computes and
       // variables defined later are checked at the next run.
       const bool reference = w.text.size() > 2 && w.text[1] == '_' &&
@@ -49,13 +49,26 @@ void SimulationSession::cmd_thermo_style(Command& c) {
     }
     if (keywords.empty()) c.args.fail_expected("at least one thermo keyword");
   }
-  thermo_settings_.keywords = keywords;
+  // A new thermo style starts from LIGGGHTS' defaults: every thermo_modify setting (formats,
+  // line, norm, flush, lost) goes, with LIGGGHTS' warning when there were any.
+  if (thermo_settings_.modified)
+    console_.warning_at(c.name.span,
+                        "New thermo_style command, previous thermo_modify settings will be lost");
+  io::ThermoSettings fresh;
+  fresh.every = thermo_settings_.every;
+  fresh.every_variable = thermo_settings_.every_variable;
+  fresh.csv_path = thermo_settings_.csv_path;
+  fresh.keywords = keywords;
+  fresh.multi = style == "multi";
+  thermo_settings_ = fresh;
+  sim_.lost_policy = core::LostPolicy::ignore;
   thermo_keyword_spans_ = keyword_spans;
-  thermo_settings_.format_column.clear();
   thermo_style_at_ = c.name.span;
 }
 
 void SimulationSession::cmd_thermo_modify(Command& c) {
+  if (c.args.done()) c.args.fail_expected("a thermo_modify keyword");
+  thermo_settings_.modified = true;
   while (!c.args.done()) {
     const std::string kw = c.args.choice(
         "a thermo_modify keyword",
@@ -70,22 +83,31 @@ void SimulationSession::cmd_thermo_modify(Command& c) {
     } else if (kw == "flush") {
       thermo_settings_.flush = c.args.yes_no();
     } else if (kw == "line") {
-      c.args.choice("a line style", {"one"});
+      thermo_settings_.multi = c.args.choice("a line style", {"one", "multi"}) == "multi";
     } else if (kw == "format") {
       const script::Word& which = c.args.next("'int', 'float' or a column number");
-      const script::Word& fmt_word = c.args.next("a printf format");
-      if (fmt_word.text.find('%') == std::string::npos)
-        c.args.fail(fmt_word, "a thermo format needs a % conversion");
-      if (which.text == "int") {
-        thermo_settings_.format_int = fmt_word.text;
-      } else if (which.text == "float") {
-        thermo_settings_.format_float = fmt_word.text;
-      } else if (auto n = parse_integer(which.text); n && *n >= 1) {
-        thermo_settings_.format_column[static_cast<int>(*n)] = fmt_word.text;
-      } else {
+      if (which.text == "line")
+        c.args.fail(which,
+                    "thermo_modify format line is not in LIGGGHTS 3.8; give 'int', "
+                    "'float' or a column number N and one format each");
+      const auto column = parse_integer(which.text);
+      if (which.text != "int" && which.text != "float" && !column)
         c.args.fail(
             which, fmt::format("expected 'int', 'float' or a column number, got '{}'", which.text));
-      }
+      const std::size_t columns = thermo_settings_.keywords.size();
+      if (column && (*column < 1 || static_cast<std::size_t>(*column) > columns))
+        c.args.fail(which, fmt::format("thermo_modify format {}: the thermo style has columns "
+                                       "1..{}",
+                                       which.text, columns));
+      const script::Word& fmt_word = c.args.next("a printf format");
+      const std::string problem = io::check_thermo_format(fmt_word.text, which.text == "int");
+      if (!problem.empty()) c.args.fail(fmt_word, problem);
+      if (which.text == "int")
+        thermo_settings_.format_int = fmt_word.text;
+      else if (which.text == "float")
+        thermo_settings_.format_float = fmt_word.text;
+      else
+        thermo_settings_.format_column[static_cast<int>(*column)] = fmt_word.text;
     } else if (kw == "lost/bond") {
       c.args.next("a policy");
     } else {

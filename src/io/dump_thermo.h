@@ -39,8 +39,4 @@ class ThermoLog : public core::StepObserver {
   std::int64_t next_step_ = 0;
 };
 
-/// One thermo row formatted as the log prints it (formats of `settings`), without newline.
-std::string format_thermo_row(core::Simulation& sim, const ThermoSettings& settings,
-                              const std::vector<ThermoColumn>& columns, bool csv);
-
 }  // namespace servodem::io

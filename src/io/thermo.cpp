@@ -30,10 +30,16 @@ double rotational_energy(const core::Simulation& sim) {
   return 0.5 * e;
 }
 
-double elapsed_seconds(const core::Simulation& sim) {
-  if (!sim.running) return 0.0;
+double elapsed_seconds(const core::Simulation& sim) { return thermo_cpu_seconds(sim); }
+
+}  // namespace
+
+double thermo_cpu_seconds(const core::Simulation& sim) {
+  if (!sim.running || sim.step == sim.run_first_step) return 0.0;
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - sim.run_started).count();
 }
+
+namespace {
 
 struct Builtin {
   const char* name;
@@ -70,7 +76,7 @@ const Builtin builtins[] = {
     {"atoms", "Atoms", true,
      [](core::Simulation& s) { return static_cast<double>(s.particles.size()); }},
     {"ke", "KinEng", false, [](core::Simulation& s) { return kinetic_energy(s); }},
-    {"erotate", "RotKEng", false, [](core::Simulation& s) { return rotational_energy(s); }},
+    {"erotate", "RotEng", false, [](core::Simulation& s) { return rotational_energy(s); }},
     {"vol", "Volume", false, [](core::Simulation& s) { return s.box.volume(); }},
     {"lx", "Lx", false, [](core::Simulation& s) { return s.box.length(0); }},
     {"ly", "Ly", false, [](core::Simulation& s) { return s.box.length(1); }},
@@ -126,7 +132,7 @@ ThermoColumn make_thermo_column(core::Simulation& sim, const std::string& keywor
   const char prefix = ref->prefix;
   const std::string& id = ref->id;
   const int index = ref->index;
-  c.header = keyword;
+  c.header = thermo_reference_header(keyword);
   if (prefix == 'c') {
     core::Compute* comp = sim.find_compute(id);
     if (!comp) error(fmt::format("could not find thermo compute ID '{}'", id));
@@ -180,42 +186,15 @@ std::int64_t Thermo::next_print(core::Simulation& sim) const {
 }
 
 std::string Thermo::row(core::Simulation& sim) {
-  std::string line;
-  const double natoms = static_cast<double>(sim.particles.size());
-  char buffer[128];
-  for (std::size_t k = 0; k < columns_.size(); ++k) {
-    const ThermoColumn& c = columns_[k];
-    double v = c.value(sim);
-    if (settings_.norm && c.extensive && natoms > 0) v /= natoms;
-    auto custom = settings_.format_column.find(static_cast<int>(k) + 1);
-    if (custom != settings_.format_column.end()) {
-      if (c.integer)
-        std::snprintf(buffer, sizeof buffer, custom->second.c_str(), static_cast<long long>(v));
-      else
-        std::snprintf(buffer, sizeof buffer, custom->second.c_str(), v);
-    } else if (c.integer) {
-      std::string f = settings_.format_int;
-      // Step counts are 64-bit: widen %d to %lld.
-      const auto d = f.rfind('d');
-      if (d != std::string::npos && (d == 0 || f[d - 1] != 'l')) f.insert(d, "ll");
-      std::snprintf(buffer, sizeof buffer, f.c_str(), static_cast<long long>(v));
-    } else {
-      std::snprintf(buffer, sizeof buffer, settings_.format_float.c_str(), v);
-    }
-    line += buffer;
-    line += ' ';
-  }
-  line += '\n';
-  return line;
+  return format_thermo_row(sim, settings_, columns_, false, thermo_cpu_seconds(sim)) + '\n';
 }
 
 void Thermo::run_setup(core::Simulation& sim) {
   sim.console.flush_deferred();
   const double mbytes = static_cast<double>(simulation_memory_bytes(sim)) / (1024.0 * 1024.0);
   std::string header = fmt::format("Memory usage per processor = {:.4g} Mbytes\n", mbytes);
-  for (const auto& c : columns_)
-    header += c.integer ? fmt::format("{:>8} ", c.header) : fmt::format("{:>14} ", c.header);
-  header += '\n';
+  // The multi-line layout names each value in its rows instead.
+  if (!settings_.multi) header += format_thermo_header(columns_, false) + '\n';
   sim.console.to_both(header);
   in_block_ = true;
   sim.console.to_both(row(sim));

@@ -31,17 +31,43 @@ const std::vector<std::string>& thermo_keyword_names();
 /// The value of a built-in thermo keyword (for equal-style formulas), nullopt if unknown.
 std::optional<double> thermo_keyword_value(core::Simulation& sim, const std::string& keyword);
 
+/// The thermo settings a `thermo_style` starts afresh (LIGGGHTS drops every `thermo_modify`
+/// setting at a new thermo_style) and `thermo_modify` changes.
 struct ThermoSettings {
   std::int64_t every = 0;      ///< print every N steps; 0: first and last only
   std::string every_variable;  ///< `thermo v_name`
   std::vector<std::string> keywords{"step", "atoms", "ke", "cpu"};  ///< LIGGGHTS' style `one`
+  bool multi = false;  ///< LIGGGHTS' multi-line layout (`thermo_style multi`, `line multi`)
   bool norm = false;
   bool flush = false;
-  std::string format_float = "%14.8g";
-  std::string format_int = "%8d";
+  std::string format_float;                  ///< `format float`; empty: the layout's default
+  std::string format_int;                    ///< `format int`; empty: the layout's default
   std::map<int, std::string> format_column;  ///< 1-based column → printf format
+  bool modified = false;                     ///< a thermo_modify since the last thermo_style
   std::string csv_path;                      ///< also write the table as CSV (servodem extension)
 };
+
+/// Wall-clock time of the current run so far [s]; 0 on its first step, as LIGGGHTS prints it
+/// (the `cpu` keyword and the multi layout's dashed line).
+double thermo_cpu_seconds(const core::Simulation& sim);
+
+/// The header name LIGGGHTS 3.8 gives a c_/f_/v_ keyword: at most 8 characters after the
+/// prefix (`f_servo[3]` → `servo[3]`, `c_zmax` → `zmax`, `f_servo[10]` → `servo[10`).
+std::string thermo_reference_header(const std::string& keyword);
+
+/// Checks a `thermo_modify format` string: exactly one printf conversion (`%%` aside), of an
+/// integer kind (d i u o x X) when `integer` or of any number kind. Returns "" or the error.
+std::string check_thermo_format(const std::string& format, bool integer);
+
+/// The header line of the one-line layout (names right-aligned, `%8s` for integers, `%14s` for
+/// floats, each followed by a space), or the CSV header; without newline.
+std::string format_thermo_header(const std::vector<ThermoColumn>& columns, bool csv);
+
+/// One thermo row as the log prints it, without the final newline. The multi-line layout
+/// (settings.multi, not for CSV) starts with LIGGGHTS' dashed `Step … CPU = …` line and puts
+/// three `name = value` fields on a line; `cpu` is the value for that dashed line [s].
+std::string format_thermo_row(core::Simulation& sim, const ThermoSettings& settings,
+                              const std::vector<ThermoColumn>& columns, bool csv, double cpu = 0);
 
 class Thermo : public core::StepObserver {
  public:

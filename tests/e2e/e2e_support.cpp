@@ -100,8 +100,12 @@ RunResult run(const TempDir& dir, const std::vector<std::string>& args,
 }
 
 int ThermoBlock::column(const std::string& name) const {
+  // The header names c_/f_/v_ keywords as LIGGGHTS does: up to 8 characters after the prefix.
+  const bool reference =
+      name.size() > 2 && name[1] == '_' && (name[0] == 'c' || name[0] == 'f' || name[0] == 'v');
+  const std::string header = reference ? name.substr(2, 8) : name;
   for (std::size_t k = 0; k < columns.size(); ++k)
-    if (columns[k] == name) return static_cast<int>(k);
+    if (columns[k] == header) return static_cast<int>(k);
   return -1;
 }
 

@@ -50,7 +50,8 @@ RunResult run(const TempDir& dir, const std::vector<std::string>& args,
 struct ThermoBlock {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
-  /// Column index by name (-1 if missing).
+  /// Column index by keyword (`KinEng`, or `f_servo[3]` for the header's `servo[3]`), -1 if
+  /// missing.
   int column(const std::string& name) const;
 };
 /// Parses the thermo blocks of a log (lines after "Memory usage per processor" up to "Loop time").

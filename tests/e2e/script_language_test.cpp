@@ -56,11 +56,11 @@ TEST_CASE("the log parses as lammps-logfile and pizza.py expect") {
     if (lines[k].rfind("Memory usage per processor = ", 0) != 0) continue;
     ++blocks;
     REQUIRE(k + 1 < lines.size());
-    // The header follows the memory line directly and names the columns as written.
+    // The header follows the memory line directly and names the columns as LIGGGHTS does.
     std::istringstream h(lines[k + 1]);
     std::vector<std::string> names;
     for (std::string w; h >> w;) names.push_back(w);
-    CHECK(names == std::vector<std::string>{"Step", "Atoms", "KinEng", "v_h"});
+    CHECK(names == std::vector<std::string>{"Step", "Atoms", "KinEng", "h"});
     // Rows are numbers only, up to the "Loop time" line.
     std::size_t j = k + 2;
     int rows = 0;

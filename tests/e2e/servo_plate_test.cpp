@@ -19,10 +19,10 @@ TEST_CASE("servo_plate: the LIGGGHTS 3.8 reference scene runs unchanged and matc
   const auto blocks = e2e::thermo_blocks(r.log);
   REQUIRE(blocks.size() == 1);
   const auto& b = blocks[0];
-  // Same columns as LIGGGHTS' table (named as written in the script).
-  CHECK(b.columns == std::vector<std::string>{"Step", "Time", "Atoms", "KinEng", "f_servo[1]",
-                                              "f_servo[2]", "f_servo[3]", "f_servo[7]",
-                                              "f_servo[8]", "f_servo[9]"});
+  // Same columns as LIGGGHTS' table, named as LIGGGHTS names them (f_servo[3] → servo[3]).
+  CHECK(b.columns == std::vector<std::string>{"Step", "Time", "Atoms", "KinEng", "servo[1]",
+                                              "servo[2]", "servo[3]", "servo[7]", "servo[8]",
+                                              "servo[9]"});
   REQUIRE(b.rows.size() == 201);
   const int fz = b.column("f_servo[3]"), zc = b.column("f_servo[9]");
   // First contact step: LIGGGHTS 2400, within ±2 %.
