@@ -4,11 +4,14 @@
 
 #include <fmt/format.h>
 #include <algorithm>
+#include <sstream>
 
 #include "core/lookup.h"
 #include "fix/mesh_surface.h"
 #include "fix/print.h"
 #include "interp/sim_session.h"
+#include "io/dump_custom.h"
+#include "io/printf_number.h"
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -19,6 +22,33 @@ namespace {
 void remove_observer(core::Simulation& sim, core::StepObserver* o) {
   sim.observers.erase(std::remove(sim.observers.begin(), sim.observers.end(), o),
                       sim.observers.end());
+}
+
+// `dump_modify ID format "…"` as LIGGGHTS 3.8 has it for dump custom: one printf format per
+// column, split at blanks (words past the last column are ignored, as there); each checked
+// against its column's kind here, so a row can never print garbage.
+std::vector<std::string> dump_column_formats(io::Dump& dump, script::ArgReader& args) {
+  const script::Word& w = args.next("a quoted line of printf formats, one per column");
+  auto* particles = dynamic_cast<io::ParticleDump*>(&dump);
+  if (!particles || dump.settings().style != "custom")
+    args.fail(w, fmt::format("dump_modify format applies to dump custom, not to dump {}",
+                             dump.settings().style));
+  const std::vector<io::DumpColumn>& columns = particles->columns();
+  std::vector<std::string> words;
+  std::istringstream in(w.text);
+  for (std::string f; in >> f;) words.push_back(f);
+  if (words.size() < columns.size())
+    args.fail(w, fmt::format("dump_modify format string is too short: {} format(s) for {} "
+                             "columns",
+                             words.size(), columns.size()));
+  words.resize(columns.size());
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const std::string problem = io::check_printf_number(
+        words[k], columns[k].integer ? io::NumberKind::integer : io::NumberKind::floating, "dump");
+    if (!problem.empty())
+      args.fail(w, fmt::format("column {} ({}): {}", k + 1, columns[k].name, problem));
+  }
+  return words;
 }
 
 }  // namespace
@@ -92,8 +122,9 @@ void SimulationSession::cmd_dump_modify(Command& c) {
   if (c.args.done()) c.args.fail_expected("a dump_modify keyword");
   io::DumpSettings& s = dump->settings();
   while (!c.args.done()) {
-    const std::string kw = c.args.choice(
-        "a dump_modify keyword", {"sort", "first", "pad", "every", "flush", "append", "label"});
+    const std::string kw =
+        c.args.choice("a dump_modify keyword",
+                      {"sort", "first", "pad", "every", "flush", "append", "label", "format"});
     if (kw == "sort") {
       const script::Word& w = c.args.next("'id' or 'off'");
       if (w.text == "id")
@@ -117,6 +148,8 @@ void SimulationSession::cmd_dump_modify(Command& c) {
       s.flush = c.args.yes_no();
     } else if (kw == "append") {
       s.append = c.args.yes_no();
+    } else if (kw == "format") {
+      s.column_formats = dump_column_formats(*dump, c.args);
     } else {
       s.label = c.args.next("a label").text;
     }

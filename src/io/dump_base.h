@@ -27,6 +27,9 @@ struct DumpSettings {
   bool flush = true;           ///< `dump_modify flush`: flush after each snapshot
   bool append = false;         ///< `dump_modify append yes` (single-file text dumps)
   std::string label;           ///< `dump_modify label` (ITEM: LABEL in text dumps)
+  /// `dump_modify format "…"` of dump custom: one checked printf format per column (LAMMPS'
+  /// per-line format, split at blanks); empty: %d for integer columns, %g for the others.
+  std::vector<std::string> column_formats;
 };
 
 /// Whether the pattern makes one file per snapshot.

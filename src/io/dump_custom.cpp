@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "compute/peratom_input.h"
+#include "io/printf_number.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/strings.h"
@@ -114,7 +115,22 @@ void DumpCustom::write_snapshot(core::Simulation& sim, const std::string& path) 
     }
     // Each row goes straight into the buffer: room for the longest row first, then the real end.
     const std::size_t row_max = 32 * ncol + 1;
+    const std::vector<std::string>& formats = settings_.column_formats;
     for (std::uint32_t i : selected_) {
+      if (!formats.empty()) {
+        // User formats: printf per value (the fast path below is for the default %d / %g).
+        for (std::size_t c = 0; c < ncol; ++c) {
+          const std::string v = printf_number(formats[c], column[c][i]);
+          text_.append(v.data(), v.data() + v.size());
+          text_.push_back(' ');
+        }
+        text_.push_back('\n');
+        if (text_.size() > (1u << 20)) {
+          put(text_.data(), text_.size());
+          text_.clear();
+        }
+        continue;
+      }
       const std::size_t at = text_.size();
       text_.resize(at + row_max);
       char* const start_of_row = text_.data() + at;

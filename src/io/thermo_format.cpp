@@ -3,10 +3,9 @@
 // user format can never make snprintf read an argument that is not there).
 
 #include <fmt/format.h>
-#include <cstdio>
-#include <cstring>
 #include <string_view>
 
+#include "io/printf_number.h"
 #include "io/thermo.h"
 
 namespace servodem::io {
@@ -19,75 +18,12 @@ constexpr const char* int_one = "%8d";
 constexpr const char* float_multi = "%14.4f";
 constexpr const char* int_multi = "%14d";
 
-struct Conversion {
-  std::size_t count = 0;    // conversions other than %%
-  std::size_t letter = 0;   // position of the first conversion's letter
-  bool has_length = false;  // the first has an h/l/L/q/j/z/t length modifier
-};
-
-Conversion scan(const std::string& f) {
-  Conversion c;
-  for (std::size_t k = 0; k < f.size(); ++k) {
-    if (f[k] != '%') continue;
-    if (k + 1 < f.size() && f[k + 1] == '%') {
-      ++k;
-      continue;
-    }
-    std::size_t j = k + 1;
-    while (j < f.size() && std::strchr("-+ #0123456789.", f[j])) ++j;
-    bool length = false;
-    while (j < f.size() && std::strchr("hlLqjzt", f[j])) {
-      length = true;
-      ++j;
-    }
-    if (c.count == 0) {
-      c.letter = j;
-      c.has_length = length;
-    }
-    ++c.count;
-    k = j;
-  }
-  return c;
-}
-
-bool is_integer_conversion(char ch) { return ch != 0 && std::strchr("diouxX", ch); }
-bool is_float_conversion(char ch) { return ch != 0 && std::strchr("eEfFgGaA", ch); }
-
-// Prints one value with a checked format: integer conversions get a 64-bit argument (the
-// length modifier widened to ll, as LIGGGHTS widens %d to its bigint format), float ones a
-// double, whatever kind of column the format was given to.
-std::string print_value(const std::string& format, double v) {
-  const Conversion c = scan(format);
-  const char letter = c.letter < format.size() ? format[c.letter] : 0;
-  char buffer[256];
-  if (is_integer_conversion(letter)) {
-    std::string f = format;
-    if (!c.has_length) f.insert(c.letter, "ll");
-    std::snprintf(buffer, sizeof buffer, f.c_str(), static_cast<long long>(v));
-  } else {
-    std::snprintf(buffer, sizeof buffer, format.c_str(), v);
-  }
-  return buffer;
-}
-
 }  // namespace
 
 std::string thermo_reference_header(const std::string& keyword) { return keyword.substr(2, 8); }
 
 std::string check_thermo_format(const std::string& format, bool integer) {
-  const Conversion c = scan(format);
-  if (c.count != 1)
-    return fmt::format("a thermo format needs exactly one printf conversion, '{}' has {}", format,
-                       c.count);
-  const char letter = c.letter < format.size() ? format[c.letter] : 0;
-  if (integer && !is_integer_conversion(letter))
-    return fmt::format("an int thermo format needs an integer conversion (%d), got '{}'", format);
-  if (!is_integer_conversion(letter) && !is_float_conversion(letter))
-    return fmt::format("a thermo format needs a number conversion (%d, %g, %f, %e), got '{}'",
-                       format);
-  if (c.has_length && format[c.letter - 1] != 'l')
-    return fmt::format("a thermo format may use only the 'l' length modifier, got '{}'", format);
-  return "";
+  return check_printf_number(format, integer ? NumberKind::integer : NumberKind::any, "thermo");
 }
 
 std::string format_thermo_header(const std::vector<ThermoColumn>& columns, bool csv) {
@@ -125,7 +61,7 @@ std::string format_thermo_row(core::Simulation& sim, const ThermoSettings& setti
                : multi                        ? float_multi
                                               : float_one;
     // Integer columns hold whole numbers; a float format shows them as such.
-    const std::string text = print_value(format, v);
+    const std::string text = printf_number(format, v);
     if (csv) {
       if (k) line += ',';
       std::string_view t(text);

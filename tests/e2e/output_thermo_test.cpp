@@ -126,13 +126,52 @@ TEST_CASE("thermo_modify format errors point at the word") {
       {"thermo_modify format float \"%g %g\"",
        "in.t:16:28: error: a thermo format needs exactly one printf conversion, '%g %g' has 2"},
       {"thermo_modify format int %g",
-       "in.t:16:26: error: an int thermo format needs an integer conversion (%d), got '%g'"},
+       "in.t:16:26: error: an integer thermo format needs an integer conversion (%d), got '%g'"},
       {"thermo_modify format 1 %s",
        "in.t:16:24: error: a thermo format needs a number conversion (%d, %g, %f, %e), got '%s'"},
   };
   for (const Bad& c : cases) {
     CAPTURE(c.line);
     const auto r = run_scene(std::string("thermo_style custom step c_zmax\n") + c.line + "\n");
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind(c.message, 0) == 0);
+  }
+}
+
+TEST_CASE("dump_modify format prints each column with its printf format, as LIGGGHTS 3.8") {
+  e2e::TempDir dir;
+  dir.write("in.t", std::string(scene) +
+                        "dump d all custom 10 out.dump id type z vx\n"
+                        "dump_modify d sort id format \"%3d %d   %.4f %10.3e ignored\"\n"
+                        "run 10\n");
+  const auto r = e2e::run(dir, {"-in", "in.t", "-screen", "none"});
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const auto lines = lines_of(dir.read("out.dump"));
+  REQUIRE(lines.size() == 22);
+  // Words past the last column are ignored; each value is followed by one space.
+  CHECK(lines[9] == "  1 1 1.0000  0.000e+00 ");
+  CHECK(lines[20] == "  1 1 0.9995  0.000e+00 ");
+}
+
+TEST_CASE("dump_modify format errors point at the format string") {
+  struct Bad {
+    const char* line;
+    const char* message;
+  };
+  const Bad cases[] = {
+      {"dump_modify d format \"%d %d\"",
+       "in.t:16:22: error: dump_modify format string is too short: 2 format(s) for 3 columns"},
+      {"dump_modify d format \"%g %d %g\"",
+       "in.t:16:22: error: column 1 (id): an integer dump format needs an integer conversion "
+       "(%d), got '%g'"},
+      {"dump_modify d format \"%d %d %d\"",
+       "in.t:16:22: error: column 3 (z): a floating-point dump format needs a %g, %f or %e "
+       "conversion, got '%d'"},
+  };
+  for (const Bad& c : cases) {
+    CAPTURE(c.line);
+    const auto r =
+        run_scene(std::string("dump d all custom 10 out.dump id type z\n") + c.line + "\n");
     CHECK(r.exit_code == 2);
     CHECK(r.err.rfind(c.message, 0) == 0);
   }
