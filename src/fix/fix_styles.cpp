@@ -6,6 +6,7 @@
 #include "fix/insert_pack.h"
 #include "fix/insert_rate_region.h"
 #include "fix/insert_stream.h"
+#include "fix/massflow_mesh.h"
 #include "fix/mesh_surface.h"
 #include "fix/mesh_surface_stress_servo.h"
 #include "fix/move_mesh.h"
@@ -38,6 +39,7 @@ FixStyles fix_styles() {
       {"mesh/surface/stress/servo", make_mesh_surface_stress_servo},
       {"move/mesh", make_move_mesh},
       {"print", make_print},
+      {"massflow/mesh", make_massflow_mesh},
   };
 }
 
@@ -56,7 +58,6 @@ const std::vector<std::string>& liggghts_only_fix_styles() {
                                                  "heat/gran",
                                                  "heat/gran/conduction",
                                                  "lineforce",
-                                                 "massflow/mesh",
                                                  "momentum",
                                                  "multisphere",
                                                  "nve",

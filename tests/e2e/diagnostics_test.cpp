@@ -52,7 +52,7 @@ fix g all gravty 9.81 vector 0 0 -1
      R"X(in.4:3:11: error: unknown fix style 'gravty', did you mean 'gravity'?
 fix g all gravty 9.81 vector 0 0 -1
           ^~~~~~
-note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
+note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/region, insert/stream, massflow/mesh, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
@@ -258,7 +258,7 @@ fix f all freeze
      R"X(in.28:3:11: error: LIGGGHTS 3.8 has 'fix freeze'; servodem does not yet
 fix f all freeze
           ^~~~~~
-note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
+note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/region, insert/stream, massflow/mesh, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
