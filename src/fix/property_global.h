@@ -22,7 +22,14 @@ class PropertyGlobal : public core::Fix {
   double scalar(core::Simulation&) override {
     return property_.values.empty() ? 0.0 : property_.values[0];
   }
-  int vector_size() const override { return static_cast<int>(property_.values.size()); }
+  /// The vector styles (vector, peratomtype) are a global vector, as in LIGGGHTS; a scalar
+  /// is f_ID alone and a matrix f_ID[i][j] (formula_context.cpp).
+  int vector_size() const override {
+    const std::string& s = property_.style;
+    return s == "vector" || s == "peratomtype" || s == "atomtype"
+               ? static_cast<int>(property_.values.size())
+               : 0;
+  }
   double vector(core::Simulation&, int i) override {
     return property_.values[static_cast<std::size_t>(i)];
   }

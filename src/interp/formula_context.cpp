@@ -4,11 +4,13 @@
 #include "interp/formula_context.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <functional>
 #include <type_traits>
 
 #include "compute/particle_fields.h"
 #include "core/lookup.h"
+#include "fix/property_global.h"
 #include "io/thermo.h"
 #include "util/error.h"
 #include "util/strings.h"
@@ -28,7 +30,32 @@ class FormulaContext : public script::ExpressionContext {
     return global_value(sim_.find_compute(std::string(id)), "compute", id, index, where);
   }
   double fix_value(std::string_view id, int index, const SourceSpan& where) override {
-    return global_value(sim_.find_fix(std::string(id)), "fix", id, index, where);
+    core::Fix* f = sim_.find_fix(std::string(id));
+    if (const auto* p = dynamic_cast<const fix::PropertyGlobal*>(f); p && is_matrix(*p))
+      script_error(where, fmt::format("fix '{}' holds a matrix: give f_{}[i][j] (LIGGGHTS: "
+                                      "mismatched fix in variable formula)",
+                                      id, id));
+    return global_value(f, "fix", id, index, where);
+  }
+  // f_ID[i][j] of a property/global matrix (matrix, peratomtypepair): row i, column j, as
+  // LIGGGHTS 3.8 reads them in formulas.
+  double fix_array_value(std::string_view id, int row, int column,
+                         const SourceSpan& where) override {
+    core::Fix* f = sim_.find_fix(std::string(id));
+    if (!f) script_error(where, fmt::format("unknown fix ID '{}'", id));
+    const auto* p = dynamic_cast<const fix::PropertyGlobal*>(f);
+    if (!p || !is_matrix(*p))
+      script_error(where, fmt::format("fix '{}' has no global array: f_{}[i][j] needs a "
+                                      "property/global matrix or peratomtypepair",
+                                      id, id));
+    const core::GlobalProperty& g = p->property();
+    const int columns = std::max(g.columns, 1);
+    const int rows = static_cast<int>(g.values.size()) / columns;
+    if (row > rows || column > columns)
+      script_error(where, fmt::format("fix '{}' array is accessed out of range ([{}][{}] of "
+                                      "{} x {})",
+                                      id, row, column, rows, columns));
+    return g.values[static_cast<std::size_t>((row - 1) * columns + (column - 1))];
   }
   double atom_value_by_id(std::string_view field, long long id, const SourceSpan& where) override {
     const std::int64_t i = sim_.particles.index_of(id);
@@ -163,6 +190,11 @@ class FormulaContext : public script::ExpressionContext {
       if (source->is_extension_column(index - 1))
         sim_.console.extension_note(fmt::format("f_ID[13..16] of {}", source->style), where);
     return source->vector(sim_, index - 1);
+  }
+
+  static bool is_matrix(const fix::PropertyGlobal& p) {
+    const std::string& s = p.property().style;
+    return s == "matrix" || s == "peratomtypepair" || s == "atomtypepair";
   }
 
   core::Simulation& sim_;

@@ -37,6 +37,9 @@ class ExpressionContext {
   virtual double compute_value(std::string_view id, int index, const SourceSpan& where) = 0;
   /// A global fix value: index 0 = the scalar, else the 1-based vector element.
   virtual double fix_value(std::string_view id, int index, const SourceSpan& where) = 0;
+  /// An element of a fix's global array, f_ID[row][column] (1-based); by default an error
+  /// saying that array elements are not supported.
+  virtual double fix_array_value(std::string_view id, int row, int column, const SourceSpan& where);
   /// A per-particle field (x, vx, fz, radius, mass, type, …) of the particle with this id.
   virtual double atom_value_by_id(std::string_view field, long long id,
                                   const SourceSpan& where) = 0;

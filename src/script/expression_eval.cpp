@@ -13,6 +13,10 @@
 
 namespace servodem::script {
 
+double ExpressionContext::fix_array_value(std::string_view id, int, int, const SourceSpan& where) {
+  script_error(where, fmt::format("'f_{}[i][j]' (array elements) is not supported", id));
+}
+
 namespace formula {
 namespace {
 
@@ -67,6 +71,9 @@ class Evaluator {
       case NodeKind::compute:
         return ctx_.compute_value(n.name, static_cast<int>(n.index), n.span);
       case NodeKind::fix:
+        if (n.index2 > 0)
+          return ctx_.fix_array_value(n.name, static_cast<int>(n.index), static_cast<int>(n.index2),
+                                      n.span);
         return ctx_.fix_value(n.name, static_cast<int>(n.index), n.span);
       case NodeKind::atom_by_id:
         return ctx_.atom_value_by_id(n.name, n.index, n.span);

@@ -324,8 +324,15 @@ class Parser {
         n.index = parse_index(name);
         if (n.index < 1)
           script_error(span_of(begin, pos_), fmt::format("index of '{}' must be 1 or more", name));
-        if (tok_.kind == Tok::lbracket)
-          error_here(fmt::format("'{}[i][j]' (array elements) is not supported", name));
+        if (tok_.kind == Tok::lbracket) {
+          // f_ID[i][j]: an element of a fix's global array (a property/global matrix).
+          if (name[0] != 'f')
+            error_here(fmt::format("'{}[i][j]' (array elements) is not supported", name));
+          n.index2 = parse_index(name);
+          if (n.index2 < 1)
+            script_error(span_of(begin, pos_),
+                         fmt::format("column index of '{}' must be 1 or more", name));
+        }
       }
     } else if (tok_.kind == Tok::lbracket) {
       n.kind = NodeKind::atom_by_id;

@@ -59,8 +59,9 @@ struct Node {
   std::array<int, 3> args{-1, -1, -1};
   int nargs = 0;
   double value = 0.0;
-  std::string name;     // keyword, ID, field or variable name
-  long long index = 0;  // c_/f_ vector index (0 = scalar) or particle id
+  std::string name;      // keyword, ID, field or variable name
+  long long index = 0;   // c_/f_ vector index (0 = scalar) or particle id
+  long long index2 = 0;  // f_ID[i][j]: the 1-based column j (0: no second index)
   SourceSpan span;
   GroupQuery group;                       // NodeKind::group
   std::unique_ptr<FormulaRandom> random;  // random()/normal(): created on first use
