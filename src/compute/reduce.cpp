@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "util/error.h"
 #include "util/strings.h"
 
 namespace servodem::compute {
@@ -61,9 +62,27 @@ std::unique_ptr<core::Compute> make_reduce(ComputeArgs& a) {
       inputs.push_back([src, column](core::Simulation& s, std::vector<double>& out) {
         src->peratom(s, column, out);
       });
+    } else if (in.kind == PeratomInput::Kind::fix) {
+      // f_ID / f_ID[i] of a fix with per-particle values (fix property/atom), looked up when
+      // filled: the fix may be redefined after this compute.
+      if (!in.well_formed) args.fail(w, fmt::format("bad fix reference '{}'", w.text));
+      const int column = in.index == 0 ? 0 : in.index - 1;
+      core::Fix* src = a.sim.find_fix(in.name);
+      if (!src || src->peratom_columns() <= column)
+        args.fail(w, fmt::format("fix '{}' does not exist or has no per-particle column {}",
+                                 in.name, column + 1));
+      const std::string fid = in.name;
+      const std::string cid = a.id;
+      inputs.push_back([fid, cid, column](core::Simulation& s, std::vector<double>& out) {
+        core::Fix* f = s.find_fix(fid);
+        if (!f || f->peratom_columns() <= column)
+          setup_error(fmt::format("compute {} reduce: fix '{}' no longer exists or lost column {}",
+                                  cid, fid, column + 1));
+        f->peratom(s, column, out);
+      });
     } else {
-      args.fail(w, fmt::format("expected a per-particle field, c_ID or v_name, got '{}'{}", w.text,
-                               did_you_mean(w.text, particle_field_names())));
+      args.fail(w, fmt::format("expected a per-particle field, c_ID, f_ID or v_name, got '{}'{}",
+                               w.text, did_you_mean(w.text, particle_field_names())));
     }
   }
   if (inputs.empty()) args.fail_expected("a per-particle input");

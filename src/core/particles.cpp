@@ -18,6 +18,8 @@ std::size_t Particles::add(ParticleId pid, int ptype, const Vec3& position, doub
   mask.push_back(1u);
   id.push_back(pid);
   image.push_back({0, 0, 0});
+  for (ParticleProperty& q : properties)
+    q.values.insert(q.values.end(), q.defaults.begin(), q.defaults.end());
   note_id(pid);
   const std::size_t index = id.size() - 1;
   if (!sparse_ids_ && static_cast<std::size_t>(pid) > dense_id_limit(id.size())) {
@@ -57,7 +59,51 @@ void drop_flagged(std::vector<T>& data, const std::vector<char>& flag) {
     if (!flag[r]) data[w++] = data[r];
   data.resize(w);
 }
+// The same for a property of `width` values per particle.
+void apply_order(std::vector<double>& data, std::size_t width,
+                 const std::vector<std::uint32_t>& order) {
+  std::vector<double> out(order.size() * width);
+  for (std::size_t k = 0; k < order.size(); ++k)
+    std::copy_n(data.begin() + static_cast<std::ptrdiff_t>(order[k] * width), width,
+                out.begin() + static_cast<std::ptrdiff_t>(k * width));
+  data.swap(out);
+}
+void drop_flagged(std::vector<double>& data, std::size_t width, const std::vector<char>& flag) {
+  std::size_t w = 0;
+  for (std::size_t r = 0; r < flag.size(); ++r)
+    if (!flag[r]) {
+      std::copy_n(data.begin() + static_cast<std::ptrdiff_t>(r * width), width,
+                  data.begin() + static_cast<std::ptrdiff_t>(w * width));
+      ++w;
+    }
+  data.resize(w * width);
+}
 }  // namespace
+
+void Particles::add_property(const std::string& name, const std::string& owner,
+                             std::vector<double> defaults) {
+  ParticleProperty* q = find_property(name);
+  if (!q) q = &properties.emplace_back();
+  q->name = name;
+  q->owner = owner;
+  q->defaults = std::move(defaults);
+  q->values.clear();
+  for (std::size_t i = 0; i < size(); ++i)
+    q->values.insert(q->values.end(), q->defaults.begin(), q->defaults.end());
+}
+
+void Particles::remove_property(const std::string& name, const std::string& owner) {
+  properties.erase(
+      std::remove_if(properties.begin(), properties.end(),
+                     [&](const ParticleProperty& q) { return q.name == name && q.owner == owner; }),
+      properties.end());
+}
+
+ParticleProperty* Particles::find_property(const std::string& name) {
+  for (ParticleProperty& q : properties)
+    if (q.name == name) return &q;
+  return nullptr;
+}
 
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   apply_order(x, order);
@@ -72,6 +118,7 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   apply_order(mask, order);
   apply_order(id, order);
   apply_order(image, order);
+  for (ParticleProperty& q : properties) apply_order(q.values, q.width(), order);
   rebuild_map();
 }
 
@@ -88,6 +135,7 @@ void Particles::remove_if_flagged(const std::vector<char>& flag) {
   drop_flagged(mask, flag);
   drop_flagged(id, flag);
   drop_flagged(image, flag);
+  for (ParticleProperty& q : properties) drop_flagged(q.values, q.width(), flag);
   rebuild_map();
 }
 
@@ -110,7 +158,10 @@ void Particles::rebuild_map() {
 
 std::size_t Particles::memory_bytes() const {
   const std::size_t n = x.capacity();
-  return n * (5 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(int) + sizeof(std::uint32_t) +
+  std::size_t extra = 0;
+  for (const ParticleProperty& q : properties) extra += q.values.capacity() * sizeof(double);
+  return extra +
+         n * (5 * sizeof(Vec3) + 3 * sizeof(double) + sizeof(int) + sizeof(std::uint32_t) +
               sizeof(ParticleId) + sizeof(std::array<int, 3>)) +
          map_.capacity() * sizeof(std::int64_t) +
          sparse_map_.size() * (sizeof(ParticleId) + sizeof(std::int64_t) + 2 * sizeof(void*));

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -18,26 +19,46 @@ using ParticleId = std::int64_t;
 /// double in formulas and output).
 inline constexpr ParticleId kMaxParticleId = ParticleId{1} << 53;
 
+/// A per-particle value a script defines (fix property/atom): `width` numbers per particle,
+/// which travel with it through sorting, removal and insertion.
+struct ParticleProperty {
+  std::string name;              ///< the property's name (fix property/atom NAME)
+  std::string owner;             ///< the fix that defined it
+  std::vector<double> defaults;  ///< the values of a new particle, one per component
+  std::vector<double> values;    ///< values[i * width() + k], i the local index
+  std::size_t width() const { return defaults.size(); }
+};
+
 class Particles {
  public:
-  std::vector<Vec3> x;                    ///< position [m]
-  std::vector<Vec3> v;                    ///< velocity [m/s]
-  std::vector<Vec3> omega;                ///< angular velocity [rad/s]
-  std::vector<Vec3> f;                    ///< force [N]
-  std::vector<Vec3> torque;               ///< torque [N m]
-  std::vector<double> radius;             ///< [m]
-  std::vector<double> density;            ///< [kg/m^3]
-  std::vector<double> mass;               ///< [kg]
-  std::vector<int> type;                  ///< atom type 1..ntypes
-  std::vector<std::uint32_t> mask;        ///< group bits; bit 0 is group "all"
-  std::vector<ParticleId> id;             ///< stable id, 1-based
-  std::vector<std::array<int, 3>> image;  ///< periodic image counts
+  std::vector<Vec3> x;                       ///< position [m]
+  std::vector<Vec3> v;                       ///< velocity [m/s]
+  std::vector<Vec3> omega;                   ///< angular velocity [rad/s]
+  std::vector<Vec3> f;                       ///< force [N]
+  std::vector<Vec3> torque;                  ///< torque [N m]
+  std::vector<double> radius;                ///< [m]
+  std::vector<double> density;               ///< [kg/m^3]
+  std::vector<double> mass;                  ///< [kg]
+  std::vector<int> type;                     ///< atom type 1..ntypes
+  std::vector<std::uint32_t> mask;           ///< group bits; bit 0 is group "all"
+  std::vector<ParticleId> id;                ///< stable id, 1-based
+  std::vector<std::array<int, 3>> image;     ///< periodic image counts
+  std::vector<ParticleProperty> properties;  ///< script-defined per-particle values
 
   std::size_t size() const { return id.size(); }
   bool empty() const { return id.empty(); }
 
   /// Appends a particle at rest; mass from radius and density. Returns its local index.
   std::size_t add(ParticleId pid, int ptype, const Vec3& position, double r, double rho);
+
+  /// Defines (or redefines) property `name` owned by fix `owner`: every particle, present and
+  /// future, starts with `defaults`.
+  void add_property(const std::string& name, const std::string& owner,
+                    std::vector<double> defaults);
+  /// Removes property `name` if fix `owner` still owns it.
+  void remove_property(const std::string& name, const std::string& owner);
+  /// The property `name`, or nullptr.
+  ParticleProperty* find_property(const std::string& name);
 
   /// Recomputes one particle's mass from its radius and density [kg].
   void update_mass(std::size_t i);

@@ -61,6 +61,10 @@ class Fix {
   virtual double scalar(Simulation&) { return 0.0; }
   virtual int vector_size() const { return 0; }
   virtual double vector(Simulation&, int) { return 0.0; }
+  /// Per-particle output (f_ID, f_ID[i] in dumps and atom formulas): number of columns.
+  virtual int peratom_columns() const { return 0; }
+  /// Fills one per-particle column (0-based), indexed by local particle index.
+  virtual void peratom(Simulation&, int /*column*/, std::vector<double>& /*out*/) {}
   /// Whether `thermo_modify norm yes` divides the vector by the atom count (LIGGGHTS: yes for
   /// extensive values).
   virtual bool vector_extensive() const { return false; }

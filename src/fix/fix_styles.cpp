@@ -14,6 +14,7 @@
 #include "fix/particledistribution_discrete.h"
 #include "fix/particletemplate_sphere.h"
 #include "fix/print.h"
+#include "fix/property_atom.h"
 #include "fix/property_global.h"
 #include "fix/wall_gran.h"
 
@@ -22,6 +23,7 @@ namespace servodem::fix {
 FixStyles fix_styles() {
   return {
       {"property/global", make_property_global},
+      {"property/atom", make_property_atom},
       {"nve/sphere", make_nve_sphere},
       {"gravity", make_gravity},
       {"particletemplate/sphere", make_particletemplate_sphere},
@@ -63,7 +65,6 @@ const std::vector<std::string>& liggghts_only_fix_styles() {
                                                  "nve",
                                                  "nve/limit",
                                                  "planeforce",
-                                                 "property/atom",
                                                  "rigid",
                                                  "setforce",
                                                  "spring",

@@ -84,7 +84,17 @@ class FormulaContext : public script::ExpressionContext {
     c->peratom(sim_, col, columns_.back());
     return static_cast<int>(columns_.size() - 1);
   }
-  int resolve_atom_fix(std::string_view, int, const SourceSpan&) override { return -1; }
+  int resolve_atom_fix(std::string_view id, int column, const SourceSpan& where) override {
+    core::Fix* f = sim_.find_fix(std::string(id));
+    if (!f || f->peratom_columns() == 0) return -1;
+    const int col = column == 0 ? 0 : column - 1;
+    if (col >= f->peratom_columns() || (column == 0 && f->peratom_columns() > 1))
+      script_error(where, fmt::format("fix '{}' has {} per-particle column(s), not {}", id,
+                                      f->peratom_columns(), column));
+    columns_.emplace_back();
+    f->peratom(sim_, col, columns_.back());
+    return static_cast<int>(columns_.size() - 1);
+  }
   // A handle is a column of per-particle values, filled when the formula is bound.
   double atom_value(int handle, std::size_t index) override {
     return columns_[static_cast<std::size_t>(handle)][index];

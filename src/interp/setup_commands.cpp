@@ -237,7 +237,26 @@ void SimulationSession::cmd_set(Command& c) {
   while (!c.args.done()) {
     const std::string kw =
         c.args.choice("a set keyword", {"diameter", "density", "vx", "vy", "vz", "omegax", "omegay",
-                                        "omegaz", "type", "x", "y", "z", "mass"});
+                                        "omegaz", "type", "x", "y", "z", "mass", "property/atom"});
+    if (kw == "property/atom") {
+      // `property/atom NAME v1 [v2 …]`: one value per component of a fix property/atom.
+      const script::Word& name = c.args.next("a property/atom name");
+      core::ParticleProperty* q = p.find_property(name.text);
+      if (!q) {
+        std::vector<std::string> names;
+        for (const auto& r : p.properties) names.push_back(r.name);
+        c.args.fail(name, fmt::format("there is no fix property/atom named '{}'{}", name.text,
+                                      did_you_mean(name.text, names)));
+      }
+      std::vector<double> values;
+      for (std::size_t k = 0; k < q->width(); ++k)
+        values.push_back(c.args.number(fmt::format("value {} of property/atom '{}' ({} in all)",
+                                                   k + 1, name.text, q->width())));
+      for (std::size_t i : chosen)
+        std::copy(values.begin(), values.end(),
+                  q->values.begin() + static_cast<std::ptrdiff_t>(i * q->width()));
+      continue;
+    }
     const double v = c.args.number(fmt::format("a value for '{}'", kw));
     if (kw == "diameter" && v < 0)
       c.args.fail(c.args.previous(), "invalid diameter in set command (must be >= 0)");

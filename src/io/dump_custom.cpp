@@ -207,8 +207,29 @@ std::vector<DumpColumn> read_dump_columns(DumpArgs& a, bool repeat_once,
                   fmt::format("dump {} variable '{}' is not an atom-style variable", style, name));
       col.fill = compute::variable_source(a.variables, name, w.span);
     } else if (in.kind == compute::PeratomInput::Kind::fix) {
-      args.fail(w, fmt::format("dump {}: fix '{}' has no per-particle values in servodem", style,
-                               w.text.substr(2)));
+      const std::string& fid = in.name;
+      if (!in.well_formed || fid.empty())
+        args.fail(w, fmt::format("bad fix reference '{}'", w.text));
+      core::Fix* fx = a.sim.find_fix(fid);
+      if (!fx) args.fail(w, fmt::format("could not find dump {} fix ID '{}'", style, fid));
+      const int columns = fx->peratom_columns();
+      if (columns == 0)
+        args.fail(
+            w, fmt::format("dump {}: fix '{}' has no per-particle values in servodem", style, fid));
+      if (in.index > columns || (in.index == 0 && columns > 1))
+        args.fail(
+            w, fmt::format("dump {} fix '{}' has {} per-particle column(s); {} is out of "
+                           "range",
+                           style, fid, columns, in.index == 0 ? std::string("no index") : w.text));
+      const int column = in.index == 0 ? 0 : in.index - 1;
+      const std::string dump_id = a.settings.id;
+      col.fill = [fid, column, dump_id](core::Simulation& sim, std::vector<double>& out) {
+        core::Fix* ff = sim.find_fix(fid);
+        if (!ff || ff->peratom_columns() <= column)
+          setup_error(fmt::format("dump {}: fix '{}' no longer exists or lost column {}", dump_id,
+                                  fid, column + 1));
+        ff->peratom(sim, column, out);
+      };
     } else {
       args.fail(w, fmt::format("unknown dump {} field '{}'{}", style, w.text,
                                did_you_mean(w.text, compute::particle_field_names())));

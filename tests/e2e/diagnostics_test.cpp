@@ -52,7 +52,7 @@ fix g all gravty 9.81 vector 0 0 -1
      R"X(in.4:3:11: error: unknown fix style 'gravty', did you mean 'gravity'?
 fix g all gravty 9.81 vector 0 0 -1
           ^~~~~~
-note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/region, insert/stream, massflow/mesh, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
+note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/region, insert/stream, massflow/mesh, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/atom, property/global, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
@@ -190,7 +190,7 @@ create_box 1 box
 compute c all reduce max zz
 )X",
      2,
-     R"X(in.21:3:26: error: expected a per-particle field, c_ID or v_name, got 'zz', did you mean 'z'?
+     R"X(in.21:3:26: error: expected a per-particle field, c_ID, f_ID or v_name, got 'zz', did you mean 'z'?
 compute c all reduce max zz
                          ^~
 )X"},
@@ -258,7 +258,7 @@ fix f all freeze
      R"X(in.28:3:11: error: LIGGGHTS 3.8 has 'fix freeze'; servodem does not yet
 fix f all freeze
           ^~~~~~
-note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/region, insert/stream, massflow/mesh, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, wall/gran
+note: allowed: adapt, check/timestep/gran, gravity, insert/pack, insert/rate/region, insert/stream, massflow/mesh, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move/mesh, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/atom, property/global, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
