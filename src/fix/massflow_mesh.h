@@ -43,7 +43,8 @@ class MassflowMesh : public core::Fix {
   bool pre_exchange(core::Simulation& sim) override;
   int vector_size() const override { return 6; }
   double vector(core::Simulation& sim, int i) override;
-  bool vector_extensive() const override { return true; }
+  /// LIGGGHTS 3.8 does not divide these by the atom count with `thermo_modify norm yes`.
+  bool vector_extensive() const override { return false; }
 
   /// Restart: the totals, the rate window and each tracked particle's side, so a continued
   /// run counts as the uninterrupted one.
