@@ -10,6 +10,7 @@
 #include "fix/insert_pack.h"
 #include "fix/insert_rate_region.h"
 #include "fix/insert_stream.h"
+#include "fix/massflow_mesh.h"
 #include "fix/mesh_surface.h"
 #include "fix/mesh_surface_stress_servo.h"
 #include "fix/move.h"
@@ -20,6 +21,7 @@
 #include "fix/particledistribution_discrete.h"
 #include "fix/particletemplate_sphere.h"
 #include "fix/print.h"
+#include "fix/property_atom.h"
 #include "fix/property_global.h"
 #include "fix/setforce.h"
 #include "fix/viscous.h"
@@ -30,6 +32,7 @@ namespace servodem::fix {
 FixStyles fix_styles() {
   return {
       {"property/global", make_property_global},
+      {"property/atom", make_property_atom},
       {"nve/sphere", make_nve_sphere},
       {"gravity", make_gravity},
       {"particletemplate/sphere", make_particletemplate_sphere},
@@ -56,15 +59,18 @@ FixStyles fix_styles() {
       {"nve/limit", make_nve_limit},
       {"move", make_move},
       {"ave/time", make_ave_time},
+      {"massflow/mesh", make_massflow_mesh},
   };
 }
 
 const std::vector<std::string>& liggghts_only_fix_styles() {
   static const std::vector<std::string> names = {
-      "ave/atom",      "ave/correlate", "ave/histo",   "ave/spatial",          "aveforce",
-      "efield",        "enforce2d",     "heat/gran",   "heat/gran/conduction", "lineforce",
-      "massflow/mesh", "momentum",      "multisphere", "planeforce",           "property/atom",
-      "rigid",         "spring",        "store/state", "wall/reflect",         "wall/region"};
+      "ave/atom",    "ave/correlate", "ave/histo",
+      "ave/spatial", "aveforce",      "efield",
+      "enforce2d",   "heat/gran",     "heat/gran/conduction",
+      "lineforce",   "momentum",      "multisphere",
+      "planeforce",  "rigid",         "spring",
+      "store/state", "wall/reflect",  "wall/region"};
   return names;
 }
 

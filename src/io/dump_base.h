@@ -29,6 +29,9 @@ struct DumpSettings {
   std::string label;           ///< `dump_modify label` (ITEM: LABEL in text dumps)
   /// `dump_modify element`: a name per atom type, written instead of the type (xyz)
   std::vector<std::string> elements;
+  /// `dump_modify format "…"` of dump custom: one checked printf format per column (LAMMPS'
+  /// per-line format, split at blanks); empty: %d for integer columns, %g for the others.
+  std::vector<std::string> column_formats;
 };
 
 /// Whether the pattern makes one file per snapshot.

@@ -52,7 +52,7 @@ fix g all gravty 9.81 vector 0 0 -1
      R"X(in.4:3:11: error: unknown fix style 'gravty', did you mean 'gravity'?
 fix g all gravty 9.81 vector 0 0 -1
           ^~~~~~
-note: allowed: adapt, addforce, ave/time, check/timestep/gran, deform, freeze, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move, move/mesh, nve, nve/limit, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, setforce, viscous, wall/gran
+note: allowed: adapt, addforce, ave/time, check/timestep/gran, deform, freeze, gravity, insert/pack, insert/rate/region, insert/stream, massflow/mesh, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move, move/mesh, nve, nve/limit, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/atom, property/global, setforce, viscous, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
@@ -190,7 +190,7 @@ create_box 1 box
 compute c all reduce max zz
 )X",
      2,
-     R"X(in.21:3:26: error: expected a per-particle field, c_ID or v_name, got 'zz', did you mean 'z'?
+     R"X(in.21:3:26: error: expected a per-particle field, c_ID, f_ID or v_name, got 'zz', did you mean 'z'?
 compute c all reduce max zz
                          ^~
 )X"},
@@ -258,7 +258,7 @@ fix f all spring
      R"X(in.28:3:11: error: LIGGGHTS 3.8 has 'fix spring'; servodem does not yet
 fix f all spring
           ^~~~~~
-note: allowed: adapt, addforce, ave/time, check/timestep/gran, deform, freeze, gravity, insert/pack, insert/rate/region, insert/stream, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move, move/mesh, nve, nve/limit, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/global, setforce, viscous, wall/gran
+note: allowed: adapt, addforce, ave/time, check/timestep/gran, deform, freeze, gravity, insert/pack, insert/rate/region, insert/stream, massflow/mesh, mesh/surface, mesh/surface/planar, mesh/surface/stress, mesh/surface/stress/servo, move, move/mesh, nve, nve/limit, nve/sphere, particledistribution/discrete, particledistribution/discrete/numberbased, particletemplate/sphere, print, property/atom, property/global, setforce, viscous, wall/gran
 )X"},
     {R"X(region box block 0 1 0 1 0 1
 create_box 1 box
