@@ -5,7 +5,7 @@ by counts and by means over the settled part of the run (spread: at least twice 
 own serial and MPI runs differ by).
 """
 
-from checks import Case, Last, Mean
+from checks import Case, Files, Last, Mean
 
 CASES = [
     # Hard spheres (E 5 GPa, `hard_particles yes`) fed by insert/rate/region, pressed by a servo
@@ -17,8 +17,11 @@ CASES = [
                  Mean("servo[9]", rel=0.003, steps=(200000, 210000))]),
 
     # A uniaxial compaction in a cell of six servo walls (one wall/gran fix, n_meshes 6; PI
-    # control on five), the poured bed trimmed by delete_atoms, STL files with comment lines:
-    # the walls' forces and positions once they hold their targets (steps 30000 on).
+    # control on five), the poured bed trimmed by delete_atoms, STL files with comment lines,
+    # and the measurement lines of such a script (contact/atom, stress/atom reduced to the
+    # bed's sum of sigma_zz V, pair/gran/local written by dump local and local/gran/vtk): the
+    # walls' forces and positions, the coordination and the bed stress once the walls hold
+    # their targets (steps 30000 on), and the same contact files.
     Case("scene_six_wall", "in.six_wall", folder="tests/liggghts/scenes/six_wall",
          checks=[Last("Atoms", rel=0.01, spread=True),
                  Mean("szhi[3]", rel=0.03, steps=(30000, 37000)),
@@ -28,5 +31,8 @@ CASES = [
                  Mean("sxhi[1]", rel=0.03, steps=(30000, 37000)),
                  Mean("sylo[2]", rel=0.03, steps=(30000, 37000)),
                  Mean("syhi[2]", rel=0.03, steps=(30000, 37000)),
-                 Mean("sxlo[7]", rel=0.003, steps=(30000, 37000))]),
+                 Mean("sxlo[7]", rel=0.003, steps=(30000, 37000)),
+                 Mean("zave", rel=0.02, steps=(30000, 37000)),
+                 Mean("szz", rel=0.03, steps=(30000, 37000)),
+                 Files("post/chains_*.vtk"), Files("post/contacts_*.local")]),
 ]
