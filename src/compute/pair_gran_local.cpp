@@ -86,6 +86,13 @@ GranLocalParams parse_gran_local(ComputeArgs& a, bool wall) {
                               "servodem does not have",
                               style));
   }
+  // LIGGGHTS 3.8 refuses these computes once the step is past 0 (its contact lists register
+  // them at set-up): a script defining one later would stop there, so it stops here too.
+  if (a.sim.step > 0)
+    a.args.fail(a.style,
+                fmt::format("compute {} must be defined before the first run (at step 0; this "
+                            "is step {}), as LIGGGHTS 3.8 requires: move the line up",
+                            style, a.sim.step));
   if (wall) {
     const core::Fix* f = last_mesh_wall(a.sim);
     if (!f)

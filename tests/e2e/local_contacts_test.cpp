@@ -185,6 +185,13 @@ TEST_CASE("local computes and dumps reject what LIGGGHTS rejects, at the word") 
        "error: dump local/gran/vtk requires a compute that writes the positions"},
       {"compute a all contact/atom\ndump d all local 1 x.txt c_a\n",
        "error: dump local compute 'a' does not compute local values"},
+      // LIGGGHTS 3.8 refuses both once the step is past 0 ("define this compute before first
+      // run"): a servodem script that defines one later would not run there.
+      {"run 5\ncompute a all pair/gran/local\n",
+       "error: compute pair/gran/local must be defined before the first run (at step 0; this "
+       "is step 5)"},
+      {"run 5\ncompute a all wall/gran/local\n",
+       "error: compute wall/gran/local must be defined before the first run"},
   };
   for (const Bad& c : cases) {
     CAPTURE(c.tail);

@@ -97,9 +97,16 @@ CASES = [
     Case("example_servo_staged", "in.servo_staged", folder="examples/servo_staged",
          vars={"nsettle": 6000, "nstage": 3000},
          checks=[Last("Atoms", rel=0.0), Mean("KinEng", rel=0.05, steps=(1, 6001))]),
+    # With its measurement stage (steps 12001..14001 here): coordination, the bed's mean
+    # stress from stress/atom and the plate's pressure, and the contact files.
     Case("example_servo_compaction", "in.servo_compaction", folder="examples/servo_compaction",
          vars={"nsettle": 6000, "nservo": 6000},
-         checks=[Last("Atoms", rel=0.0), Mean("KinEng", rel=0.05, steps=(1, 6001))]),
+         checks=[Last("Atoms", rel=0.0), Mean("KinEng", rel=0.05, steps=(1, 6001)),
+                 Mean("zave", rel=0.02, steps=(12001, 14001)),
+                 Mean("pbed", rel=0.03, steps=(12001, 14001)),
+                 # Not the block's first row: there LIGGGHTS prints twice the servo force.
+                 Mean("pplate", rel=0.01, steps=(12002, 14001)),
+                 Files("post/contacts_*.local"), Files("post/chains_*.vtk")]),
 ]
 
 # Each area of commands keeps its cases in a file of its own (cases_regions.py, …) with a
