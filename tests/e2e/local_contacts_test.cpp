@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
@@ -28,13 +29,8 @@ region domain block -0.05 0.05 -0.05 0.05 0.0 0.05 units box
 create_box 1 domain
 neighbor 0.001 bin
 neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 1.e-6
+)" + scenes::contact_block() +
+         R"(timestep 1.e-6
 create_atoms 1 single 0.0 0.0 0.0025 units box
 create_atoms 1 single 0.0038 0.0 0.0025 units box
 create_atoms 1 single 0.0076 0.0 0.0025 units box

@@ -4,12 +4,13 @@
 #include <cmath>
 
 #include "e2e_support.h"
+#include "scenes.h"
 
 namespace {
 
 // 300 spheres (r 1.0 and 1.3 mm, half and half by mass) in a box periodic in x and y, settled
 // on the floor zplane 0, then pressed by a servo plate (target 2 N) until it is still.
-const char* const confined_bed = R"(atom_style granular
+const std::string confined_bed = R"(atom_style granular
 atom_modify map array
 boundary p p f
 newton off
@@ -19,13 +20,7 @@ region domain block -0.01 0.01 -0.01 0.01 0.0 0.04 units box
 create_box 1 domain
 neighbor 0.0005 bin
 neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 2.e-5
+)" + scenes::contact_block() + R"(timestep 2.e-5
 fix grav all gravity 9.81 vector 0.0 0.0 -1.0
 fix zw1 all wall/gran model hertz tangential history primitive type 1 zplane 0.0
 fix pts1 all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.001
