@@ -103,10 +103,10 @@ void SimulationSession::register_commands() {
       {"read_restart", &SimulationSession::cmd_read_restart, true},
   };
   // LIGGGHTS 3.8 commands servodem does not have yet.
-  interp_.set_liggghts_only_commands({"bond_coeff", "bond_style", "delete_bonds",
-                                      "dimension", "displace_atoms", "lattice", "mass",
-                                      "min_modify", "min_style", "minimize", "read_dump",
-                                      "replicate", "rerun", "run_style", "write_dump"});
+  interp_.set_liggghts_only_commands({"bond_coeff", "bond_style", "delete_bonds", "dimension",
+                                      "displace_atoms", "lattice", "mass", "min_modify",
+                                      "min_style", "minimize", "read_dump", "replicate", "rerun",
+                                      "run_style", "write_dump"});
   for (const Row& r : rows) {
     Handler h = r.handler;
     CommandFlags flags;
