@@ -1,6 +1,7 @@
 #include "fix/mesh_surface.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <algorithm>
 #include <cmath>
 
@@ -380,6 +381,19 @@ std::unique_ptr<core::Fix> make_mesh_surface(FixArgs& a) {
   }
   check_mesh_params(a, mp, a.style);
   return std::make_unique<MeshSurface>(a, std::move(mp), sp, style);
+}
+
+std::string unknown_mesh_fix_message(const core::Simulation& sim, const std::string& id) {
+  std::vector<std::string> meshes;
+  for (const auto& f : sim.fixes)
+    if (dynamic_cast<const MeshSurface*>(f.get())) meshes.push_back(f->id);
+  std::string text =
+      fmt::format("could not find the mesh fix ID '{}'{}", id, did_you_mean(id, meshes));
+  if (meshes.empty())
+    text += " (no mesh fix is defined yet: define the mesh/surface fix first)";
+  else
+    text += fmt::format(" (mesh fixes: {})", fmt::join(meshes, ", "));
+  return text;
 }
 
 }  // namespace servodem::fix

@@ -189,4 +189,8 @@ mesh::TriMesh load_mesh(core::Simulation& sim, const MeshParams& p, const std::s
 
 std::unique_ptr<core::Fix> make_mesh_surface(FixArgs& a);
 
+/// "could not find the mesh fix ID 'x'" with ", did you mean 'y'?" and the mesh fixes there
+/// are (or that none is defined yet): for the commands that name meshes.
+std::string unknown_mesh_fix_message(const core::Simulation& sim, const std::string& id);
+
 }  // namespace servodem::fix

@@ -58,9 +58,7 @@ MoveMeshParams parse_move_mesh(FixArgs& a) {
   p.mesh_id = mesh_word.text;
   p.mesh_span = mesh_word.span;
   core::Fix* f = a.sim.find_fix(p.mesh_id);
-  if (!f)
-    args.fail(mesh_word,
-              fmt::format("fix move/mesh: could not find the mesh fix ID '{}'", p.mesh_id));
+  if (!f) args.fail(mesh_word, "fix move/mesh: " + unknown_mesh_fix_message(a.sim, p.mesh_id));
   auto* ms = dynamic_cast<MeshSurface*>(f);
   if (!ms)
     args.fail(mesh_word, fmt::format("fix move/mesh: fix '{}' is not a mesh/surface", p.mesh_id));

@@ -107,8 +107,7 @@ WallGran::WallGran(FixArgs& a, WallGranParams params)
     for (std::size_t k = 0; k < params_.mesh_ids.size(); ++k) {
       core::Fix* f = a.sim.find_fix(params_.mesh_ids[k]);
       if (!f)
-        script_error(params_.mesh_spans[k],
-                     fmt::format("could not find the mesh fix ID '{}'", params_.mesh_ids[k]));
+        script_error(params_.mesh_spans[k], unknown_mesh_fix_message(a.sim, params_.mesh_ids[k]));
       auto* m = dynamic_cast<MeshSurface*>(f);
       if (!m)
         script_error(params_.mesh_spans[k],

@@ -122,7 +122,43 @@ void Interpreter::process(script::LogicalLine line) {
   if (echo_screen_ || echo_log_) echo_line(line.text);
   script::strip_comment(line);
   if (script::substitute(line, variables_) && (echo_screen_ || echo_log_)) echo_line(line.text);
-  execute(script::split_words(line));
+  try {
+    execute(script::split_words(line));
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::script) throw;
+    const std::string hint = missing_continuation_hint(line);
+    if (hint.empty()) throw;
+    Error with_hint = e;
+    with_hint.add_note(hint);
+    throw with_hint;
+  }
+}
+
+std::string Interpreter::missing_continuation_hint(const script::LogicalLine& line) const {
+  // A command split over two lines without its '&' fails for what the next line holds; that
+  // line starts with a word no command has. Say so, instead of only "missing 'X'".
+  if (!line.file || line.last_line < 1) return {};
+  const auto& lines = line.file->lines;
+  const auto last = static_cast<std::size_t>(line.last_line);
+  if (last > lines.size()) return {};
+  const std::string& this_line = lines[last - 1];
+  const auto end = this_line.find_last_not_of(" \t\r");
+  if (end != std::string::npos && this_line[end] == '&') return {};
+  for (std::size_t k = last; k < lines.size(); ++k) {
+    const std::string& next = lines[k];
+    const auto first = next.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;  // blank
+    if (next[first] == '#') return {};
+    const auto word_end = next.find_first_of(" \t", first);
+    const std::string word =
+        next.substr(first, word_end == std::string::npos ? std::string::npos : word_end - first);
+    if (commands_.count(word) || word.find('$') != std::string::npos) return {};
+    return fmt::format(
+        "line {} starts with '{}', which is no command: a missing '&' at the end "
+        "of line {}?",
+        k + 1, word, last);
+  }
+  return {};
 }
 
 void Interpreter::execute(std::vector<script::Word> words) {

@@ -50,6 +50,9 @@ class Interpreter {
   void add_command(std::string name, CommandHandler handler, CommandFlags flags = {});
   bool has_command(std::string_view name) const;
   std::vector<std::string> command_names() const;
+  /// The note for a failed command whose next line starts with no command's name ("a missing
+  /// '&'?"), or "".
+  std::string missing_continuation_hint(const script::LogicalLine& line) const;
   /// Commands of LIGGGHTS 3.8 that servodem does not have yet: naming one says so.
   void set_liggghts_only_commands(std::vector<std::string> names) {
     liggghts_only_commands_ = std::move(names);

@@ -196,7 +196,10 @@ TEST_CASE("move/mesh errors name the word or the fix") {
     std::string line, message;
   };
   const std::vector<Case> cases{
-      {"fix mv all move/mesh mesh nope linear 1 0 0", "could not find the mesh fix ID 'nope'"},
+      {"fix mv all move/mesh mesh nope linear 1 0 0",
+       "could not find the mesh fix ID 'nope' (mesh fixes: floor, belt)"},
+      {"fix mv all move/mesh mesh flor linear 1 0 0",
+       "could not find the mesh fix ID 'flor', did you mean 'floor'? (mesh fixes: floor, belt)"},
       {"fix mv all move/mesh floor linear 1 0 0", "expected keyword 'mesh'"},
       {"fix mv all move/mesh mesh floor rotate origin 0 0 0 period 1", "expected keyword 'axis'"},
       {"fix mv all move/mesh mesh floor rotate axis 0 0 1 period 1", "expected keyword 'origin'"},
