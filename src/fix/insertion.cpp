@@ -467,6 +467,32 @@ bool Insertion::pre_exchange(core::Simulation& sim) {
   return insert(sim) > 0;
 }
 
+void Insertion::check_region_in_box(const core::Simulation& sim,
+                                    const InsertionVolume& where) const {
+  // LIGGGHTS 3.8 refuses a region reaching outside the box when any side of the box is fixed
+  // (particles placed there would be lost at once); checked at each insertion, as the box of
+  // shrink-wrapped sides moves.
+  const std::string region_id = where.boxed_region_id();
+  if (region_id.empty()) return;
+  Vec3 lo, hi;
+  where.bounds(lo, hi);
+  const core::Box& box = sim.box;
+  const char* axes = "xyz";
+  for (int d = 0; d < 3; ++d) {
+    if (lo[d] >= box.lo[d] && hi[d] <= box.hi[d]) continue;
+    bool any_fixed = false;
+    for (const auto& sides : box.boundary)
+      for (const auto side : sides) any_fixed = any_fixed || side == core::BoundaryStyle::fixed;
+    if (!any_fixed) return;
+    setup_error(fmt::format("{}: insertion region '{}' extends outside the simulation box in {} "
+                            "({:g} to {:g} m, the box {:g} to {:g} m) and the box has a fixed "
+                            "boundary, which LIGGGHTS 3.8 refuses too: keep the region inside "
+                            "the box, or make the boundaries non-fixed (m, s or p)",
+                            me(), region_id, axes[d], lo[d], hi[d], box.lo[d], box.hi[d]),
+                shared_.command_span);
+  }
+}
+
 std::int64_t Insertion::insert(core::Simulation& sim) {
   const std::int64_t wanted = due(sim);
   if (wanted <= 0) return 0;
@@ -478,6 +504,7 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
   const std::vector<std::int64_t> counts = dist_->split(wanted, progress_.per_template);
   core::Particles& p = sim.particles;
   InsertionVolume& where = volume();
+  check_region_in_box(sim, where);
 
   // A local grid of the particles near the sampled volume: its memory goes when the
   // insertion is done.

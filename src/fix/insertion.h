@@ -149,6 +149,9 @@ class InsertionVolume {
   /// the overlap check (a failed attempt). Draws that miss the volume itself are redrawn and
   /// are not attempts.
   virtual bool sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) = 0;
+  /// The region's id when the volume is a region that must lie inside the box where a side is
+  /// fixed (LIGGGHTS' rule for insert/pack and insert/rate/region), else "".
+  virtual std::string boxed_region_id() const { return {}; }
 };
 
 /// The keywords of a region-sampling style: `region ID` (checked now) and `ntry_mc N`
@@ -168,6 +171,7 @@ class RegionSampler final : public InsertionVolume {
   void bounds(Vec3& lo, Vec3& hi) const override { region_->bounding_box(lo, hi); }
   bool prepare(double r, bool all_in) override;
   bool sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) override;
+  std::string boxed_region_id() const override { return region_->id; }
 
  private:
   const core::Region* region_ = nullptr;
@@ -196,6 +200,8 @@ class Insertion : public core::Fix {
 
   /// Inserts now (the pre_exchange body); returns the number of particles added.
   std::int64_t insert(core::Simulation& sim);
+  /// Refuses a region beyond the box when a side is fixed (see InsertionVolume).
+  void check_region_in_box(const core::Simulation& sim, const InsertionVolume& where) const;
   std::int64_t inserted() const { return progress_.inserted; }
   std::int64_t next_step() const { return progress_.next_step; }
 

@@ -87,3 +87,24 @@ TEST_CASE("insertion: counts beyond LIGGGHTS' int are located input errors, not 
   CHECK(m.err.find("in.bad:22:1: error: fix ins insert/pack: ") != std::string::npos);
   CHECK(m.err.find("more than the 2147483647 one insertion may place") != std::string::npos);
 }
+
+TEST_CASE("insertion: a region reaching outside a box with a fixed side is refused, as LIGGGHTS") {
+  // Before, servodem inserted there and the particles outside were lost at once.
+  const std::string region_out = "region up block -0.04 0.04 -0.04 0.04 0.1 0.3 units box\n";
+  const std::string pack =
+      "fix ins all insert/pack seed 32452867 distributiontemplate pdd1 insert_every once "
+      "overlapcheck yes all_in yes region up particles_in_region 20";
+  e2e::TempDir dir;
+  std::string fixed = head + region_out + pack + "\nfix integr all nve/sphere\nrun 1\n";
+  fixed.replace(fixed.find("boundary m m m"), 14, "boundary f f f");
+  dir.write("in.fixed", fixed);
+  const auto r = e2e::run(dir, {"-in", "in.fixed", "-log", "none"});
+  CHECK(r.exit_code == 3);
+  CHECK_MESSAGE(r.err.find("in.fixed:23:1: error: fix ins insert/pack: insertion region 'up' "
+                           "extends outside the simulation box in z (0.1 to 0.3 m, the box -0.01 "
+                           "to 0.15 m) and the box has a fixed boundary") != std::string::npos,
+                r.err);
+  // Shrink-wrapped sides (m m m) may reach beyond: LIGGGHTS inserts there too.
+  dir.write("in.m", head + region_out + pack + "\nfix integr all nve/sphere\nrun 1\n");
+  CHECK(e2e::run(dir, {"-in", "in.m", "-log", "none"}).exit_code == 0);
+}
