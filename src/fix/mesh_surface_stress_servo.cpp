@@ -433,7 +433,7 @@ void servo_section_fields(Io&& io, Section& s) {
 }
 
 template <class T>
-inline constexpr bool no_encoding = false;
+[[maybe_unused]] inline constexpr bool no_encoding = false;  // used in discarded branches only
 
 }  // namespace
 
