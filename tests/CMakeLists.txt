@@ -39,6 +39,12 @@ add_test(NAME install COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_prefix
          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 
+# servodem-plot reads each thermo block's columns by name.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME plot_tool COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plot/check_plot.py)
+endif()
+
 add_subdirectory(bench)
 add_subdirectory(liggghts)
 
