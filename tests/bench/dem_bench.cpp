@@ -4,6 +4,7 @@
 //   build/release/tests/bench/dem_bench --sizes 10000,100000,1000000 --steps-budget 2e8
 //   build/release/tests/bench/dem_bench --repeat 5 --scene servo_plate
 //   build/release/tests/bench/dem_bench --scene beds --sizes 10000,100000,1000000 --steps 200
+//   build/release/tests/bench/dem_bench --vs-liggghts --repeat 5 --scene servo_plate
 //
 // Scenes:
 //  - servo_plate: tests/data/scenes/servo_plate (2500 spheres, hertz + history, five primitive
@@ -12,7 +13,9 @@
 //    packing at 0.999 of the diameter (six contacts each) in a box with five walls, settling
 //    under gravity. Steps per size = steps-budget / N (at least 100), or --steps for every size
 //    (the same physical state at every N: compare sizes with this).
-// Each row is the median of --repeat runs (default 3) of the run's own "Cost" line.
+// Each row is the median of --repeat runs (default 3) of the run's own "Cost" line. With
+// --vs-liggghts each scene runs alternately in servodem and in Debian's liggghts (LIGGGHTS 3.8
+// serial, on PATH): the rows give both loop times' medians, per particle-step, and the ratio.
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -42,19 +45,58 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-int run_servodem(const fs::path& dir, const std::string& script) {
+// Runs `program` (a path, or a name looked up on PATH) on `script` in `dir`, log to log.bench.
+int run_program(const fs::path& dir, const char* program, const std::string& script) {
   std::fflush(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
     if (chdir(dir.c_str()) != 0) _exit(127);
     if (!freopen("/dev/null", "w", stdout)) _exit(127);
-    execl(SERVODEM_BINARY, SERVODEM_BINARY, "-in", script.c_str(), "-log", "log.bench",
-          static_cast<char*>(nullptr));
+    if (!freopen("/dev/null", "w", stderr)) _exit(127);
+    execlp(program, program, "-in", script.c_str(), "-log", "log.bench",
+           static_cast<char*>(nullptr));
     _exit(127);
   }
   int status = 0;
   waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+int run_servodem(const fs::path& dir, const std::string& script) {
+  return run_program(dir, SERVODEM_BINARY, script);
+}
+
+Figures parse(const std::string& log);
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// --vs-liggghts: the same scene in servodem and in Debian's liggghts (LIGGGHTS 3.8, serial),
+// alternating, `repeat` pairs; prints both loop times' medians and their ratio. Returns false
+// if a run failed.
+bool versus_liggghts(const std::string& name, const fs::path& dir, const std::string& script,
+                     int repeat) {
+  std::vector<double> ours, theirs;
+  long long atoms = 0, steps = 0;
+  for (int k = 0; k < repeat; ++k) {
+    if (run_servodem(dir, script) != 0) return false;
+    const Figures a = parse(slurp(dir / "log.bench"));
+    if (run_program(dir, "liggghts", script) != 0) return false;
+    const Figures b = parse(slurp(dir / "log.bench"));
+    if (a.steps != b.steps || a.atoms != b.atoms || a.steps == 0) return false;
+    ours.push_back(a.wall_s);
+    theirs.push_back(b.wall_s);
+    atoms = a.atoms;
+    steps = a.steps;
+  }
+  const double s = median_of(ours), l = median_of(theirs);
+  const double ps = static_cast<double>(atoms) * static_cast<double>(steps);
+  std::printf("%-12s %9lld %8lld %12.3f %12.3f %12.1f %12.1f %8.2f\n", name.c_str(), atoms, steps,
+              s, l, 1e9 * s / ps, 1e9 * l / ps, l / s);
+  std::fflush(stdout);
+  return true;
 }
 
 // The last run summary of a log.
@@ -144,6 +186,7 @@ int main(int argc, char** argv) {
   long long fixed_steps = 0;
   std::vector<long long> sizes{1000, 4000, 16000, 64000};
   std::string only;
+  bool vs_liggghts = false;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--repeat" && k + 1 < argc)
@@ -154,6 +197,8 @@ int main(int argc, char** argv) {
       fixed_steps = std::max(1LL, std::atoll(argv[++k]));
     else if (a == "--scene" && k + 1 < argc)
       only = argv[++k];
+    else if (a == "--vs-liggghts")
+      vs_liggghts = true;
     else if (a == "--sizes" && k + 1 < argc) {
       sizes.clear();
       std::stringstream s(argv[++k]);
@@ -162,14 +207,18 @@ int main(int argc, char** argv) {
       std::fprintf(
           stderr,
           "usage: dem_bench [--repeat N] [--sizes a,b,c] [--steps-budget PS | --steps S] [--scene "
-          "servo_plate|beds]\n");
+          "servo_plate|beds] [--vs-liggghts]\n");
       return 1;
     }
   }
   const fs::path work = fs::temp_directory_path() / ("servodem-bench-" + std::to_string(getpid()));
   fs::create_directories(work);
-  std::printf("%-12s %9s %8s %10s %12s %9s %10s %10s %10s\n", "scene", "N", "steps", "wall [s]",
-              "ns/(p*step)", "rebuilds", "contacts", "peak [MB]", "B/particle");
+  if (vs_liggghts)
+    std::printf("%-12s %9s %8s %12s %12s %12s %12s %8s\n", "scene", "N", "steps", "servodem [s]",
+                "LIGGGHTS [s]", "servodem ns", "LIGGGHTS ns", "ratio");
+  else
+    std::printf("%-12s %9s %8s %10s %12s %9s %10s %10s %10s\n", "scene", "N", "steps", "wall [s]",
+                "ns/(p*step)", "rebuilds", "contacts", "peak [MB]", "B/particle");
   const auto row = [](const std::string& name, const Figures& f) {
     std::printf("%-12s %9lld %8lld %10.3f %12.1f %9lld %10.2f %10.1f %10.0f\n", name.c_str(),
                 f.atoms, f.steps, f.wall_s, f.ns_per_ps, f.builds, f.contacts, f.peak_mb,
@@ -183,15 +232,22 @@ int main(int argc, char** argv) {
     fs::create_directories(dir);
     for (const char* f : {"in.servo_plate", "bed.data", "plate.stl"})
       fs::copy_file(shared / f, dir / f, fs::copy_options::overwrite_existing);
+    if (vs_liggghts) {
+      if (!versus_liggghts("servo_plate", dir, "in.servo_plate", repeat)) {
+        std::fprintf(stderr,
+                     "servo_plate failed in servodem or liggghts (is liggghts installed?)\n");
+        return 2;
+      }
+    }
     std::vector<Figures> runs;
-    for (int k = 0; k < repeat; ++k) {
+    for (int k = 0; k < (vs_liggghts ? 0 : repeat); ++k) {
       if (run_servodem(dir, "in.servo_plate") != 0) {
         std::fprintf(stderr, "servo_plate failed\n");
         return 2;
       }
       runs.push_back(parse(slurp(dir / "log.bench")));
     }
-    row("servo_plate", median(runs));
+    if (!vs_liggghts) row("servo_plate", median(runs));
   }
   if (only.empty() || only == "beds") {
     for (long long n : sizes) {
@@ -202,6 +258,13 @@ int main(int argc, char** argv) {
               ? fixed_steps
               : std::max(100LL, static_cast<long long>(budget / static_cast<double>(n)));
       write_bed(dir, n, steps);
+      if (vs_liggghts) {
+        if (!versus_liggghts("bed", dir, "in.bench", repeat)) {
+          std::fprintf(stderr, "bed %lld failed in servodem or liggghts\n", n);
+          return 2;
+        }
+        continue;
+      }
       std::vector<Figures> runs;
       for (int k = 0; k < repeat; ++k) {
         if (run_servodem(dir, "in.bench") != 0) {
