@@ -329,8 +329,7 @@ fix s all setforce NULL 0 x
                           ^
 )X"},
     // A command split over two lines without its '&': the next line's first word is no command.
-    {"region box block 0 1 0 1 0 1\ncreate_box 1 box\nfix g all gravity 9.81\n\tvector 0 0 -1\n",
-     2,
+    {"region box block 0 1 0 1 0 1\ncreate_box 1 box\nfix g all gravity 9.81\n\tvector 0 0 -1\n", 2,
      R"X(in.36:3:23: error: expected a gravity style after '9.81', got end of line
 fix g all gravity 9.81
                       ^
