@@ -48,14 +48,9 @@ TEST_CASE("restart: epsd and epsd3 rolling torques continue exactly across a res
   dir.write("in.full", "include bodies.inc\n" + physics + "run 4800\n");
   dir.write("in.first", "include bodies.inc\n" + physics + "run 2400\nwrite_restart s.rst\n");
   dir.write("in.second", scenes::tail("s.rst", physics) + "run 2400\n");
-  const auto full = e2e::run(dir, {"-in", "in.full"});
-  REQUIRE_MESSAGE(full.exit_code == 0, full.err);
-  REQUIRE_MESSAGE(e2e::run(dir, {"-in", "in.first", "-log", "log.first"}).exit_code == 0,
-                  dir.read("log.first"));
-  const auto second = e2e::run(dir, {"-in", "in.second", "-log", "log.second"});
-  REQUIRE_MESSAGE(second.exit_code == 0, second.err);
-  const auto ref = scenes::rows_by_step(full.log);
-  const auto got = scenes::rows_by_step(dir.read("log.second"));
+  const scenes::SplitRun split = scenes::run_split_at_restart(dir);
+  const auto& ref = split.full;
+  const auto& got = split.continued;
   int compared = 0;
   for (const auto& row : got) {
     auto it = ref.find(row.first);

@@ -60,14 +60,9 @@ TEST_CASE("fix move: a run continued from a restart file is the uninterrupted ru
   dir.write("in.fresh", std::string(box) + physics +
                             "run 1000\nunfix mv1\nfix mv1 pusher move linear 0.1 0.0 NULL\n"
                             "run 1000\n");
-  const auto full = e2e::run(dir, {"-in", "in.full"});
-  REQUIRE_MESSAGE(full.exit_code == 0, full.err);
-  const auto first = e2e::run(dir, {"-in", "in.first", "-log", "log.first"});
-  REQUIRE_MESSAGE(first.exit_code == 0, first.err);
-  const auto second = e2e::run(dir, {"-in", "in.second", "-log", "log.second"});
-  REQUIRE_MESSAGE(second.exit_code == 0, second.err);
-  const auto ref = scenes::rows_by_step(full.log);
-  const auto got = scenes::rows_by_step(dir.read("log.second"));
+  const scenes::SplitRun split = scenes::run_split_at_restart(dir);
+  const auto& ref = split.full;
+  const auto& got = split.continued;
   REQUIRE(got.size() == 11);
   for (const auto& row : got) {
     const auto it = ref.find(row.first);
@@ -80,6 +75,6 @@ TEST_CASE("fix move: a run continued from a restart file is the uninterrupted ru
   const auto moved = scenes::rows_by_step(dir.read("log.fresh"));
   CHECK(moved.at(2000) != ref.at(2000));
   // Both integrators act on the spinner, so LIGGGHTS' warning is given.
-  CHECK(full.log.find("WARNING: One or more atoms are time integrated more than once") !=
+  CHECK(split.full_log.find("WARNING: One or more atoms are time integrated more than once") !=
         std::string::npos);
 }

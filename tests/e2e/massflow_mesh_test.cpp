@@ -80,14 +80,9 @@ TEST_CASE("massflow/mesh continued from a restart file counts as the uninterrupt
   dir.write("in.first", std::string(head) + physics + "run 6000\nwrite_restart state.*\n");
   dir.write("in.second",
             std::string("atom_style granular\nread_restart state.6000\n") + physics + "run 6000\n");
-  const auto full = e2e::run(dir, {"-in", "in.full"});
-  REQUIRE_MESSAGE(full.exit_code == 0, full.err);
-  const auto first = e2e::run(dir, {"-in", "in.first", "-log", "log.first"});
-  REQUIRE_MESSAGE(first.exit_code == 0, first.err);
-  const auto second = e2e::run(dir, {"-in", "in.second", "-log", "log.second"});
-  REQUIRE_MESSAGE(second.exit_code == 0, second.err);
-  const auto ref = scenes::rows_by_step(full.log);
-  const auto got = scenes::rows_by_step(dir.read("log.second"));
+  const scenes::SplitRun split = scenes::run_split_at_restart(dir);
+  const auto& ref = split.full;
+  const auto& got = split.continued;
   REQUIRE(got.size() == 13);
   for (const auto& row : got) {
     CAPTURE(row.first);

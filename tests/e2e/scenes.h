@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <doctest/doctest.h>
+
 #include "e2e_support.h"
 
 namespace scenes {
@@ -189,6 +191,24 @@ inline std::map<long long, std::string> rows_by_step(const std::string& log) {
     if (in >> step) out.emplace(step, line);
   }
   return out;
+}
+
+/// The thermo rows by step of a run and of the same run split by a restart file.
+struct SplitRun {
+  std::map<long long, std::string> full, continued;
+  std::string full_log;  ///< the uninterrupted run's log
+};
+
+/// Runs in.full (uninterrupted), then in.first (writes the restart file) and in.second (reads it
+/// and continues, log.second) in `dir`; each must succeed.
+inline SplitRun run_split_at_restart(const e2e::TempDir& dir) {
+  const auto full = e2e::run(dir, {"-in", "in.full"});
+  REQUIRE_MESSAGE(full.exit_code == 0, full.err);
+  const auto first = e2e::run(dir, {"-in", "in.first", "-log", "log.first"});
+  REQUIRE_MESSAGE(first.exit_code == 0, first.err);
+  const auto second = e2e::run(dir, {"-in", "in.second", "-log", "log.second"});
+  REQUIRE_MESSAGE(second.exit_code == 0, second.err);
+  return {rows_by_step(full.log), rows_by_step(dir.read("log.second")), full.log};
 }
 
 /// Byte contents of a file.
