@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
@@ -29,6 +30,7 @@
 #include "script/lexer.h"
 #include "util/console.h"
 #include "util/error.h"
+#include "util/pipe_reader.h"
 #include "util/stop_request.h"
 #include "util/strings.h"
 
@@ -234,16 +236,15 @@ int main(int argc, char** argv) {
     else if (cl.echo == "log")
       interpreter.set_echo(false, true);
     if (cl.input.empty()) {
-      std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+      const std::string text = util::read_all_interruptibly(STDIN_FILENO, "<stdin>");
       interpreter.run_source(SourceFile::from_text("<stdin>", text),
                              interp::SourceKind::standard_input);
     } else if (struct stat st{}; ::stat(cl.input.c_str(), &st) == 0 &&
                                  (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode))) {
       // A pipe given by name (`servodem <(sed … in.x)`, /dev/stdin) is read once, as standard
-      // input is; include and jump still refuse non-regular files.
-      std::ifstream in(cl.input, std::ios::binary);
-      if (!in) throw Error(ErrorKind::io, fmt::format("cannot open input script '{}'", cl.input));
-      std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      // input is, waiting for its writer interruptibly; include and jump still refuse
+      // non-regular files.
+      const std::string text = util::read_pipe_interruptibly(cl.input);
       interpreter.run_source(SourceFile::from_text(cl.input, text));
     } else {
       interpreter.run_file(cl.input);

@@ -235,6 +235,37 @@ TEST_CASE("a named pipe that no program reads is an error as a restart target, n
                                  "that no program reads") != std::string::npos);
 }
 
+TEST_CASE("a main script from a pipe that no program writes stops on SIGTERM and on -timeout") {
+  e2e::TempDir dir;
+  REQUIRE(mkfifo((dir.path() / "in.fifo").c_str(), 0600) == 0);
+  {
+    Child child(dir, {"-in", "in.fifo", "-log", "none"});
+    std::this_thread::sleep_for(300ms);  // blocked in waiting for a writer before the change
+    child.signal(SIGTERM);
+    CHECK(child.wait(30s) == 6);
+    CHECK(dir.read("err.txt").find("stopped by SIGTERM while waiting for input from 'in.fifo'") !=
+          std::string::npos);
+  }
+  {
+    Child child(dir, {"-in", "in.fifo", "-log", "none", "-timeout", "0.3"});
+    CHECK(child.wait(30s) == 6);
+    CHECK(dir.read("err.txt").find("stopped by the -timeout of 0.3 s while waiting for input") !=
+          std::string::npos);
+  }
+  {
+    // A writer that comes later is still read whole.
+    Child child(dir, {"-in", "in.fifo", "-log", "none"});
+    std::this_thread::sleep_for(200ms);
+    const int writer = ::open((dir.path() / "in.fifo").c_str(), O_WRONLY);
+    REQUIRE(writer >= 0);
+    const std::string text = "print \"from the pipe\"\n";
+    CHECK(::write(writer, text.data(), text.size()) == static_cast<ssize_t>(text.size()));
+    ::close(writer);
+    CHECK(child.wait(30s) == 0);
+    CHECK(dir.read("out.txt").find("from the pipe") != std::string::npos);
+  }
+}
+
 TEST_CASE("a label/jump loop that never runs stops on SIGTERM and on -timeout") {
   e2e::TempDir dir;
   dir.write("in.loop", "variable i equal 0\nlabel again\nvariable i equal 1\njump SELF again\n");
