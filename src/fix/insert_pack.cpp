@@ -1,5 +1,8 @@
 #include "fix/insert_pack.h"
 
+#include <algorithm>
+#include <limits>
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -75,13 +78,12 @@ void InsertPack::init_style(core::Simulation& sim) {
 std::int64_t InsertPack::due(core::Simulation& sim) {
   const core::Region& region = sampler_.region();
   const core::Particles& p = sim.particles;
-  // What is in the region already: centres inside, or with all_in whole spheres inside (as
-  // LIGGGHTS counts).
+  // What is in the region already: the particles whose centres are inside, all_in or not
+  // (as LIGGGHTS 3.8 counts).
   std::int64_t count_in = 0;
   double mass_in = 0, volume_in = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!(params_.all_in ? region.contains_sphere(p.x[i], p.radius[i]) : region.inside(p.x[i])))
-      continue;
+    if (!region.inside(p.x[i])) continue;
     ++count_in;
     mass_in += p.mass[i];
     volume_in += p.mass[i] / p.density[i];
@@ -91,15 +93,32 @@ std::int64_t InsertPack::due(core::Simulation& sim) {
   const auto rounded = [&](double n) {
     return static_cast<std::int64_t>(std::floor(std::max(0.0, n) + rng_.uniform()));
   };
+  const auto filled = [&](double have, double want) {
+    filled_fraction_ = want > 0 ? std::clamp(have / want, 0.0, 1.0) : 1.0;
+  };
   switch (params_.target) {
     case PackTarget::count:
+      filled(static_cast<double>(count_in), params_.target_value);
       return static_cast<std::int64_t>(params_.target_value) - count_in;
     case PackTarget::volume_fraction:
+      filled(volume_in, params_.target_value * region.volume());
       return rounded((params_.target_value * region.volume() - volume_in) / dist_->mean_volume());
     case PackTarget::mass:
+      filled(mass_in, params_.target_value);
       return rounded((params_.target_value - mass_in) / dist_->mean_mass());
   }
   return 0;
+}
+
+std::int64_t InsertPack::attempt_budget(std::int64_t wanted) const {
+  // LIGGGHTS 3.8 gives a region that is partly full more attempts, maxattempt per particle
+  // wanted divided by the fraction still empty, so a top-up of a settled bed does not give up
+  // early (its FixInsertPack::calc_maxtry).
+  const std::int64_t base = Insertion::attempt_budget(wanted);
+  if (filled_fraction_ >= 1.0) return base;
+  const double scaled = static_cast<double>(base) / (1.0 - filled_fraction_);
+  return scaled >= 9.0e18 ? std::numeric_limits<std::int64_t>::max()
+                          : static_cast<std::int64_t>(scaled);
 }
 
 std::string InsertPack::shortfall_advice(double mass_added, double mass_wanted) const {

@@ -39,9 +39,12 @@ class InsertPack : public InsertionStyle<InsertPackParams> {
   void init_style(core::Simulation& sim) override;
   std::int64_t due(core::Simulation& sim) override;
   InsertionVolume& volume() override { return sampler_; }
+  std::int64_t attempt_budget(std::int64_t wanted) const override;
   std::string shortfall_advice(double mass_added, double mass_wanted) const override;
 
   RegionSampler sampler_;
+  /// How much of the target the region held at the last due() [-], in [0, 1].
+  double filled_fraction_ = 0;
 };
 
 std::unique_ptr<core::Fix> make_insert_pack(FixArgs& a);

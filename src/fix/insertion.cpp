@@ -493,6 +493,12 @@ void Insertion::check_region_in_box(const core::Simulation& sim,
   }
 }
 
+std::int64_t Insertion::attempt_budget(std::int64_t wanted) const {
+  return wanted > std::numeric_limits<std::int64_t>::max() / shared_.maxattempt
+             ? std::numeric_limits<std::int64_t>::max()
+             : wanted * shared_.maxattempt;
+}
+
 std::int64_t Insertion::insert(core::Simulation& sim) {
   const std::int64_t wanted = due(sim);
   if (wanted <= 0) return 0;
@@ -540,9 +546,7 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
   std::int64_t added = 0;
   double mass_added = 0;
   const auto& entries = dist_->entries();
-  const std::int64_t budget = wanted > std::numeric_limits<std::int64_t>::max() / shared_.maxattempt
-                                  ? std::numeric_limits<std::int64_t>::max()
-                                  : wanted * shared_.maxattempt;
+  const std::int64_t budget = attempt_budget(wanted);
   std::int64_t tries = 0;
   bool exhausted = false;
   for (std::size_t t = 0; t < entries.size() && !exhausted; ++t) {
@@ -555,6 +559,8 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
         ++tries;
         Vec3 x;
         if (!where.sample(rng_, sim.box, e.radius, shared_.all_in, x)) continue;
+        // LIGGGHTS 3.8 draws the last attempt's point but never tests it.
+        if (tries == budget) continue;
         if (shared_.overlapcheck && grid.overlaps(x, e.radius)) continue;
         if (shared_.overlapcheck) grid.add(x, e.radius);
         on_placed(sim, add_inserted_particle(sim, e, x, groupbit, shared_.velocity, shared_.omega));

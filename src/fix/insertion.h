@@ -220,6 +220,9 @@ class Insertion : public core::Fix {
   virtual std::int64_t due(core::Simulation& sim) = 0;
   /// Where the particles go.
   virtual InsertionVolume& volume() = 0;
+  /// The attempts one insertion of `wanted` particles may spend: maxattempt per particle
+  /// wanted, as LIGGGHTS' insert/stream and insert/rate/region give.
+  virtual std::int64_t attempt_budget(std::int64_t wanted) const;
   /// The end of the "less insertions than requested" warning, after "... particles inserted";
   /// mass_added and mass_wanted [kg].
   virtual std::string shortfall_advice(double mass_added, double mass_wanted) const = 0;

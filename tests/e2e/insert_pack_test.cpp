@@ -3,6 +3,7 @@
 // LIGGGHTS 3.8 runs of these scripts (serial): a two-size mix (r 3 / 5 mm, 30/70 by mass).
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <regex>
 #include <string>
 
@@ -92,4 +93,79 @@ TEST_CASE("insert/pack prints LIGGGHTS' reports, and verbose no silences the per
   CHECK(q.out.find("INFO: Particle insertion ins: inserted") == std::string::npos);
   // LIGGGHTS prints its run-start line whatever verbose says.
   CHECK(q.out.find("INFO: Particle insertion ins: inserting every 0 steps") != std::string::npos);
+}
+
+namespace {
+
+// A 8 × 8 × 4 lattice of 256 spheres (r 4 mm) on the floor of the insertion box, its lowest
+// layer poking out below the region; then insert/pack tops up the region to `target`.
+std::string topup_script(const std::string& all_in, const std::string& overlapcheck, int target,
+                         double region_top) {
+  return scenes::insertion_box + std::string(R"(
+variable ix loop 8
+label lx
+variable iy loop 8
+label ly
+variable iz loop 4
+label lz
+variable px equal -0.035+(${ix}-1)*0.01
+variable py equal -0.035+(${iy}-1)*0.01
+variable pz equal 0.002+(${iz}-1)*0.01
+create_atoms 1 single ${px} ${py} ${pz} units box
+next iz
+jump SELF lz
+next iy
+jump SELF ly
+next ix
+jump SELF lx
+set group all diameter 0.008 density 2500
+region ins block -0.04 0.04 -0.04 0.04 0.0 )") +
+         std::to_string(region_top) + R"( units box
+fix pts1 all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.004
+fix pdd1 all particledistribution/discrete 32452843 1 pts1 1.0
+fix ins all insert/pack seed ${seed} distributiontemplate pdd1 insert_every once overlapcheck )" +
+         overlapcheck + " all_in " + all_in + " particles_in_region " + std::to_string(target) +
+         R"( region ins
+fix integr all nve/sphere
+thermo_style custom step atoms
+run 1
+)";
+}
+
+long run_topup(const std::string& all_in, const std::string& overlapcheck, int target,
+               double region_top, long seed) {
+  e2e::TempDir dir;
+  dir.write("in.topup", topup_script(all_in, overlapcheck, target, region_top));
+  const auto r =
+      e2e::run(dir, {"-in", "in.topup", "-log", "none", "-var", "seed", std::to_string(seed)});
+  INFO(r.out, r.err);
+  REQUIRE(r.exit_code == 0);
+  return inserted(r.out);
+}
+
+const long topup_seeds[] = {32452867, 49979687, 86028121, 67867967, 15485867};
+
+}  // namespace
+
+TEST_CASE("insert/pack counts what a region holds by centres, all_in or not, as LIGGGHTS 3.8") {
+  // 256 centres inside, the lowest 64 spheres reaching below the region: LIGGGHTS 3.8 wants
+  // 1000 - 256 = 744 either way (and 420 - 256 = 164 places all with overlapcheck).
+  for (const char* all_in : {"yes", "no"}) {
+    CHECK(run_topup(all_in, "no", 1000, 0.1, topup_seeds[0]) == 744);
+    CHECK(run_topup(all_in, "yes", 420, 0.1, topup_seeds[0]) == 164);
+  }
+}
+
+TEST_CASE("insert/pack tops up a partly filled region with LIGGGHTS 3.8's larger attempt budget") {
+  // The region's lower half holds 256 of the 600 wanted: LIGGGHTS 3.8 divides the attempts
+  // (maxattempt per particle due) by the 57 % still missing. LIGGGHTS 3.8 places 588
+  // (all_in yes) and 889 (no) over these five seeds; maxattempt alone gave 503 and 766.
+  for (const char* all_in : {"yes", "no"}) {
+    long total = 0;
+    for (long seed : topup_seeds) total += run_topup(all_in, "yes", 600, 0.05, seed);
+    const double liggghts = std::string(all_in) == "yes" ? 588 : 889;
+    CAPTURE(all_in);
+    CAPTURE(total);
+    CHECK(std::abs(total - liggghts) <= 0.05 * liggghts);
+  }
 }
