@@ -5,7 +5,9 @@
 // volumefraction_region φ | particles_in_region N | mass_in_region m`:
 // fills a region with the particles of a distribution, larger ones first, at random
 // non-overlapping positions, up to a target that counts the particles already there.
-// `ntry_mc` (LIGGGHTS' Monte Carlo volume estimate) is accepted; region volumes are exact here.
+// Positions come from LIGGGHTS 3.8's own sequence (the region's generator, seeded S + 12 and
+// advanced by the points of its Monte Carlo volume estimate, `ntry_mc`, 100000 by default), so
+// the same script places the same particles in both programs; region volumes are exact here.
 
 #include <cstdint>
 #include <string>
@@ -22,6 +24,7 @@ struct InsertPackParams : InsertionParams {
   static constexpr const char* style_name = "insert/pack";
   std::string region_id;
   SourceSpan region_span;
+  std::int64_t ntry_mc = 100000;  ///< LIGGGHTS' Monte Carlo points per volume estimate
   PackTarget target = PackTarget::count;
   double target_value = 0;  ///< particles [-], volume fraction [-] or mass [kg]
   bool has_target = false;
@@ -40,11 +43,23 @@ class InsertPack : public InsertionStyle<InsertPackParams> {
   std::int64_t due(core::Simulation& sim) override;
   InsertionVolume& volume() override { return sampler_; }
   std::int64_t attempt_budget(std::int64_t wanted) const override;
+  RandomPark& position_rng() override { return region_rng_; }
+  void write_style_state(core::StateWriter& out) const override;
+  void read_style_state(core::StateReader& in, int version) override;
+  /// LIGGGHTS 3.8's Monte Carlo estimate of the region's volume inside the box, drawn from the
+  /// region generator as it draws it (ntry_mc points of the bounding box).
+  void estimate_volume(const core::Simulation& sim);
   std::string shortfall_advice(double mass_added, double mass_wanted) const override;
 
   RegionSampler sampler_;
   /// How much of the target the region held at the last due() [-], in [0, 1].
   double filled_fraction_ = 0;
+  /// LIGGGHTS' region generator (seed + 12), apart from the fix's own, which draws the
+  /// rounding of the count.
+  RandomPark region_rng_{params_.seed + 12};
+  bool volume_estimated_ = false;  ///< the first run's estimate drawn
+  double volume_estimate_ = 0;     ///< LIGGGHTS' region volume [m^3], for volume fractions
+  bool box_may_change_ = false;    ///< shrink-wrapped sides or fix deform: one more per insertion
 };
 
 std::unique_ptr<core::Fix> make_insert_pack(FixArgs& a);

@@ -362,11 +362,16 @@ void FeedRate::read(core::StateReader& in, const std::string& fix_id) {
 // ---- region sampling --------------------------------------------------------------------------
 
 bool parse_region_keyword(FixArgs& a, const std::string& kw, std::string& region_id,
-                          SourceSpan& region_span) {
+                          SourceSpan& region_span, std::int64_t* ntry_mc) {
   script::ArgReader& args = a.args;
   if (kw == "ntry_mc") {
     const long long n = args.integer("a number of Monte Carlo points");
-    if (n < 1) args.fail(args.previous(), fmt::format("ntry_mc must be >= 1, got {}", n));
+    // LIGGGHTS 3.8 refuses fewer than 1000; an int there.
+    if (n < 1000 || n > 2147483647LL)
+      args.fail(
+          args.previous(),
+          fmt::format("ntry_mc must be from 1000 to 2147483647 (as LIGGGHTS 3.8), got {}", n));
+    if (ntry_mc) *ntry_mc = n;
     return true;
   }
   if (kw != "region") return false;
@@ -391,12 +396,15 @@ void RegionSampler::init(const core::Simulation& sim, const std::string& region_
 }
 
 bool RegionSampler::prepare(double r, bool all_in) {
+  // Points are drawn in the whole bounding box, all_in or not, as LIGGGHTS 3.8 draws them (its
+  // sequence of positions depends on it); all_in only rejects more of them.
   bounds(slo_, shi_);
+  Vec3 lo = slo_, hi = shi_;
   if (all_in) {
-    slo_ += Vec3{r, r, r};
-    shi_ -= Vec3{r, r, r};
+    lo += Vec3{r, r, r};
+    hi -= Vec3{r, r, r};
   }
-  return slo_.x <= shi_.x && slo_.y <= shi_.y && slo_.z <= shi_.z;
+  return lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z;
 }
 
 bool RegionSampler::sample(RandomPark& rng, const core::Box& box, double r, bool all_in, Vec3& x) {
@@ -558,7 +566,7 @@ std::int64_t Insertion::insert(core::Simulation& sim) {
       while (!placed && !(exhausted = tries >= budget)) {
         ++tries;
         Vec3 x;
-        if (!where.sample(rng_, sim.box, e.radius, shared_.all_in, x)) continue;
+        if (!where.sample(position_rng(), sim.box, e.radius, shared_.all_in, x)) continue;
         // LIGGGHTS 3.8 draws the last attempt's point but never tests it.
         if (tries == budget) continue;
         if (shared_.overlapcheck && grid.overlaps(x, e.radius)) continue;

@@ -155,10 +155,11 @@ class InsertionVolume {
 };
 
 /// The keywords of a region-sampling style: `region ID` (checked now) and `ntry_mc N`
-/// (LIGGGHTS' Monte Carlo count for region volumes; servodem's volumes are exact, so it is only
-/// checked). Reads the value after `kw` and returns true for those two, false otherwise.
+/// (LIGGGHTS' Monte Carlo count for region volumes; servodem's volumes are exact, but the
+/// points LIGGGHTS draws for it decide where insert/pack's particles go: stored in `ntry_mc`
+/// when given). Reads the value after `kw` and returns true for those two, false otherwise.
 bool parse_region_keyword(FixArgs& a, const std::string& kw, std::string& region_id,
-                          SourceSpan& region_span);
+                          SourceSpan& region_span, std::int64_t* ntry_mc = nullptr);
 
 /// Positions uniform in a bounded region (centre inside, or with `all_in` the whole sphere).
 class RegionSampler final : public InsertionVolume {
@@ -175,7 +176,7 @@ class RegionSampler final : public InsertionVolume {
 
  private:
   const core::Region* region_ = nullptr;
-  Vec3 slo_, shi_;  // where centres are drawn for the current radius [m]
+  Vec3 slo_, shi_;  // the bounding box centres are drawn in [m]
 };
 
 /// The base of the insertion fixes: schedule, placement loop, progress and restart state.
@@ -193,8 +194,8 @@ class Insertion : public core::Fix {
 
   bool has_restart_state() const override { return true; }
   /// 2 adds the last step seen (so a later reset_timestep shifts the schedule) and the style's
-  /// version-2 state; version 1 is still read.
-  int restart_version() const override { return 2; }
+  /// version-2 state; 3 insert/pack's region generator. Versions 1 and 2 are still read.
+  int restart_version() const override { return 3; }
   void write_restart(core::StateWriter& out) const override;
   void read_restart(core::StateReader& in, int version) override;
 
@@ -223,6 +224,8 @@ class Insertion : public core::Fix {
   /// The attempts one insertion of `wanted` particles may spend: maxattempt per particle
   /// wanted, as LIGGGHTS' insert/stream and insert/rate/region give.
   virtual std::int64_t attempt_budget(std::int64_t wanted) const;
+  /// The generator positions are drawn from: the fix's own by default.
+  virtual RandomPark& position_rng() { return rng_; }
   /// The end of the "less insertions than requested" warning, after "... particles inserted";
   /// mass_added and mass_wanted [kg].
   virtual std::string shortfall_advice(double mass_added, double mass_wanted) const = 0;

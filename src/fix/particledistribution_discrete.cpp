@@ -52,6 +52,7 @@ DistributionParams parse_particledistribution_discrete(FixArgs& a, bool number_b
     e.mass = t->mass();
     e.volume = t->volume();
     e.weight = w;
+    e.given_index = p.entries.size();
     sum += w;
     p.entries.push_back(e);
   }
@@ -83,7 +84,8 @@ ParticleDistributionDiscrete::ParticleDistributionDiscrete(std::string fix_id,
                                                            std::uint32_t group_bit,
                                                            DistributionParams p)
     : core::Fix(std::move(fix_id), "particledistribution/discrete", group_bit),
-      params_(std::move(p)) {}
+      params_(std::move(p)),
+      rng_(params_.seed) {}
 
 double ParticleDistributionDiscrete::max_radius() const {
   double r = 0;
@@ -103,39 +105,43 @@ double ParticleDistributionDiscrete::mean_volume() const {
   return v;
 }
 
-std::vector<std::int64_t> ParticleDistributionDiscrete::split(
-    std::int64_t n, std::vector<std::int64_t>& done) const {
+std::vector<std::int64_t> ParticleDistributionDiscrete::split(std::int64_t n,
+                                                              std::vector<std::int64_t>& done) {
   const std::size_t k = params_.entries.size();
   done.resize(k, 0);
   std::vector<std::int64_t> out(k, 0);
   if (n <= 0) return out;
-  const double total =
-      static_cast<double>(std::accumulate(done.begin(), done.end(), std::int64_t{0}) + n);
-  // Wanted additions so the running totals follow the fractions; scaled to sum to n.
-  std::vector<double> want(k);
-  double sum = 0;
-  for (std::size_t i = 0; i < k; ++i) {
-    want[i] = std::max(0.0, params_.entries[i].fraction * total - static_cast<double>(done[i]));
-    sum += want[i];
+  // In the order the templates were given: the draw walks their fractional parts in it.
+  std::vector<std::size_t> given(k);
+  for (std::size_t i = 0; i < k; ++i) given[params_.entries[i].given_index] = i;
+  std::vector<double> remainder(k);
+  std::int64_t truncated = 0;
+  for (std::size_t g = 0; g < k; ++g) {
+    const std::size_t i = given[g];
+    const double share = static_cast<double>(n) * params_.entries[i].fraction;
+    out[i] = static_cast<std::int64_t>(share);
+    truncated += out[i];
+    remainder[g] = share - static_cast<double>(out[i]);
   }
-  std::int64_t given = 0;
-  for (std::size_t i = 0; i < k; ++i) {
-    want[i] = sum > 0 ? want[i] * static_cast<double>(n) / sum : 0.0;
-    out[i] = static_cast<std::int64_t>(std::floor(want[i]));
-    given += out[i];
-  }
-  // Largest remainder; ties go to the larger particles (the earlier entries).
-  std::vector<std::size_t> order(k);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return want[a] - std::floor(want[a]) > want[b] - std::floor(want[b]);
-  });
-  for (std::size_t j = 0; given < n; j = (j + 1) % k) {
-    ++out[order[j]];
-    ++given;
+  const std::int64_t gap = n - truncated;
+  for (std::int64_t m = 0; m < gap; ++m) {
+    const double r = rng_.uniform() * static_cast<double>(gap);
+    std::size_t g = 0;
+    double sum = remainder[0];
+    while (sum < r && g + 1 < k) sum += remainder[++g];
+    ++out[given[g]];
   }
   for (std::size_t i = 0; i < k; ++i) done[i] += out[i];
   return out;
+}
+
+void ParticleDistributionDiscrete::write_restart(core::StateWriter& out) const { rng_.write(out); }
+
+void ParticleDistributionDiscrete::read_restart(core::StateReader& in, int /*version*/) {
+  rng_.read(in);
+  if (rng_.state() < 1 || rng_.state() > 2147483646)
+    io_error(fmt::format("{}: fix {} holds an impossible generator state {}", in.what(), id,
+                         rng_.state()));
 }
 
 void ParticleDistributionDiscrete::check_types(const core::Simulation& sim,

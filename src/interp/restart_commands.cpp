@@ -311,7 +311,9 @@ void SimulationSession::finish_pending_restart() {
   if (!restart_) return;
   RestartState& r = *restart_;
   for (const RestartState::Pending& p : r.pending)
-    if (!p.claimed)
+    // A distribution's generator matters only to an insertion that continues, and an
+    // insertion cannot run without its distribution: no word for one left undefined.
+    if (!p.claimed && p.style.rfind("particledistribution/", 0) != 0)
       console_.warning(fmt::format(
           "restart file '{}': no fix claimed the state of fix {} ({}); define 'fix {} … {} …' "
           "before the first run to continue it",

@@ -3,7 +3,7 @@
 // LIGGGHTS 3.8 runs of these scripts (serial): a two-size mix (r 3 / 5 mm, 30/70 by mass).
 #include <doctest/doctest.h>
 
-#include <cmath>
+#include <iterator>
 #include <regex>
 #include <string>
 
@@ -59,12 +59,10 @@ TEST_CASE("insert/pack fills a volume fraction 0.3 of a block or a cylinder, all
 
 TEST_CASE("insert/pack places as many as LIGGGHTS 3.8 where the target does not fit") {
   // φ 0.45 with all_in yes: LIGGGHTS 3.8 places 350 (block) and 275 (cylinder) of 1149 / 901
-  // in one insertion with maxattempt 50 (one budget of 50 per particle wanted). 3 %.
-  const long b = run_pack(block, "yes", 0.45), c = run_pack(cylinder, "yes", 0.45);
-  CHECK(b >= 340);
-  CHECK(b <= 361);
-  CHECK(c >= 267);
-  CHECK(c <= 283);
+  // in one insertion with maxattempt 50 (one budget of 50 per particle wanted); the same
+  // positions drawn, the same counts.
+  CHECK(run_pack(block, "yes", 0.45) == 350);
+  CHECK(run_pack(cylinder, "yes", 0.45) == 275);
 }
 
 TEST_CASE("insert/pack prints LIGGGHTS' reports, and verbose no silences the per-insertion one") {
@@ -158,14 +156,14 @@ TEST_CASE("insert/pack counts what a region holds by centres, all_in or not, as 
 
 TEST_CASE("insert/pack tops up a partly filled region with LIGGGHTS 3.8's larger attempt budget") {
   // The region's lower half holds 256 of the 600 wanted: LIGGGHTS 3.8 divides the attempts
-  // (maxattempt per particle due) by the 57 % still missing. LIGGGHTS 3.8 places 588
-  // (all_in yes) and 889 (no) over these five seeds; maxattempt alone gave 503 and 766.
-  for (const char* all_in : {"yes", "no"}) {
-    long total = 0;
-    for (long seed : topup_seeds) total += run_topup(all_in, "yes", 600, 0.05, seed);
-    const double liggghts = std::string(all_in) == "yes" ? 588 : 889;
-    CAPTURE(all_in);
-    CAPTURE(total);
-    CHECK(std::abs(total - liggghts) <= 0.05 * liggghts);
+  // (maxattempt per particle due) by the 57 % still missing, and draws the same positions
+  // (its region generator), so the counts are LIGGGHTS 3.8's for each seed (maxattempt alone
+  // gave 503 and 766 in all).
+  const long liggghts_all_in[] = {119, 112, 118, 120, 119};
+  const long liggghts_centres[] = {184, 179, 180, 178, 168};
+  for (std::size_t k = 0; k < std::size(topup_seeds); ++k) {
+    CAPTURE(topup_seeds[k]);
+    CHECK(run_topup("yes", "yes", 600, 0.05, topup_seeds[k]) == liggghts_all_in[k]);
+    CHECK(run_topup("no", "yes", 600, 0.05, topup_seeds[k]) == liggghts_centres[k]);
   }
 }

@@ -173,7 +173,8 @@ TEST_CASE("insert/pack takes ntry_mc (LIGGGHTS' Monte Carlo count) and checks it
   dir.write("in.bad", script("0"));
   const auto bad = e2e::run(dir, {"-in", "in.bad", "-log", "none"});
   CHECK(bad.exit_code == 2);
-  CHECK(bad.err.find("in.bad:25:83: error: ntry_mc must be >= 1, got 0\n") != std::string::npos);
+  CHECK(bad.err.find("in.bad:25:83: error: ntry_mc must be from 1000 to 2147483647 (as LIGGGHTS "
+                     "3.8), got 0\n") != std::string::npos);
   CHECK(bad.err.find("\n    insert_every once overlapcheck yes all_in yes particles_in_region 200 "
                      "ntry_mc 0 region fill\n") != std::string::npos);
 }

@@ -169,12 +169,17 @@ TEST_CASE("insert/rate/region: its state survives a restart") {
   const std::string kw = "nparticles 500 particlerate 7777 insert_every 700 region ins";
   fix::Insertion& fa = a.add_feed(kw);
   a.steps(fa, 1, 1500);
-  core::StateWriter w;
+  core::StateWriter w, wd;
   fa.write_restart(w);
+  a.sim.find_fix("pdd1")->write_restart(wd);
   fix::Insertion& fb = b.add_feed(kw);
   core::StateReader r(w.bytes().data(), w.bytes().size(), "test");
   fb.read_restart(r, fb.restart_version());
   CHECK(r.remaining() == 0);
+  // The distribution's generator goes with it (a restart file holds both).
+  core::StateReader rd(wd.bytes().data(), wd.bytes().size(), "test");
+  b.sim.find_fix("pdd1")->read_restart(rd, 1);
+  CHECK(rd.remaining() == 0);
   b.sim.particles = a.sim.particles;
   b.sim.step = 1500;
   fb.init(b.sim);

@@ -10,6 +10,7 @@
 #include "fix/insert_pack.h"
 #include "fix/particledistribution_discrete.h"
 #include "fix/random_park.h"
+#include "util/error.h"
 
 using namespace servodem;
 
@@ -111,7 +112,9 @@ TEST_CASE("seeds must be primes above 10000") {
 
 TEST_CASE("discrete distribution: mass fractions to number fractions, larger first") {
   fix::DistributionParams dp;
+  dp.seed = 15485867;
   dp.entries = {entry("small", 0.0022, 2500, 0.4), entry("large", 0.0028, 2500, 0.6)};
+  dp.entries[1].given_index = 1;
   fix::finish_distribution(dp);
   REQUIRE(dp.entries[0].template_id == "large");
   const double ratio = dp.entries[1].fraction / dp.entries[0].fraction;  // small per large
@@ -123,16 +126,24 @@ TEST_CASE("discrete distribution: mass fractions to number fractions, larger fir
   const auto counts = dist.split(2500, done);
   CHECK(counts[0] + counts[1] == 2500);
   CHECK(std::abs(static_cast<double>(counts[0]) - 2500 * dp.entries[0].fraction) <= 1.0);
-  // Small batches follow the fractions in their running totals.
+  // LIGGGHTS 3.8's rule: the whole parts, and each particle left over to a template drawn by
+  // its fractional part; over many small batches the totals follow the fractions.
   std::vector<std::int64_t> run;
-  std::int64_t total = 0;
-  for (int k = 0; k < 100; ++k) {
+  for (int k = 0; k < 3000; ++k) {
     const auto c = dist.split(3, run);
     CHECK(c[0] + c[1] == 3);
-    total += 3;
-    CHECK(std::abs(static_cast<double>(run[0]) -
-                   static_cast<double>(total) * dp.entries[0].fraction) <= 1.0);
+    CHECK(c[0] >= static_cast<std::int64_t>(3 * dp.entries[0].fraction));
   }
+  CHECK(std::abs(static_cast<double>(run[0]) / 9000.0 - dp.entries[0].fraction) < 0.02);
+  // The same seed splits the same way, also after its state went through a restart file.
+  fix::ParticleDistributionDiscrete again("pdd", 1u, dp), later("pdd", 1u, dp);
+  std::vector<std::int64_t> d1, d2;
+  for (int k = 0; k < 10; ++k) again.split(7, d1);
+  core::StateWriter w;
+  again.write_restart(w);
+  core::StateReader r(w.bytes().data(), w.bytes().size(), "test");
+  later.read_restart(r, 1);
+  for (int k = 0; k < 50; ++k) CHECK(again.split(5, d1) == later.split(5, d2));
 }
 
 TEST_CASE("overlap grid finds overlaps, also across a periodic boundary") {
@@ -213,23 +224,35 @@ TEST_CASE("insert/pack is deterministic and its state survives a restart") {
   CHECK(!(a.sim.particles.x[0] == first));
 }
 
-TEST_CASE("insertion restart state: version 2 adds the last step seen, version 1 still reads") {
+TEST_CASE("insertion restart state: 3 adds insert/pack's region generator, 2 and 1 still read") {
   Scene a;
   fix::InsertPack& ia = a.add_pack(30);
   a.sim.step = 1;
   REQUIRE(ia.pre_exchange(a.sim));
   core::StateWriter w;
   ia.write_restart(w);
-  CHECK(ia.restart_version() == 2);
-  // Version 1 is the same bytes without the trailing last step (insert/pack has no more).
-  std::vector<std::uint8_t> v1(w.bytes().begin(), w.bytes().end() - 8);
-  Scene b;
-  fix::InsertPack& ib = b.add_pack(30);
-  core::StateReader r(v1.data(), v1.size(), "old");
-  ib.read_restart(r, 1);
-  CHECK(r.remaining() == 0);
-  CHECK(ib.inserted() == 30);
-  CHECK(ib.next_step() == ia.next_step());
+  CHECK(ia.restart_version() == 3);
+  // Version 2 is the same bytes without the region generator (8 bytes), its flag (1) and the
+  // volume estimate (8); version 1 also lacks the last step seen (8 more).
+  for (int version : {2, 1}) {
+    const std::size_t cut = version == 2 ? 17 : 25;
+    std::vector<std::uint8_t> old(w.bytes().begin(), w.bytes().end() - cut);
+    Scene b;
+    fix::InsertPack& ib = b.add_pack(30);
+    core::StateReader r(old.data(), old.size(), "old");
+    ib.read_restart(r, version);
+    CHECK(r.remaining() == 0);
+    CHECK(ib.inserted() == 30);
+    CHECK(ib.next_step() == ia.next_step());
+  }
+  // A generator state LIGGGHTS' Park-Miller generator cannot reach is a damaged file.
+  std::vector<std::uint8_t> bad(w.bytes().begin(), w.bytes().end());
+  for (std::size_t k = bad.size() - 17; k < bad.size() - 9; ++k) bad[k] = 0;
+  Scene c;
+  fix::InsertPack& ic = c.add_pack(30);
+  core::StateReader r(bad.data(), bad.size(), "bad");
+  CHECK_THROWS_WITH_AS(ic.read_restart(r, 3),
+                       doctest::Contains("holds an impossible generator state 0"), Error);
 }
 
 TEST_CASE("reset_timestep between runs moves the insertion schedule with the clock") {
