@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/lost_particle.h"
 #include "util/error.h"
 #include "util/stop_request.h"
 
@@ -352,14 +353,25 @@ bool Simulation::boundary_pass() {
     count += outside ? 1 : 0;
   }
   lost_particles += count;
+  // The first loss of a run is described (which particle, which face, the likely cause),
+  // whatever the policy: a silent loss is what costs users time.
   if (lost_policy == LostPolicy::error)
-    runtime_error(
-        fmt::format("lost atoms at step {}: {} particle(s) left the box through a fixed boundary "
-                    "(thermo_modify lost error)",
-                    step, count));
-  if (lost_policy == LostPolicy::warn)
+    runtime_error(fmt::format("{} (thermo_modify lost error; {} particle(s) lost at this step)",
+                              describe_lost_particle(*this, first_lost), count));
+  if (!loss_described_this_run) {
+    loss_described_this_run = true;
+    console.deferred_warning(fmt::format(
+        "{}. {} particle(s) lost at this step; lost particles are removed and counted in the "
+        "run summary ({}); 'thermo_modify lost error' stops at the first loss",
+        describe_lost_particle(*this, first_lost), count,
+        lost_policy == LostPolicy::warn
+            ? "thermo_modify lost warn: later losses in this run get one line each"
+            : "thermo_modify lost ignore, the default, as in LIGGGHTS 3.8: this warning comes "
+              "once per run"));
+  } else if (lost_policy == LostPolicy::warn) {
     console.deferred_warning(
         fmt::format("lost {} particle(s) at step {} through a fixed boundary", count, step));
+  }
   remove_particles(lost);
   return true;
 }
@@ -471,6 +483,7 @@ void Simulation::one_step() {
 void Simulation::run(const RunOptions& options) {
   timing = Timing{};
   run_neighbor_builds = 0;
+  loss_described_this_run = false;
   run_first_step = step;
   run_last_step = step + options.steps;
   ramp_begin = options.start_step >= 0 ? options.start_step : run_first_step;

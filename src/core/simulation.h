@@ -126,6 +126,8 @@ class Simulation {
   bool ghost_velocities = false;  ///< `communicate … vel yes` (recorded for compatibility)
   LostPolicy lost_policy = LostPolicy::ignore;
   std::int64_t lost_particles = 0;
+  /// Whether this run's first lost particle was described already (one warning per run).
+  bool loss_described_this_run = false;
   /// True while f and torque hold the forces of the current state (set by a step, by a
   /// restart file; cleared by commands that change the physics). A run does not recompute
   /// them at setup, which makes continued runs exact.

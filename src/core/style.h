@@ -103,6 +103,16 @@ class Fix {
   virtual int wall_history_size() const { return 0; }
   /// Evaluates every touching wall contact now (see core/contact_report.h), in table order.
   virtual void report_wall_contacts(Simulation&, const WallContactVisitor&) {}
+  /// Whether one of this fix's walls closes the box's face normal to axis `dim` (0..2) on the
+  /// `high` or low side at the place `x` [m]: a plane normal to the axis on that side of `mid`
+  /// (the box's middle along it [m]), a cylinder around another axis, a mesh covering x
+  /// sideways and reaching that side. The lost-particle warning tells a missing wall from a
+  /// wall passed through.
+  virtual bool walls_face(int /*dim*/, bool /*high*/, const Vec3& /*x*/, double /*mid*/) const {
+    return false;
+  }
+  /// Whether this fix creates particles without checking overlaps (`overlapcheck no`).
+  virtual bool inserts_unchecked() const { return false; }
 
   std::string id;
   std::string style;

@@ -191,6 +191,7 @@ class Insertion : public core::Fix {
     return i == 0 ? static_cast<double>(progress_.inserted) : progress_.mass_inserted;
   }
 
+  bool inserts_unchecked() const override { return !shared_.overlapcheck; }
   bool has_restart_state() const override { return true; }
   /// 2 adds the last step seen (so a later reset_timestep shifts the schedule) and the style's
   /// version-2 state; version 1 is still read.

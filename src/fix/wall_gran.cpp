@@ -450,6 +450,23 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
                             });
 }
 
+bool WallGran::walls_face(int dim, bool high, const Vec3& x, double mid) const {
+  if (!params_.is_mesh) {
+    const int kind = static_cast<int>(params_.primitive);
+    if (kind >= 3) return kind - 3 != dim;  // a cylinder closes the two other axes
+    return kind == dim && (high ? params_.position > mid : params_.position < mid);
+  }
+  for (const MeshSurface* m : meshes_) {
+    Vec3 lo, hi;
+    if (!m->bounds(lo, hi) || (high ? hi[dim] <= mid : lo[dim] >= mid)) continue;
+    bool covers = true;  // the mesh spans x in the two other coordinates
+    for (int d = 0; d < 3; ++d)
+      if (d != dim) covers = covers && x[d] >= lo[d] && x[d] <= hi[d];
+    if (covers) return true;
+  }
+  return false;
+}
+
 void WallGran::report_wall_contacts(core::Simulation& sim, const core::WallContactVisitor& visit) {
   if (!params_.is_mesh) return;
   const core::Particles& p = sim.particles;

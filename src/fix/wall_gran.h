@@ -50,6 +50,7 @@ class WallGran : public core::Fix {
   int wall_history_size() const override { return params_.settings.history_size(); }
   /// Mesh walls: every kept contact evaluated again now, as the force pass selects them.
   void report_wall_contacts(core::Simulation& sim, const core::WallContactVisitor& visit) override;
+  bool walls_face(int dim, bool high, const Vec3& x, double mid) const override;
 
   /// Restart: the live contact history keyed by particle id and (mesh, triangle id), plus the
   /// mesh list with triangle counts so a redefinition with another mesh is caught.

@@ -335,6 +335,29 @@ fix g all gravity 9.81
                       ^
 note: line 4 starts with 'vector', which is no command: a missing '&' at the end of line 3?
 )X"},
+    // A lost particle under 'thermo_modify lost error': which one, where, and why.
+    {R"X(units si
+atom_style granular
+boundary f f f
+region box block -0.02 0.02 -0.02 0.02 0 0.06 units box
+create_box 1 box
+fix m1 all property/global youngsModulus peratomtype 5.e6
+fix m2 all property/global poissonsRatio peratomtype 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.3
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 2.e-5
+create_atoms 1 single 0.01 0 0.005
+set group all diameter 0.009 density 2500
+velocity all set 0 0 5
+fix integr all nve/sphere
+thermo_modify lost error
+run 1000
+)X",
+     4,
+     R"X(error: lost particle 1 at step 550: it left the box through the zhi face (z = 0.06 m) at (0.01, 0, 0.06) m, moving at (0, 0, 5) m/s. Likely cause: no wall stands across z there: a wall missing (e.g. 'fix ID all wall/gran ... primitive type 1 zplane 0.06')? Or particles created overlapping (create_atoms, read_data, 'overlapcheck no') flew apart (thermo_modify lost error; 1 particle(s) lost at this step)
+)X"},
 };
 }  // namespace
 
@@ -356,5 +379,82 @@ TEST_CASE("simulation commands report bad input at the word, with what was expec
     CHECK(r.exit_code == c.exit_code);
     CHECK(r.err == expected);
     ++index;
+  }
+}
+
+namespace {
+
+// One sphere of 9 mm shot along +z at `speed` [m/s] in a fixed box 0..0.06 m high, after
+// `extra` lines (walls, policies); two runs of `steps`.
+std::string shot(const std::string& speed, const std::string& extra, const std::string& steps) {
+  return R"X(units si
+atom_style granular
+boundary f f f
+region box block -0.02 0.02 -0.02 0.02 0 0.06 units box
+create_box 1 box
+fix m1 all property/global youngsModulus peratomtype 5.e6
+fix m2 all property/global poissonsRatio peratomtype 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.3
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 1.e-4
+create_atoms 1 single 0 0 0.03
+create_atoms 1 single 0.01 0 0.03
+set group all diameter 0.009 density 2500
+fix integr all nve/sphere
+)X" + extra +
+         "velocity all set 0 0 " + speed + "\nrun " + steps + "\n" +
+         "create_atoms 1 single 0 0 0.03\nset group all diameter 0.009 density 2500\n" +
+         "velocity all set 0 0 " + speed + "\nrun " + steps + "\n";
+}
+
+std::size_t count_of(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("lost particles: the first loss of each run is described once, with the likely cause") {
+  const std::string tail =
+      " 1 particle(s) lost at this step; lost particles are removed and counted in the run "
+      "summary (thermo_modify lost ignore, the default, as in LIGGGHTS 3.8: this warning comes "
+      "once per run); 'thermo_modify lost error' stops at the first loss\n";
+  {
+    // No wall on top: the default policy removes them; one warning per run, after its block.
+    e2e::TempDir dir;
+    dir.write("in.s", shot("5", "", "100"));
+    const auto r = e2e::run(dir, {"-in", "in.s", "-screen", "none"});
+    REQUIRE(r.exit_code == 0);
+    const std::string first =
+        "WARNING: lost particle 1 at step 60: it left the box through the zhi face (z = 0.06 m) "
+        "at (0, 0, 0.06) m, moving at (0, 0, 5) m/s. Likely cause: no wall stands across z "
+        "there: a wall missing (e.g. 'fix ID all wall/gran ... primitive type 1 zplane 0.06')? "
+        "Or particles created overlapping (create_atoms, read_data, 'overlapcheck no') flew "
+        "apart.";
+    CHECK(r.log.find(first) != std::string::npos);
+    CHECK(count_of(r.log, "WARNING: lost particle") == 2);  // once in each run
+    CHECK(r.log.find(first) > r.log.find("Loop time of"));
+    CHECK(count_of(r.log, "stops at the first loss\n") == 2);
+    CHECK(r.log.find("apart. 2 particle(s) lost at this step;") != std::string::npos);
+    CHECK(r.log.find("WARNING: lost particle 3 at step 160:") != std::string::npos);
+    CHECK(r.log.find("apart." + tail) != std::string::npos);
+  }
+  {
+    // A wall on top, passed in one step (1 cm per step, radius 4.5 mm): it is named.
+    e2e::TempDir dir;
+    dir.write("in.s", shot("100",
+                           "fix top all wall/gran model hertz tangential history primitive type 1 "
+                           "zplane 0.055\n",
+                           "10"));
+    const auto r = e2e::run(dir, {"-in", "in.s", "-screen", "none"});
+    CAPTURE(r.err);
+    CHECK(r.log.find("Likely cause: fix top's wall stands across z there, so the particle went "
+                     "through it: particles created overlapping (create_atoms, read_data, "
+                     "'overlapcheck no') fly apart fast enough, a time step too large for the "
+                     "contact stiffness lets them pass, or a moving wall pushed it through.") !=
+          std::string::npos);
   }
 }
