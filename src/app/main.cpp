@@ -31,6 +31,7 @@
 #include "util/console.h"
 #include "util/error.h"
 #include "util/pipe_reader.h"
+#include "util/status_line.h"
 #include "util/stop_request.h"
 #include "util/strings.h"
 
@@ -85,6 +86,7 @@ std::vector<std::string> normalise_arguments(int argc, char** argv, CommandLine&
 // The whole text, embedded NUL bytes included.
 void put_stderr(const std::string& text) {
   std::fflush(stdout);
+  clear_status_line();  // never on the progress line
   std::fwrite(text.data(), 1, text.size(), stderr);
 }
 

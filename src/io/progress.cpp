@@ -4,6 +4,8 @@
 #include <unistd.h>
 #include <cstdlib>
 
+#include "util/status_line.h"
+
 namespace servodem::io {
 
 ProgressLine::ProgressLine(std::FILE* out, bool enabled,
@@ -33,9 +35,10 @@ std::string ProgressLine::text(std::int64_t done, std::int64_t total, double sec
 
 void ProgressLine::erase() {
   if (!shown_) return;
+  shown_ = false;
+  if (out_ == stderr) return clear_status_line();  // unless another writer cleared it already
   std::fputs("\r\033[K", out_);
   std::fflush(out_);
-  shown_ = false;
 }
 
 void ProgressLine::run_setup(core::Simulation& sim) {
@@ -62,6 +65,8 @@ void ProgressLine::after_step(core::Simulation& sim) {
   std::fprintf(out_, "\r%s\033[K", line.c_str());
   std::fflush(out_);
   shown_ = true;
+  // Every other writer (the console, errors, the signal handlers) now clears it first.
+  if (out_ == stderr) set_status_line_shown(true);
 }
 
 void ProgressLine::run_end(core::Simulation&) { erase(); }

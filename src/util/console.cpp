@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "util/error.h"
+#include "util/status_line.h"
 
 namespace servodem {
 
@@ -33,6 +34,7 @@ void Console::set_step_source(const std::int64_t* step) {
 
 void Console::to_screen(std::string_view text) {
   if (!screen_) return;
+  clear_status_line();  // the screen and a terminal's stderr share one line
   errno = 0;
   if (std::fwrite(text.data(), 1, text.size(), screen_) != text.size() || std::ferror(screen_))
     screen_failed(errno);

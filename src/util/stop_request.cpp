@@ -5,6 +5,8 @@
 #include <unistd.h>
 #include <cmath>
 
+#include "util/status_line.h"
+
 namespace servodem {
 
 namespace detail {
@@ -22,26 +24,31 @@ void write_stderr(const char* text) {
   [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, text, n);
 }
 
-// Only async-signal-safe calls here: a flag store, write(2) and _exit(2).
+// Only async-signal-safe calls here: a flag store, write(2) and _exit(2). Each message starts
+// on a line of its own: over an erased progress line, else after a newline.
 extern "C" void on_stop_signal(int signo) {
   if (signo == SIGALRM) {
     if (detail::stop_flag == 0) detail::stop_flag = static_cast<int>(StopReason::timeout);
     return;
   }
+  if (status_line_shown())
+    clear_status_line();
+  else
+    write_stderr("\n");
   if (detail::stop_flag != 0) {
-    write_stderr(signo == SIGINT   ? "\nservodem: second interrupt (SIGINT): exiting at once\n"
-                 : signo == SIGHUP ? "\nservodem: SIGHUP while stopping: exiting at once\n"
-                                   : "\nservodem: SIGTERM while stopping: exiting at once\n");
+    write_stderr(signo == SIGINT   ? "servodem: second interrupt (SIGINT): exiting at once\n"
+                 : signo == SIGHUP ? "servodem: SIGHUP while stopping: exiting at once\n"
+                                   : "servodem: SIGTERM while stopping: exiting at once\n");
     ::_exit(128 + signo);
   }
   detail::stop_flag = static_cast<int>(signo == SIGINT   ? StopReason::interrupt
                                        : signo == SIGHUP ? StopReason::hangup
                                                          : StopReason::terminate);
   write_stderr(signo == SIGINT
-                   ? "\nservodem: SIGINT: stopping after this step (interrupt again to exit at "
+                   ? "servodem: SIGINT: stopping after this step (interrupt again to exit at "
                      "once)\n"
-               : signo == SIGHUP ? "\nservodem: SIGHUP: stopping after this step\n"
-                                 : "\nservodem: SIGTERM: stopping after this step\n");
+               : signo == SIGHUP ? "servodem: SIGHUP: stopping after this step\n"
+                                 : "servodem: SIGTERM: stopping after this step\n");
 }
 
 }  // namespace

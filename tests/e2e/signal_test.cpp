@@ -306,3 +306,37 @@ TEST_CASE("-timeout wants a positive number of seconds") {
   CHECK(ok.exit_code == 0);
   CHECK(ok.out.find("hi\n") != std::string::npos);
 }
+
+TEST_CASE("on a terminal, the SIGINT message and what follows it clear the progress line first") {
+  e2e::TempDir dir;
+  if (!scenes::copy_scene(dir)) return;
+  if (std::system("command -v script > /dev/null 2>&1") != 0) return;
+  // No thermo row until the stop: the progress line shows when SIGINT comes.
+  std::string script = long_run();
+  script.insert(script.rfind("run "), "thermo 100000000\n");
+  dir.write("in.long", script);
+  dir.write("stop.sh", "'" + e2e::binary() +
+                           "' -in in.long -log none & p=$!\n"
+                           "n=0; while [ ! -e rs.300 ] && [ $n -lt 2400 ]; do sleep 0.05; "
+                           "n=$((n+1)); done\n"
+                           "sleep 0.5; kill -INT $p; wait $p\n");
+  const std::string cmd = "cd '" + dir.path().string() +
+                          "' && SERVODEM_PROGRESS_DELAY=0 script -q -e -c 'sh stop.sh' "
+                          "/dev/null > tty.txt 2>&1";
+  CHECK(WEXITSTATUS(std::system(cmd.c_str())) == 6);
+  const std::string tty = dir.read("tty.txt");
+  REQUIRE(tty.find("particle-steps/s") != std::string::npos);
+  // The message starts on the erased line, not after the progress text.
+  CHECK(tty.find("\r\033[Kservodem: SIGINT: stopping after this step") != std::string::npos);
+  // After each drawing of the line, the next output is a redraw or the erase.
+  const std::string drawn = "left\033[K";
+  int draws = 0;
+  for (auto at = tty.find(drawn); at != std::string::npos; at = tty.find(drawn, at + 1)) {
+    ++draws;
+    const std::string next = tty.substr(at + drawn.size(), 5);
+    CAPTURE(next);
+    CHECK((next.rfind("\rstep", 0) == 0 || next.rfind("\r\033[K", 0) == 0));
+  }
+  CHECK(draws > 0);
+  CHECK(tty.find("servodem: stopped by SIGINT") != std::string::npos);
+}
