@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <cmath>
+#include <filesystem>
 
 #include "core/simulation.h"
 #include "mesh/mesh_export.h"
@@ -68,13 +69,21 @@ void DumpMeshVtk::write_snapshot(core::Simulation& sim, const std::string& path)
   if (fields_.area) scalars.push_back({"area", area});
   if (fields_.stresscomponents) vectors.push_back({"stress", stress});
   if (fields_.vel) vectors.push_back({"v", vel});
-  mesh::write_vtk_file(path, list, scalars, vectors, "LIGGGHTS mesh/VTK export (servodem)",
-                       fields_.interpolate ? mesh::VtkData::points : mesh::VtkData::cells);
+  const mesh::VtkData on = fields_.interpolate ? mesh::VtkData::points : mesh::VtkData::cells;
+  if (xml_)
+    mesh::write_vtp_file(path, list, scalars, vectors, on);
+  else
+    mesh::write_vtk_file(path, list, scalars, vectors, "LIGGGHTS mesh/VTK export (servodem)", on);
   index_.add(path, sim.time());
 }
 
 std::unique_ptr<Dump> make_dump_mesh_vtk(DumpArgs& a) {
   MeshVtkFields fields;
+  const std::string ext = std::filesystem::path(a.file.text).extension().string();
+  if (ext != ".vtk" && ext != ".vtp")
+    a.args.fail(a.file,
+                "dump mesh/vtk writes legacy VTK to '.vtk' and VTK XML PolyData to '.vtp' files; "
+                "name the file accordingly");
   MeshResolver resolver = read_mesh_dump_words(a, &fields);
   return std::make_unique<DumpMeshVtk>(a.settings, fields, std::move(resolver));
 }

@@ -1,5 +1,5 @@
 #pragma once
-// `dump ID group mesh/vtk N post/mesh_*.vtk [output face|interpolate] [stress]
+// `dump ID group mesh/vtk N post/mesh_*.vtk|.vtp [output face|interpolate] [stress]
 // [stresscomponents] [vel] [id] [area] [mesh-fix-IDs…]`: the meshes as a legacy VTK
 // unstructured grid with per-triangle data (cell data; with `output interpolate` point data,
 // each corner carrying its triangle's value) named as LIGGGHTS' face output names it:
@@ -8,9 +8,12 @@
 //   vel              → v: mean of the corner velocities [m/s]
 //   id               → meshid: 0-based triangle position in its file (as 3.8 writes it)
 //   area             → area [m²]
+// A `.vtp` name gets the same as VTK XML PolyData (ParaView refuses legacy VTK there).
 // Stress values need `stress on` on the mesh fix: for a mesh without, they are 0 and the run
 // start warns once. Per-step patterns also get a
 // `.vtk.series` index so ParaView opens the series as one.
+
+#include <filesystem>
 
 #include "io/dump_mesh_stl.h"
 
@@ -29,7 +32,8 @@ class DumpMeshVtk : public Dump {
       : Dump(std::move(settings)),
         fields_(fields),
         resolver_(std::move(resolver)),
-        index_(settings_.pattern) {}
+        index_(settings_.pattern),
+        xml_(std::filesystem::path(settings_.pattern).extension() == ".vtp") {}
   /// Resolves the meshes; warns once per mesh that `stress` finds no wall forces on.
   void init(core::Simulation& sim) override;
 
@@ -41,6 +45,7 @@ class DumpMeshVtk : public Dump {
   MeshResolver resolver_;
   std::vector<MeshSource> meshes_;
   TimeSeriesIndex index_;
+  bool xml_;  // a .vtp name: VTK XML PolyData, as LIGGGHTS 3.8 writes it; else legacy VTK
 };
 
 std::unique_ptr<Dump> make_dump_mesh_vtk(DumpArgs& a);

@@ -112,9 +112,12 @@ void write_stl_file(const std::string& path, std::span<const TriMesh* const> mes
     io_error(fmt::format("cannot write mesh file '{}': {}", path, exporter.GetErrorString()));
 }
 
-void write_vtk_ascii(std::ostream& os, std::span<const TriMesh* const> meshes,
-                     std::span<const CellScalars> scalars, std::span<const CellVectors> vectors,
-                     const std::string& title, VtkData on) {
+namespace {
+
+// The triangle count, after checking that every field has one value per triangle.
+std::size_t checked_triangles(std::span<const TriMesh* const> meshes,
+                              std::span<const CellScalars> scalars,
+                              std::span<const CellVectors> vectors) {
   const std::size_t n = total_triangles(meshes);
   for (const auto& s : scalars)
     if (s.values.size() != n)
@@ -124,6 +127,15 @@ void write_vtk_ascii(std::ostream& os, std::span<const TriMesh* const> meshes,
     if (s.values.size() != n)
       throw std::invalid_argument(fmt::format("VTK vectors '{}' has {} values for {} triangles",
                                               s.name, s.values.size(), n));
+  return n;
+}
+
+}  // namespace
+
+void write_vtk_ascii(std::ostream& os, std::span<const TriMesh* const> meshes,
+                     std::span<const CellScalars> scalars, std::span<const CellVectors> vectors,
+                     const std::string& title, VtkData on) {
+  const std::size_t n = checked_triangles(meshes, scalars, vectors);
   std::string out = fmt::format(
       "# vtk DataFile Version 2.0\n{}\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS {} double\n", title,
       3 * n);
@@ -166,6 +178,71 @@ void write_vtk_file(const std::string& path, std::span<const TriMesh* const> mes
                     const std::string& title, VtkData on) {
   write_file(path,
              [&](std::ostream& os) { write_vtk_ascii(os, meshes, scalars, vectors, title, on); });
+}
+
+void write_vtp_ascii(std::ostream& os, std::span<const TriMesh* const> meshes,
+                     std::span<const CellScalars> scalars, std::span<const CellVectors> vectors,
+                     VtkData on) {
+  const std::size_t n = checked_triangles(meshes, scalars, vectors);
+  const bool points = on == VtkData::points;
+  const int repeat = points ? 3 : 1;  // a triangle's value on each of its corners
+  std::string out = fmt::format(
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+      "byte_order=\"LittleEndian\">\n  <PolyData>\n    <Piece NumberOfPoints=\"{}\" "
+      "NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"{}\">\n"
+      "      <{}>\n",
+      3 * n, n, points ? "PointData" : "CellData");
+  for (const auto& s : scalars) {
+    out += fmt::format(
+        "        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"1\" "
+        "format=\"ascii\">\n",
+        s.name);
+    for (double x : s.values)
+      for (int r = 0; r < repeat; ++r) {
+        put(out, x);
+        out += '\n';
+      }
+    out += "        </DataArray>\n";
+  }
+  for (const auto& s : vectors) {
+    out += fmt::format(
+        "        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" "
+        "format=\"ascii\">\n",
+        s.name);
+    for (const Vec3& x : s.values)
+      for (int r = 0; r < repeat; ++r) {
+        put3(out, x);
+        out += '\n';
+      }
+    out += "        </DataArray>\n";
+  }
+  out += fmt::format(
+      "      </{}>\n      <Points>\n        <DataArray type=\"Float64\" "
+      "NumberOfComponents=\"3\" format=\"ascii\">\n",
+      points ? "PointData" : "CellData");
+  for (const TriMesh* m : meshes)
+    for (int t = 0; t < m->size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        put3(out, m->node(t, k));
+        out += '\n';
+      }
+  // Each triangle has its own three points, as in the legacy file.
+  out +=
+      "        </DataArray>\n      </Points>\n      <Polys>\n"
+      "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (std::size_t c = 0; c < n; ++c) out += fmt::format("{} {} {}\n", 3 * c, 3 * c + 1, 3 * c + 2);
+  out +=
+      "        </DataArray>\n"
+      "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t c = 0; c < n; ++c) out += fmt::format("{}\n", 3 * c + 3);
+  out += "        </DataArray>\n      </Polys>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  os << out;
+}
+
+void write_vtp_file(const std::string& path, std::span<const TriMesh* const> meshes,
+                    std::span<const CellScalars> scalars, std::span<const CellVectors> vectors,
+                    VtkData on) {
+  write_file(path, [&](std::ostream& os) { write_vtp_ascii(os, meshes, scalars, vectors, on); });
 }
 
 }  // namespace servodem::mesh

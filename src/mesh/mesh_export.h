@@ -57,4 +57,17 @@ void write_vtk_file(const std::string& path, std::span<const TriMesh* const> mes
                     const std::string& title = "servodem mesh/VTK export",
                     VtkData on = VtkData::cells);
 
+/// VTK XML PolyData (`.vtp`, what LIGGGHTS 3.8 writes for that name): one Piece with the
+/// triangles as Polys (each with its own 3 points, as in the legacy file), the fields as
+/// Float64 DataArrays under CellData (or PointData), ASCII. Throws std::invalid_argument as
+/// write_vtk_ascii.
+void write_vtp_ascii(std::ostream& out, std::span<const TriMesh* const> meshes,
+                     std::span<const CellScalars> scalars = {},
+                     std::span<const CellVectors> vectors = {}, VtkData on = VtkData::cells);
+
+/// The same to a file; throws Error(ErrorKind::io) naming the file when it cannot be written.
+void write_vtp_file(const std::string& path, std::span<const TriMesh* const> meshes,
+                    std::span<const CellScalars> scalars = {},
+                    std::span<const CellVectors> vectors = {}, VtkData on = VtkData::cells);
+
 }  // namespace servodem::mesh

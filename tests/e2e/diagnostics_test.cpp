@@ -335,6 +335,16 @@ fix g all gravity 9.81
                       ^
 note: line 4 starts with 'vector', which is no command: a missing '&' at the end of line 3?
 )X"},
+    // mesh/vtk writes .vtk and .vtp only (LIGGGHTS 3.8 refuses other names too).
+    {R"X(region box block 0 1 0 1 0 1
+create_box 1 box
+dump d all mesh/vtk 5 m_*.txt stress
+)X",
+     2,
+     R"X(in.37:3:23: error: dump mesh/vtk writes legacy VTK to '.vtk' and VTK XML PolyData to '.vtp' files; name the file accordingly
+dump d all mesh/vtk 5 m_*.txt stress
+                      ^~~~~~~
+)X"},
     // A lost particle under 'thermo_modify lost error': which one, where, and why.
     {R"X(units si
 atom_style granular

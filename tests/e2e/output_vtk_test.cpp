@@ -1,6 +1,7 @@
 // VTK output read back by VTK itself: legacy POLYDATA and XML PolyData particle dumps, the
-// bounding box grid and the mesh/vtk UNSTRUCTURED_GRID, loaded with the readers ParaView uses
-// (python3-vtk9). Skipped, with a message, where no Python has the vtk module.
+// bounding box grid, the mesh/vtk UNSTRUCTURED_GRID and its XML PolyData (.vtp), loaded with the
+// readers ParaView uses (python3-vtk9). Skipped, with a message, where no Python has the vtk
+// module.
 
 #include <doctest/doctest.h>
 
@@ -37,7 +38,8 @@ for arg in sys.argv[1:]:
         sys.exit(f'{path}: {d.GetClassName() if d else None}, expected {kind}')
     if d.GetNumberOfPoints() != int(npts) or d.GetNumberOfCells() != int(ncells):
         sys.exit(f'{path}: {d.GetNumberOfPoints()} points, {d.GetNumberOfCells()} cells')
-    data = d.GetCellData() if kind == 'vtkUnstructuredGrid' else d.GetPointData()
+    cells = kind == 'vtkUnstructuredGrid' or d.GetCellData().GetNumberOfArrays() > 0
+    data = d.GetCellData() if cells else d.GetPointData()
     have = sorted(data.GetArrayName(k) + '/' + str(data.GetArray(k).GetNumberOfComponents())
                   for k in range(data.GetNumberOfArrays()))
     want = sorted(a for a in arrays.split(',') if a)
@@ -91,6 +93,7 @@ dump t all custom 400 post/t*.txt id x
 dump l all custom/vtk 400 post/l_*.vtk id type type x y z ix iy iz vx vy vz fx fy fz omegax omegay omegaz radius
 dump x all custom/vtk 400 post/x_*.vtp id type x y z vx vy vz radius
 dump m all mesh/vtk 400 post/m_*.vtk stress vel area plate
+dump mx all mesh/vtk 400 post/mx_*.vtp stress vel id area plate
 run 800
 )";
 
@@ -122,6 +125,7 @@ TEST_CASE("VTK's own readers load the particle, box and mesh VTK files") {
       "post/l_boundingBox_800.vtk:vtkRectilinearGrid:8:1: "
       "post/x_800.vtp:vtkPolyData:200:200:id/1,type/1,v/3,radius/1 "
       "post/m_800.vtk:vtkUnstructuredGrid:6:2:pressure/1,shearstress/1,area/1,v/3 "
+      "post/mx_800.vtp:vtkPolyData:6:2:pressure/1,shearstress/1,meshid/1,area/1,v/3 "
       "> vtk.txt 2> vtk.err";
   const int rc = std::system(cmd.c_str());
   REQUIRE_MESSAGE(rc == 0, dir.read("vtk.err"));
@@ -146,5 +150,75 @@ TEST_CASE("VTK's own readers load the particle, box and mesh VTK files") {
       CHECK(vx == doctest::Approx(xs).epsilon(1e-5));  // the text dump has 6 digits
     }
   }
-  CHECK(files == 4);
+  CHECK(files == 5);
+}
+
+namespace {
+
+// Parses each FILE:POINTS:POLYS:ARRAYS argument as XML (Python's standard library, no VTK
+// needed): a VTKFile of type PolyData with one Piece of those counts, the named CellData
+// arrays with their component counts, and every DataArray holding the number of values its
+// counts imply. Prints each file's area and meshid values.
+const char* xml_checker = R"(import sys, xml.etree.ElementTree as ET
+for arg in sys.argv[1:]:
+    path, npts, npolys, arrays = arg.split(':')
+    root = ET.parse(path).getroot()
+    assert root.tag == 'VTKFile' and root.get('type') == 'PolyData', (path, root.attrib)
+    pieces = root.findall('PolyData/Piece')
+    assert len(pieces) == 1, path
+    p = pieces[0]
+    n, m = int(p.get('NumberOfPoints')), int(p.get('NumberOfPolys'))
+    assert (n, m) == (int(npts), int(npolys)), (path, n, m)
+    def values(a):
+        return a.text.split() if a.text else []
+    have = []
+    for a in p.findall('CellData/DataArray'):
+        c = int(a.get('NumberOfComponents', '1'))
+        assert len(values(a)) == m * c, (path, a.get('Name'), len(values(a)))
+        have.append(a.get('Name') + '/' + str(c))
+    assert sorted(have) == sorted(arrays.split(',')), (path, have)
+    pts = p.find('Points/DataArray')
+    assert pts.get('NumberOfComponents') == '3' and len(values(pts)) == 3 * n, path
+    conn = p.find("Polys/DataArray[@Name='connectivity']")
+    offs = p.find("Polys/DataArray[@Name='offsets']")
+    assert [int(v) for v in values(offs)] == [3 * (k + 1) for k in range(m)], path
+    assert sorted(int(v) for v in values(conn)) == list(range(n)), path
+    cells = {a.get('Name'): values(a) for a in p.findall('CellData/DataArray')}
+    print(path, ' '.join(cells.get('area', [])), ' '.join(cells.get('meshid', [])))
+)";
+
+}  // namespace
+
+TEST_CASE("dump mesh/vtk to a .vtp name writes VTK XML PolyData, legacy VTK to .vtk") {
+  e2e::TempDir dir;
+  if (std::system("command -v python3 > /dev/null 2>&1") != 0) {
+    MESSAGE("skipped: no python3");
+    return;
+  }
+  dir.write("plate.stl", plate_stl);
+  std::string script = scene;
+  script.insert(script.rfind("run 800"),
+                "dump mi all mesh/vtk 400 post/mi_*.vtp output interpolate stress plate\n");
+  dir.write("in.vtk", script);
+  dir.write("check.py", xml_checker);
+  const auto r = e2e::run(dir, {"-in", "in.vtk", "-log", "none"});
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const std::string cmd = "cd '" + dir.path().string() +
+                          "' && python3 check.py "
+                          "post/mx_800.vtp:6:2:pressure/1,shearstress/1,meshid/1,area/1,v/3 "
+                          "post/mx_400.vtp:6:2:pressure/1,shearstress/1,meshid/1,area/1,v/3 "
+                          "> xml.txt 2> xml.err";
+  REQUIRE_MESSAGE(std::system(cmd.c_str()) == 0, dir.read("xml.err"));
+  // The plate's two triangles of 0.005 m² (printed with 17 digits, exact on read-back).
+  CHECK(dir.read("xml.txt") ==
+        "post/mx_800.vtp 0.005000000000000001 0.005000000000000001 0 1\n"
+        "post/mx_400.vtp 0.005000000000000001 0.005000000000000001 0 1\n");
+  // output interpolate: the same fields as PointData, one value per corner.
+  const std::string mi = dir.read("post/mi_800.vtp");
+  CHECK(mi.find("<PointData>\n        <DataArray type=\"Float64\" Name=\"pressure\"") !=
+        std::string::npos);
+  CHECK(mi.find("<CellData>") == std::string::npos);
+  // A .vtk name stays legacy; the series index of .vtp files is ParaView's .pvd.
+  CHECK(dir.read("post/m_800.vtk").rfind("# vtk DataFile Version", 0) == 0);
+  CHECK(dir.exists("post/mx.pvd"));
 }
