@@ -307,7 +307,12 @@ def main():
     ap.add_argument("--quick", action="store_true", help="one point of each sweep (smoke test)")
     ap.add_argument("--phases", type=int, default=8, help="contact-onset phases per impact point")
     ap.add_argument("--keep", action="store_true", help="keep the run folders")
+    ap.add_argument("--replot", action="store_true",
+                    help="only redraw error_vs_cost.png from error_vs_cost.dat in --out")
     args = ap.parse_args()
+    if args.replot:
+        draw(args.out)
+        return
     work = tempfile.mkdtemp(prefix="servodem_accuracy_")
     runner = Runner(args.binary, work)
     os.makedirs(args.out, exist_ok=True)
@@ -457,29 +462,43 @@ def plot(out, data, servo_ref):
                 fh.write(f"{p['wall_settle']:.6g} "
                          f"{max(abs(1e6 * (p['z'] - servo_ref['z'])), 0.01):.6g} {v}\n")
             fh.write("\n\n")
-    n_e = len(data["impact_dt"])
+        # The dashed line of the servo panel: the spread of the settled plate height [µm].
+        fh.write(f"# spread_um {max(data['spread_um'], 0.01):.6g}\n")
+    draw(out)
+
+
+def draw(out):
+    """Draws error_vs_cost.png from error_vs_cost.dat (its blocks as plot() writes them)."""
+    dat = os.path.join(out, "error_vs_cost.dat")
+    with open(dat) as fh:
+        text = fh.read()
+    heads = [line for line in text.splitlines() if line.startswith("# impact dt e=")]
+    es = [h.split("=")[1].split(":")[0] for h in heads]
+    spread = float(text.split("# spread_um ")[1].split()[0])
+    n_e = len(es)
     curves = ", ".join(
-        f"'{dat}' index {k} with linespoints title 'dt, e = {e}'"
-        for k, e in enumerate(data["impact_dt"]))
-    curves += f", '{dat}' index {n_e} with linespoints title 'E (dt follows t_R), e = 0.5'"
+        f"'{dat}' index {k} with linespoints title 'time step, e = {e}'"
+        for k, e in enumerate(es))
+    curves += (f", '{dat}' index {n_e} with linespoints "
+               "title 'softer E (dt follows t_R), e = 0.5'")
     servo = ", ".join(
         f"'{dat}' index {n_e + 1 + k} with linespoints title '{t}'"
-        for k, t in enumerate(["dt", "E (dt follows t_R)", "skin"]))
-    servo += (f", {max(data['spread_um'], 0.01)} with lines dashtype 2 lc rgb 'gray' "
-              "title 'spread: scene dt × (1 ± 0.1 %, 1 %)'")
-    script = f"""set terminal pngcairo size 1200,480 font ',10'
+        for k, t in enumerate(["time step", "softer E (dt follows t_R)", "skin"]))
+    servo += (f", {spread} with lines dashtype 2 lc rgb 'gray' "
+              "title 'run-to-run spread: scene dt × (1 ± 0.1 %, 1 %)'")
+    script = f"""set terminal pngcairo size 1200,600 font ',10'
 set output '{os.path.join(out, "error_vs_cost.png")}'
-set multiplot layout 1,2
+set multiplot layout 1,2 title 'Accuracy study: error against cost, one curve per knob (examples/accuracy/study.py)'
 set logscale xy
 set grid
-set key top right
-set title 'head-on hertz impact'
-set xlabel 'cost: steps per contact'
-set ylabel '|restitution error| vs dt = 0.5 % t_R [%]'
+set key below
+set title 'head-on hertz impact (E 5 MPa, r 2 mm, 1 m/s)'
+set xlabel 'cost: time steps per contact [-]'
+set ylabel '|restitution error| against dt = 0.5 % t_R [%]'
 plot {curves}
-set title 'reduced servo compaction'
-set xlabel 'cost: wall time to a settled servo [s]'
-set ylabel '|settled plate z error| [µm]'
+set title 'reduced servo compaction (400 spheres, target 3.2 N)'
+set xlabel 'cost: wall time until the servo settles [s]'
+set ylabel '|settled plate height error| [µm]'
 plot {servo}
 unset multiplot
 """
