@@ -42,5 +42,18 @@ with tempfile.TemporaryDirectory() as d:
         assert "no column 'nope' in any block" in str(e), e
     else:
         raise AssertionError("a column no block has must stop the tool")
-print("servodem-plot: per-block columns ok")
+    # Every plot has a title, both axes labelled and its legend below the data.
+    class Args:
+        file, columns, title, xlabel, ylabel, logy, size = path, ["KinEng"], None, None, None, \
+            False, "900,600"
+    script = plot.gnuplot_script(Args(), blocks, "Step", "out.png", "rows.dat")
+    for line in ["set title 'KinEng against Step (log.servodem)' noenhanced",
+                 "set xlabel 'Step' noenhanced", "set ylabel 'KinEng' noenhanced",
+                 "set key below noenhanced"]:
+        assert line in script.splitlines(), (line, script)
+    Args.title, Args.ylabel = "energy", "kinetic energy [J]"
+    script = plot.gnuplot_script(Args(), blocks, "Step", "out.png", "rows.dat")
+    assert "set title 'energy' noenhanced" in script, script
+    assert "set ylabel 'kinetic energy [J]' noenhanced" in script, script
+print("servodem-plot: per-block columns, titles and labels ok")
 sys.exit(0)
