@@ -467,4 +467,22 @@ TEST_CASE("lost particles: the first loss of each run is described once, with th
                      "contact stiffness lets them pass, or a moving wall pushed it through.") !=
           std::string::npos);
   }
+  {
+    // Particles inserted without an overlap check: the insertion is named first.
+    e2e::TempDir dir;
+    dir.write("in.s", shot("5",
+                           "fix t1 all particletemplate/sphere 15485863 atom_type 1 density "
+                           "constant 2500 radius constant 0.0025\n"
+                           "fix d1 all particledistribution/discrete 15485867 1 t1 1.0\n"
+                           "region fill block -0.01 0.01 -0.01 0.01 0.04 0.05 units box\n"
+                           "fix ins all insert/pack seed 32452843 distributiontemplate d1 "
+                           "insert_every once overlapcheck no all_in yes particles_in_region 3 "
+                           "region fill\n",
+                           "100"));
+    const auto r = e2e::run(dir, {"-in", "in.s", "-screen", "none"});
+    REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+    CHECK(r.log.find("Likely cause: fix ins inserts with 'overlapcheck no', and particles "
+                     "inserted overlapping fly apart; no wall stands across z there") !=
+          std::string::npos);
+  }
 }
