@@ -36,6 +36,8 @@ SCENES = {
                  "target_val -20 vel_max 0.5",
         "set_point": 20.0,
         "pv": "f_servo[3]",
+        "pv_name": "force of the bed on the plate along z",
+        "dt": "2e-5",
         "unit": "N",
         "settings": [
             ("P, kp 0.1", "kp 0.1"),
@@ -58,6 +60,8 @@ SCENES = {
                  "target_val 0.005 vel_max 0.05",
         "set_point": -0.005,
         "pv": "f_servo[6]",
+        "pv_name": "torque of the bed on the paddle about z",
+        "dt": "2e-5",
         "unit": "N m",
         "settings": [
             ("P, kp 0.3", "kp 0.3"),
@@ -167,24 +171,50 @@ def table(rows, steps, scene):
     return "\n".join(lines)
 
 
-def plot(rows, scene, png, first_steps):
-    """Process value against step for every setting, one curve each (gnuplot, pngcairo)."""
-    # Chattering controllers fill a band between their two extremes: draw them first, so the
-    # others stay visible on top.
-    ordered = sorted(rows, key=lambda r: not r.get("chatter", False))
-    curves = ", ".join(
-        f"'{r['trace']}' every ::0::{first_steps} using 0:1 with lines lw 1.5 title '{r['label']}'"
-        for r in ordered)
+def moving_mean(values, window):
+    """Mean of each value with the window-1 before it (fewer at the start)."""
+    out, total = [], 0.0
+    for k, v in enumerate(values):
+        total += v
+        if k >= window:
+            total -= values[k - window]
+        out.append(total / min(k + 1, window))
+    return out
+
+
+CHATTER_WINDOW = 200  # steps: a chattering curve is drawn as its mean over this many
+
+
+def plot(rows, scene, name, png, first_steps):
+    """Process value against step for every setting, one curve each (gnuplot, pngcairo). A
+    chattering controller reverses at +-vel_max every step and its raw trace fills a band as
+    high as the plot: it is drawn as its moving mean instead (labelled so), and the y range
+    follows the target and the other curves."""
     s = scene["set_point"]
-    low, high = (-0.5 * s, 3 * s) if s > 0 else (4 * s, -1.5 * s)
-    script = f"""set terminal pngcairo size 900,600 noenhanced
+    curves, shown = [], [s]
+    for r in rows:
+        values = [float(line.split()[0]) for line in r["trace"].read_text().splitlines()
+                  if line and not line.startswith("#")][:first_steps + 1]
+        label = r["label"]
+        if r.get("chatter", False):
+            values = moving_mean(values, CHATTER_WINDOW)
+            label += f" (chatters; {CHATTER_WINDOW}-step mean)"
+        else:
+            shown += values
+        data = r["trace"].with_name("plotted.txt")
+        data.write_text("".join(f"{v!r}\n" for v in values))
+        curves.append(f"'{data}' using 0:1 with lines lw 1.5 title '{label}'")
+    low, high = min(shown), max(shown)
+    pad = 0.08 * (high - low)
+    script = f"""set terminal pngcairo size 900,640 noenhanced
 set output '{png}'
-set xlabel 'step of the servo phase'
-set ylabel '{scene["pv"]} [{scene["unit"]}]'
-set yrange [{low}:{high}]
+set title 'settle study, {name}: {scene["pv"]} against step for each controller (target_val {-s:g} {scene["unit"]})'
+set xlabel 'step of the servo phase [steps of {scene["dt"]} s]'
+set ylabel '{scene["pv"]}: {scene["pv_name"]} [{scene["unit"]}]'
+set yrange [{low - pad}:{high + pad}]
 set key below
 set grid
-plot {s} with lines dt 2 lc rgb 'black' title 'target', {curves}
+plot {s} with lines dt 2 lc rgb 'black' title 'set point (-target)', {", ".join(curves)}
 """
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
 
@@ -208,7 +238,7 @@ def main():
         print(text + "\n", flush=True)
         (workdir / "settle_table.md").write_text(text + "\n")
         if args.plot:
-            plot(rows, SCENES[name], HERE / f"{name}_settle.png", args.plot_steps)
+            plot(rows, SCENES[name], name, HERE / f"{name}_settle.png", args.plot_steps)
 
 
 if __name__ == "__main__":
