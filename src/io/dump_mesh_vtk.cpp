@@ -62,8 +62,9 @@ void DumpMeshVtk::write_snapshot(core::Simulation& sim, const std::string& path)
   std::vector<mesh::CellScalars> scalars;
   std::vector<mesh::CellVectors> vectors;
   if (fields_.stress) {
-    scalars.push_back({"pressure", pressure});
-    scalars.push_back({"shearstress", shear});
+    // Named as Debian's LIGGGHTS 3.8 (built with VTK) names them, in .vtk and .vtp alike.
+    scalars.push_back({"normal_stress_average", pressure});
+    scalars.push_back({"shear_stress_average", shear});
   }
   if (fields_.id) scalars.push_back({"meshid", meshid});
   if (fields_.area) scalars.push_back({"area", area});

@@ -3,7 +3,8 @@
 // [stresscomponents] [vel] [id] [area] [mesh-fix-IDs…]`: the meshes as a legacy VTK
 // unstructured grid with per-triangle data (cell data; with `output interpolate` point data,
 // each corner carrying its triangle's value) named as LIGGGHTS' face output names it:
-//   stress           → pressure, shearstress: |normal| and tangential wall force per area [Pa]
+//   stress           → normal_stress_average, shear_stress_average: |normal| and tangential
+//                      wall force per area [Pa]
 //   stresscomponents → stress: wall force per area, 3 components [Pa]
 //   vel              → v: mean of the corner velocities [m/s]
 //   id               → meshid: 0-based triangle position in its file (as 3.8 writes it)

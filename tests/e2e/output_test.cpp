@@ -240,7 +240,7 @@ TEST_CASE("dumps, VTK, thermo_log and fix print on the servo_plate scene") {
   SUBCASE("dump mesh/vtk and mesh/stl") {
     const std::string m = dir.read("post/mesh_200.vtk");
     CHECK(m.find("DATASET UNSTRUCTURED_GRID") != std::string::npos);
-    CHECK(m.find("SCALARS pressure double 1") != std::string::npos);
+    CHECK(m.find("SCALARS normal_stress_average double 1") != std::string::npos);
     CHECK(m.find("VECTORS v double") != std::string::npos);
     CHECK(dir.exists("post/mesh.vtk.series"));
     const std::string stl = dir.read("post/plate200.stl");

@@ -124,8 +124,10 @@ TEST_CASE("VTK's own readers load the particle, box and mesh VTK files") {
       " check.py post/l_800.vtk:vtkPolyData:200:200:id/1,type/1,i/3,v/3,f/3,omega/3,radius/1 "
       "post/l_boundingBox_800.vtk:vtkRectilinearGrid:8:1: "
       "post/x_800.vtp:vtkPolyData:200:200:id/1,type/1,v/3,radius/1 "
-      "post/m_800.vtk:vtkUnstructuredGrid:6:2:pressure/1,shearstress/1,area/1,v/3 "
-      "post/mx_800.vtp:vtkPolyData:6:2:pressure/1,shearstress/1,meshid/1,area/1,v/3 "
+      "post/m_800.vtk:vtkUnstructuredGrid:6:2:normal_stress_average/1,shear_stress_average/1,area/"
+      "1,v/3 "
+      "post/mx_800.vtp:vtkPolyData:6:2:normal_stress_average/1,shear_stress_average/1,meshid/"
+      "1,area/1,v/3 "
       "> vtk.txt 2> vtk.err";
   const int rc = std::system(cmd.c_str());
   REQUIRE_MESSAGE(rc == 0, dir.read("vtk.err"));
@@ -203,11 +205,12 @@ TEST_CASE("dump mesh/vtk to a .vtp name writes VTK XML PolyData, legacy VTK to .
   dir.write("check.py", xml_checker);
   const auto r = e2e::run(dir, {"-in", "in.vtk", "-log", "none"});
   REQUIRE_MESSAGE(r.exit_code == 0, r.err);
-  const std::string cmd = "cd '" + dir.path().string() +
-                          "' && python3 check.py "
-                          "post/mx_800.vtp:6:2:pressure/1,shearstress/1,meshid/1,area/1,v/3 "
-                          "post/mx_400.vtp:6:2:pressure/1,shearstress/1,meshid/1,area/1,v/3 "
-                          "> xml.txt 2> xml.err";
+  const std::string cmd =
+      "cd '" + dir.path().string() +
+      "' && python3 check.py "
+      "post/mx_800.vtp:6:2:normal_stress_average/1,shear_stress_average/1,meshid/1,area/1,v/3 "
+      "post/mx_400.vtp:6:2:normal_stress_average/1,shear_stress_average/1,meshid/1,area/1,v/3 "
+      "> xml.txt 2> xml.err";
   REQUIRE_MESSAGE(std::system(cmd.c_str()) == 0, dir.read("xml.err"));
   // The plate's two triangles of 0.005 m² (printed with 17 digits, exact on read-back).
   CHECK(dir.read("xml.txt") ==
@@ -215,8 +218,9 @@ TEST_CASE("dump mesh/vtk to a .vtp name writes VTK XML PolyData, legacy VTK to .
         "post/mx_400.vtp 0.005000000000000001 0.005000000000000001 0 1\n");
   // output interpolate: the same fields as PointData, one value per corner.
   const std::string mi = dir.read("post/mi_800.vtp");
-  CHECK(mi.find("<PointData>\n        <DataArray type=\"Float64\" Name=\"pressure\"") !=
-        std::string::npos);
+  CHECK(
+      mi.find("<PointData>\n        <DataArray type=\"Float64\" Name=\"normal_stress_average\"") !=
+      std::string::npos);
   CHECK(mi.find("<CellData>") == std::string::npos);
   // A .vtk name stays legacy; the series index of .vtp files is ParaView's .pvd.
   CHECK(dir.read("post/m_800.vtk").rfind("# vtk DataFile Version", 0) == 0);

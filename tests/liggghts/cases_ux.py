@@ -39,7 +39,7 @@ def worst(a, b, floor):
 
 class SameVtp(Check):
     """Every .vtp file matching `pattern` in both runs: the same counts, connectivity and array
-    associations exactly, the points and the arrays `fields` to `rel`."""
+    associations exactly, the points to Float32 resolution and the arrays `fields` to `rel`."""
 
     def __init__(self, pattern, rel, floor=1e-6, fields=(), mpi=True):
         self.pattern, self.rel, self.floor, self.fields, self.mpi = (
@@ -53,27 +53,40 @@ class SameVtp(Check):
         if a != b or not a:
             yield (f"files {self.pattern} (names differ)", len(a), len(b), math.inf, 0, False)
             return
-        d, what = 0.0, ""
+        # Two rows: the points (Float32 in LIGGGHTS) and everything else at `rel`.
+        worst_of = {"points": (0.0, ""), "data": (0.0, "")}
         for f in a:
             ca, xa, ka, fa = vtp_content(os.path.join(sd["dir"], f))
             cb, xb, kb, fb = vtp_content(os.path.join(lg["dir"], f))
             diffs = {"counts": 0.0 if ca == cb else math.inf,
-                     "connectivity": 0.0 if ka == kb else math.inf,
-                     "points": worst(xa, xb, self.floor)}
+                     "connectivity": 0.0 if ka == kb else math.inf}
             for name in self.fields:
                 same_place = name in fa and name in fb and fa[name][0] == fb[name][0]
                 diffs[name] = worst(fa[name][1], fb[name][1], self.floor) if same_place \
                     else math.inf
-            for k, v in diffs.items():
-                if v > d or not what:
-                    d, what = max(d, v), f"{f} {k}"
-        yield (f"{len(a)} files {self.pattern}, worst {what}", len(a), len(b), d, self.rel,
-               d <= self.rel)
+            for row, items in (("points", {"points": worst(xa, xb, self.floor)}),
+                               ("data", diffs)):
+                for k, v in items.items():
+                    if v > worst_of[row][0] or not worst_of[row][1]:
+                        worst_of[row] = (max(worst_of[row][0], v), f"{f} {k}")
+        for row, tol in (("points", FLOAT32), ("data", self.rel)):
+            d, what = worst_of[row]
+            yield (f"{len(a)} files {self.pattern} {row}, worst {what}", len(a), len(b), d, tol,
+                   d <= tol)
 
+
+FLOAT32 = 1.2e-7  # relative resolution of a Float32 (2^-23)
+FIELDS = ("area", "v", "meshid", "normal_stress_average", "shear_stress_average")
 
 CASES = [
     Case("dumps_mesh_vtp", "in.dumps_vtp", folder="tests/liggghts/scenes/dumps_vtp",
          checks=[Series("KinEng", rel=1e-10),
-                 SameVtp("post/face*.vtp", rel=1e-6, fields=("area", "v", "meshid")),
-                 SameVtp("post/interp*.vtp", rel=1e-6, fields=("area", "v", "meshid"))]),
+                 SameVtp("post/face*.vtp", rel=1e-6, fields=FIELDS),
+                 SameVtp("post/interp*.vtp", rel=1e-6, fields=FIELDS)]),
+    # Spheres at rest on a plate: the stress arrays carry their weight (3.9 Pa on one triangle).
+    Case("dumps_mesh_vtp_stress", "in.stress_vtp", folder="tests/liggghts/scenes/dumps_vtp",
+         checks=[Series("KinEng", rel=1e-8, floor=1e-12),
+                 SameVtp("post/stress*.vtp", rel=1e-8, floor=1e-9,
+                         fields=("area", "normal_stress_average", "shear_stress_average",
+                                 "stress"))]),
 ]
