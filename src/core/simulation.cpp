@@ -366,7 +366,7 @@ bool Simulation::boundary_pass() {
         describe_lost_particle(*this, first_lost), count,
         lost_policy == LostPolicy::warn
             ? "thermo_modify lost warn: later losses in this run get one line each"
-            : "thermo_modify lost ignore, the default, as in LIGGGHTS 3.8: this warning comes "
+            : "thermo_modify lost ignore, LIGGGHTS 3.8's default: this warning comes "
               "once per run"));
   } else if (lost_policy == LostPolicy::warn) {
     console.deferred_warning(

@@ -430,7 +430,7 @@ std::size_t count_of(const std::string& text, const std::string& part) {
 TEST_CASE("lost particles: the first loss of each run is described once, with the likely cause") {
   const std::string tail =
       " 1 particle(s) lost at this step; lost particles are removed and counted in the run "
-      "summary (thermo_modify lost ignore, the default, as in LIGGGHTS 3.8: this warning comes "
+      "summary (thermo_modify lost ignore, LIGGGHTS 3.8's default: this warning comes "
       "once per run); 'thermo_modify lost error' stops at the first loss\n";
   {
     // No wall on top: the default policy removes them; one warning per run, after its block.
