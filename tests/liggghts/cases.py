@@ -8,9 +8,12 @@ How the tolerances are chosen:
 - Deterministic and short (the same state integrated by both, before chaos separates them):
   relative 1e-6 on printed values; the two programs sum forces in different orders, so the
   last digits of a 10-digit print may differ, nothing more.
-- Random insertion (insert/pack, insert/stream): the two programs draw different positions, so
-  beds are statistically alike, not equal: particle counts within 3 %, kinetic energy in the
-  active phase (a mean over many thermo rows) within 5 %, the same number of dump files.
+- insert/pack draws LIGGGHTS' own positions: a serial tutorial built on it runs the same
+  particles in both programs, equal to 1e-6 until chaos (round-off doubling every few hundred
+  steps in a dense bed) separates them; each such tutorial checks its early phase so (serial
+  only) and, after it, counts within 3 %, kinetic energy in the active phase (a mean over
+  many thermo rows) within 5 % and the same number of dump files, as for insert/stream, whose
+  positions are still servodem's own.
 - MPI (-np 2): LIGGGHTS inserts per processor and sums in another order; exact-digit checks
   are compared with the serial run only (mpi=False).
 - A statistical check (`spread=True`, the default for means) allows at least twice what
@@ -28,20 +31,22 @@ from checks import Case, FirstStep, Files, Last, Lines, Mean, Series  # noqa: F4
 
 CASES = [
     # ---- LIGGGHTS 3.8 tutorials (liggghts-doc), unchanged --------------------------------
-    # Packing: the inserted count and the dumps agree; the kinetic energy of the growth phase
-    # is not compared. LIGGGHTS does not rebuild its neighbour lists when particles grow, so
+    # Packing: the inserted count and the dumps agree, the kinetic energy to 1e-6 before the
+    # particles grow (the same particles inserted); that of the growth phase is not compared. LIGGGHTS does not rebuild its neighbour lists when particles grow, so
     # pairs that grow into contact unlisted meet at the next rebuild already deeply overlapped
     # and spring apart: its mean KinEng over steps 1..50000 is 0.0050 (serial), 0.0027 (-np 2).
     # servodem rebuilds after a quarter skin of growth (fix adapt); LIGGGHTS made to rebuild
     # every step (neigh_modify delay 0 every 1 check no) gives 0.00100, servodem 0.00081, with
     # the same rise and fall (peak at step 35000): a LIGGGHTS artefact, not a servodem error.
     Case("tutorial_packing", "in.packing", tutorial="packing",
-         checks=[Last("Atoms", rel=0.03, spread=True), Files("post/packing_[0-9]*.vtk")]),
+         checks=[Series("KinEng", rel=1e-6, steps=(0, 6000), mpi=False),
+                 Last("Atoms", rel=0.03, spread=True), Files("post/packing_[0-9]*.vtk")]),
     Case("tutorial_meshGran", "in.meshGran", tutorial="meshGran",
          checks=[Last("Atoms", rel=0.03, spread=True), Mean("KinEng", rel=0.05),
                  Files("post/meshGran_[0-9]*.vtk"), Files("post/dump*.stl")]),
     Case("tutorial_movingMeshGran", "in.movingMeshGran", tutorial="movingMeshGran",
-         checks=[Last("Atoms", rel=0.03, spread=True), Mean("KinEng", rel=0.05),
+         checks=[Series("KinEng", rel=1e-6, steps=(0, 8000), mpi=False),
+                 Last("Atoms", rel=0.03, spread=True), Mean("KinEng", rel=0.05),
                  Files("post/movingMesh_[0-9]*.vtk"), Files("post/dump*.stl")]),
     Case("tutorial_conveyor", "in.conveyor", tutorial="conveyor",
          checks=[Last("Atoms", rel=0.03, spread=True), Mean("KinEng", rel=0.05),
@@ -54,13 +59,16 @@ CASES = [
          checks=[Last("Atoms", rel=0.03, spread=True), Mean("KinEng", rel=0.05),
                  Files("post/stream_[0-9]*.vtk")]),
     Case("tutorial_cohesion", "in.cohesion", tutorial="cohesion",
-         checks=[Last("Atoms", rel=0.03, spread=True), Mean("KinEng", rel=0.05),
+         checks=[Series("KinEng", rel=1e-6, steps=(0, 10000), mpi=False),
+                 Last("Atoms", rel=0.03, spread=True), Mean("KinEng", rel=0.05),
                  Files("post/cohesion_[0-9]*.vtk")]),
     Case("tutorial_noCohesion", "in.noCohesion", tutorial="cohesion",
-         checks=[Last("Atoms", rel=0.03, spread=True), Mean("KinEng", rel=0.05),
+         checks=[Series("KinEng", rel=1e-6, steps=(0, 8000), mpi=False),
+                 Last("Atoms", rel=0.03, spread=True), Mean("KinEng", rel=0.05),
                  Files("post/noCohesion_[0-9]*.vtk")]),
     Case("tutorial_newModels", "in.newModels", tutorial="contactModels",
-         checks=[Last("Atoms", rel=0.03, spread=True), Mean("KinEng", rel=0.05),
+         checks=[Series("KinEng", rel=1e-6, steps=(0, 5000), mpi=False),
+                 Last("Atoms", rel=0.03, spread=True), Mean("KinEng", rel=0.05),
                  Files("post/newModels_[0-9]*.vtk")]),
 
     # ---- deterministic scenes: both programs start from one bed made by servodem ---------
