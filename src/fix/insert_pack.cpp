@@ -73,55 +73,14 @@ InsertPackParams parse_insert_pack(FixArgs& a) {
 void InsertPack::init_style(core::Simulation& sim) {
   sampler_.init(sim, params_.region_id, params_.region_span, me());
   period_ = params_.every;
-  // LIGGGHTS 3.8 estimates the region's volume once, at the fix's first run, and again before
-  // every insertion while the box may change (a shrink-wrapped side, fix deform).
-  if (!volume_estimated_) estimate_volume(sim);
-  volume_estimated_ = true;
-  box_may_change_ = sim.box.any_shrink_wrapped();
-  for (const auto& f : sim.fixes) box_may_change_ = box_may_change_ || f->style == "deform";
+  draws_.init(sim, sampler_.region());
 }
 
-void InsertPack::estimate_volume(const core::Simulation& sim) {
-  // A volume fraction is of this estimate in LIGGGHTS 3.8, not of the exact volume: the count
-  // it gives (and the draws after it) are LIGGGHTS'.
-  const core::Region& region = sampler_.region();
-  Vec3 lo, hi;
-  region.bounding_box(lo, hi);
-  std::int64_t inside = 0;
-  for (std::int64_t k = 0; k < params_.ntry_mc; ++k) {
-    const Vec3 x = region_rng_.point_in(lo, hi);
-    bool in_box = true;
-    for (int d = 0; d < 3 && sim.box.defined; ++d)
-      in_box = in_box && x[d] >= sim.box.lo[d] && x[d] < sim.box.hi[d];
-    if (in_box && region.inside(x)) ++inside;
-  }
-  const Vec3 span = hi - lo;
-  volume_estimate_ = static_cast<double>(inside) / static_cast<double>(params_.ntry_mc) *
-                     (span.x * span.y * span.z);
-}
-
-void InsertPack::write_style_state(core::StateWriter& out) const {
-  region_rng_.write(out);
-  out.put_bool(volume_estimated_);
-  out.put_double(volume_estimate_);
-}
+void InsertPack::write_style_state(core::StateWriter& out) const { draws_.write(out); }
 
 void InsertPack::read_style_state(core::StateReader& in, int version) {
-  if (version < 3) {
-    // Written before the region generator was kept: the next run estimates the volume again
-    // from a fresh generator.
-    volume_estimated_ = false;
-    return;
-  }
-  region_rng_.read(in);
-  if (region_rng_.state() < 1 || region_rng_.state() > 2147483646)
-    io_error(fmt::format("{}: fix {} holds an impossible generator state {}", in.what(), id,
-                         region_rng_.state()));
-  volume_estimated_ = in.get_bool();
-  volume_estimate_ = in.get_double();
-  if (!(volume_estimate_ >= 0 && volume_estimate_ < 1e300))
-    io_error(fmt::format("{}: fix {} holds an impossible region volume {}", in.what(), id,
-                         volume_estimate_));
+  // Before version 3 the region generator was not kept: the next run estimates again.
+  draws_.read(in, version >= 3, id);
 }
 
 std::int64_t InsertPack::due(core::Simulation& sim) {
@@ -152,9 +111,8 @@ std::int64_t InsertPack::due(core::Simulation& sim) {
       wanted = static_cast<std::int64_t>(params_.target_value) - count_in;
       break;
     case PackTarget::volume_fraction:
-      filled(volume_in, params_.target_value * volume_estimate_);
-      wanted =
-          rounded((params_.target_value * volume_estimate_ - volume_in) / dist_->mean_volume());
+      filled(volume_in, params_.target_value * draws_.volume());
+      wanted = rounded((params_.target_value * draws_.volume() - volume_in) / dist_->mean_volume());
       break;
     case PackTarget::mass:
       filled(mass_in, params_.target_value);
@@ -163,7 +121,7 @@ std::int64_t InsertPack::due(core::Simulation& sim) {
   }
   // While the box may change, LIGGGHTS estimates the volume again after counting (for the next
   // insertion), before drawing this one's positions.
-  if (box_may_change_) estimate_volume(sim);
+  draws_.after_count(sim, region);
   return wanted;
 }
 

@@ -43,23 +43,17 @@ class InsertPack : public InsertionStyle<InsertPackParams> {
   std::int64_t due(core::Simulation& sim) override;
   InsertionVolume& volume() override { return sampler_; }
   std::int64_t attempt_budget(std::int64_t wanted) const override;
-  RandomPark& position_rng() override { return region_rng_; }
+  RandomPark& position_rng() override { return draws_.rng(); }
   void write_style_state(core::StateWriter& out) const override;
   void read_style_state(core::StateReader& in, int version) override;
-  /// LIGGGHTS 3.8's Monte Carlo estimate of the region's volume inside the box, drawn from the
-  /// region generator as it draws it (ntry_mc points of the bounding box).
-  void estimate_volume(const core::Simulation& sim);
   std::string shortfall_advice(double mass_added, double mass_wanted) const override;
 
   RegionSampler sampler_;
   /// How much of the target the region held at the last due() [-], in [0, 1].
   double filled_fraction_ = 0;
-  /// LIGGGHTS' region generator (seed + 12), apart from the fix's own, which draws the
-  /// rounding of the count.
-  RandomPark region_rng_{params_.seed + 12};
-  bool volume_estimated_ = false;  ///< the first run's estimate drawn
-  double volume_estimate_ = 0;     ///< LIGGGHTS' region volume [m^3], for volume fractions
-  bool box_may_change_ = false;    ///< shrink-wrapped sides or fix deform: one more per insertion
+  /// LIGGGHTS' positions and volume estimate; the fix's own generator draws the rounding of
+  /// the count.
+  RegionDraws draws_{params_.seed, params_.ntry_mc};
 };
 
 std::unique_ptr<core::Fix> make_insert_pack(FixArgs& a);

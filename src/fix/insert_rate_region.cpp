@@ -35,7 +35,7 @@ InsertRateRegionParams parse_insert_rate_region(FixArgs& a) {
     const std::string kw = args.choice("an insert/rate/region keyword", keywords);
     if (kw == "insert_every") have_every = true;
     if (shared.parse(kw, p) || p.feed.parse(args, kw)) continue;
-    if (parse_region_keyword(a, kw, p.region_id, p.region_span)) {
+    if (parse_region_keyword(a, kw, p.region_id, p.region_span, &p.ntry_mc)) {
       have_region = have_region || kw == "region";
     } else {
       // LIGGGHTS reads insert/pack's targets here and ignores them: a script that gives one
@@ -59,6 +59,34 @@ void InsertRateRegion::init_style(core::Simulation& sim) {
   feed_.check_total(dist_->mean_mass(), me(), params_.command_span);
   sampler_.init(sim, params_.region_id, params_.region_span, me());
   period_ = params_.every;
+  draws_.init(sim, sampler_.region());
+}
+
+std::int64_t InsertRateRegion::due(core::Simulation& sim) {
+  // LIGGGHTS 3.8: the particles per insertion rounded down after adding a uniform draw of the
+  // fix's own generator, the last insertion cut to the total; insertions go on until the
+  // total is placed (one that placed fewer is made up later).
+  const double mean_mass = dist_->mean_mass();
+  const std::int64_t left = feed_.total_count(mean_mass) - progress_.inserted;
+  if (left <= 0) {
+    progress_.finished = true;
+    return 0;
+  }
+  const double particle_rate = feed_.by_mass ? feed_.rate / mean_mass : feed_.rate;
+  const double per = particle_rate * static_cast<double>(period_) * sim.dt;
+  const std::int64_t wanted = std::min(left, static_cast<std::int64_t>(per + rng_.uniform()));
+  draws_.after_count(sim, sampler_.region());
+  return wanted;
+}
+
+void InsertRateRegion::write_style_state(core::StateWriter& out) const {
+  feed_.write(out);
+  draws_.write(out);
+}
+
+void InsertRateRegion::read_style_state(core::StateReader& in, int version) {
+  feed_.read(in, id);
+  draws_.read(in, version >= 3, id);
 }
 
 std::string InsertRateRegion::shortfall_advice(double mass_added, double mass_wanted) const {

@@ -424,6 +424,59 @@ bool RegionSampler::sample(RandomPark& rng, const core::Box& box, double r, bool
   return false;
 }
 
+// ---- LIGGGHTS' region draws ---------------------------------------------------------------
+
+void RegionDraws::init(const core::Simulation& sim, const core::Region& region) {
+  if (!estimated_) estimate(sim, region);
+  estimated_ = true;
+  box_may_change_ = sim.box.any_shrink_wrapped();
+  for (const auto& f : sim.fixes) box_may_change_ = box_may_change_ || f->style == "deform";
+}
+
+void RegionDraws::after_count(const core::Simulation& sim, const core::Region& region) {
+  if (box_may_change_) estimate(sim, region);
+}
+
+void RegionDraws::estimate(const core::Simulation& sim, const core::Region& region) {
+  // A volume fraction is of this estimate in LIGGGHTS 3.8, not of the exact volume: the count
+  // it gives (and the draws after it) are LIGGGHTS'.
+  Vec3 lo, hi;
+  region.bounding_box(lo, hi);
+  std::int64_t inside = 0;
+  for (std::int64_t k = 0; k < ntry_mc_; ++k) {
+    const Vec3 x = rng_.point_in(lo, hi);
+    bool in_box = true;
+    for (int d = 0; d < 3 && sim.box.defined; ++d)
+      in_box = in_box && x[d] >= sim.box.lo[d] && x[d] < sim.box.hi[d];
+    if (in_box && region.inside(x)) ++inside;
+  }
+  const Vec3 span = hi - lo;
+  volume_ =
+      static_cast<double>(inside) / static_cast<double>(ntry_mc_) * (span.x * span.y * span.z);
+}
+
+void RegionDraws::write(core::StateWriter& out) const {
+  rng_.write(out);
+  out.put_bool(estimated_);
+  out.put_double(volume_);
+}
+
+void RegionDraws::read(core::StateReader& in, bool present, const std::string& fix_id) {
+  if (!present) {
+    estimated_ = false;
+    return;
+  }
+  rng_.read(in);
+  if (rng_.state() < 1 || rng_.state() > 2147483646)
+    io_error(fmt::format("{}: fix {} holds an impossible generator state {}", in.what(), fix_id,
+                         rng_.state()));
+  estimated_ = in.get_bool();
+  volume_ = in.get_double();
+  if (!(volume_ >= 0 && volume_ < 1e300))
+    io_error(
+        fmt::format("{}: fix {} holds an impossible region volume {}", in.what(), fix_id, volume_));
+}
+
 // ---- the insertion base -----------------------------------------------------------------------
 
 Insertion::Insertion(std::string fix_id, std::string style, std::uint32_t group_bit,

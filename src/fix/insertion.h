@@ -179,6 +179,33 @@ class RegionSampler final : public InsertionVolume {
   Vec3 slo_, shi_;  // the bounding box centres are drawn in [m]
 };
 
+/// LIGGGHTS 3.8's draws for a region insertion (insert/pack, insert/rate/region): the region's
+/// own generator, seeded S + 12, which first draws `ntry_mc` points of the bounding box for a
+/// Monte Carlo estimate of the region's volume inside the box (at the fix's first run, and
+/// again after each insertion's count while the box may change), then the positions.
+class RegionDraws {
+ public:
+  RegionDraws(std::int64_t seed, std::int64_t ntry_mc) : rng_(seed + 12), ntry_mc_(ntry_mc) {}
+  /// At each run start: the first estimate, and whether the box may change (shrink-wrapped
+  /// sides, fix deform).
+  void init(const core::Simulation& sim, const core::Region& region);
+  /// After an insertion's count: a new estimate while the box may change.
+  void after_count(const core::Simulation& sim, const core::Region& region);
+  RandomPark& rng() { return rng_; }
+  double volume() const { return volume_; }  ///< the estimate [m^3]
+  void write(core::StateWriter& out) const;
+  /// `present`: the file holds the state (else the next run estimates again afresh).
+  void read(core::StateReader& in, bool present, const std::string& fix_id);
+
+ private:
+  void estimate(const core::Simulation& sim, const core::Region& region);
+  RandomPark rng_;
+  std::int64_t ntry_mc_;
+  bool estimated_ = false;
+  bool box_may_change_ = false;
+  double volume_ = 0;
+};
+
 /// The base of the insertion fixes: schedule, placement loop, progress and restart state.
 class Insertion : public core::Fix {
  public:

@@ -5,14 +5,17 @@ by counts and by means over the settled part of the run (spread: at least twice 
 own serial and MPI runs differ by).
 """
 
-from checks import Case, Files, Last, Mean
+from checks import Case, Files, Last, Lines, Mean, Series
 
 CASES = [
     # Hard spheres (E 5 GPa, `hard_particles yes`) fed by insert/rate/region, pressed by a servo
     # plate to 40 N: the plate's force and height once the servo has settled (steps 200000 on).
     Case("scene_pressing_plate", "in.pressing_plate", folder="tests/liggghts/scenes/pressing_plate",
          # LIGGGHTS with -np 2 inserts per processor and feeds fewer (369 of 400 once).
-         checks=[Last("Atoms", rel=0.0, mpi=False), Last("Atoms", rel=0.01, spread=True),
+         # Serial, both place the same particles (LIGGGHTS' draws): the feed phase equal.
+         checks=[Lines(r"^INFO: Particle insertion .*: inserted \d+", mpi=False),
+                 Series("KinEng", rel=1e-6, steps=(0, 20000), mpi=False),
+                 Last("Atoms", rel=0.0, mpi=False), Last("Atoms", rel=0.01, spread=True),
                  Mean("servo[3]", rel=0.03, steps=(200000, 210000)),
                  Mean("servo[9]", rel=0.003, steps=(200000, 210000))]),
 
