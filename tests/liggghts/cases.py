@@ -32,15 +32,21 @@ from checks import Case, FirstStep, Files, Last, Lines, Mean, Series  # noqa: F4
 CASES = [
     # ---- LIGGGHTS 3.8 tutorials (liggghts-doc), unchanged --------------------------------
     # Packing: the inserted count and the dumps agree, the kinetic energy to 1e-6 before the
-    # particles grow (the same particles inserted); that of the growth phase is not compared. LIGGGHTS does not rebuild its neighbour lists when particles grow, so
-    # pairs that grow into contact unlisted meet at the next rebuild already deeply overlapped
-    # and spring apart: its mean KinEng over steps 1..50000 is 0.0050 (serial), 0.0027 (-np 2).
-    # servodem rebuilds after a quarter skin of growth (fix adapt); LIGGGHTS made to rebuild
-    # every step (neigh_modify delay 0 every 1 check no) gives 0.00100, servodem 0.00081, with
-    # the same rise and fall (peak at step 35000): a LIGGGHTS artefact, not a servodem error.
+    # particles grow (the same particles inserted). LIGGGHTS does not rebuild its neighbour
+    # lists when particles grow, so pairs that grow into contact unlisted meet at the next
+    # rebuild already deeply overlapped and spring apart: its mean KinEng over steps 1..50000
+    # is 0.0050 (serial), 0.0027 (-np 2). servodem rebuilds after a quarter skin of growth
+    # (fix adapt): 0.00102, where LIGGGHTS made to rebuild every step (neigh_modify delay 0
+    # every 1 check no) gives 0.00100: a LIGGGHTS artefact, not a servodem error. The second
+    # case compares the growth phase with that LIGGGHTS.
     Case("tutorial_packing", "in.packing", tutorial="packing",
          checks=[Series("KinEng", rel=1e-6, steps=(0, 6000), mpi=False),
                  Last("Atoms", rel=0.03, spread=True), Files("post/packing_[0-9]*.vtk")]),
+    Case("tutorial_packing_growth", "in.packing", tutorial="packing", mpi=False,
+         liggghts_edits=[("neigh_modify\tdelay 0", "neigh_modify\tdelay 0 every 1 check no")],
+         # (Rebuilding every step changes which separated pairs keep their history: the two
+         # part earlier, by step 6000.)
+         checks=[Mean("KinEng", rel=0.05, steps=(1, 50000))]),
     Case("tutorial_meshGran", "in.meshGran", tutorial="meshGran",
          checks=[Last("Atoms", rel=0.03, spread=True), Mean("KinEng", rel=0.05),
                  Files("post/meshGran_[0-9]*.vtk"), Files("post/dump*.stl")]),

@@ -8,7 +8,8 @@ import re
 
 class Case:
     def __init__(self, name, script, tutorial=None, folder=None, vars=None, checks=(),
-                 before=(), prepare=None, prepare_with="servodem", mpi=True, timeout=900):
+                 before=(), prepare=None, prepare_with="servodem", mpi=True, timeout=900,
+                 liggghts_edits=()):
         self.name = name
         self.script = script
         self.tutorial = tutorial  # folder under liggghts-doc's Tutorials_public
@@ -22,6 +23,9 @@ class Case:
         self.prepare_with = prepare_with
         self.mpi = mpi
         self.timeout = timeout
+        # (old, new) replacements in the script for the LIGGGHTS runs only, made in the scratch
+        # copy: to compare servodem with LIGGGHTS set up to avoid one of its artefacts
+        self.liggghts_edits = list(liggghts_edits)
 
 
 # ---- reading logs ----------------------------------------------------------------------------

@@ -130,6 +130,16 @@ def run_case(case, servodem, keep):
         for label, prefix in variants:
             work = os.path.join(scratch, label.replace(" ", "_"))
             shutil.copytree(base, work)
+            if case.liggghts_edits:
+                path = os.path.join(work, case.script)
+                with open(path) as f:
+                    text = f.read()
+                for old, new in case.liggghts_edits:
+                    if old not in text:
+                        raise RuntimeError(f"{case.name}: '{old}' is not in {case.script}")
+                    text = text.replace(old, new)
+                with open(path, "w") as f:
+                    f.write(text)
             runs[label] = run_program(label, prefix, case, work)
 
         ok = all(r["ok"] for r in runs.values())
