@@ -89,6 +89,10 @@ class Fix {
   /// Moving geometry: positions at the last neighbour build [m], from which the half-skin
   /// rebuild trigger measures (nullptr: none). Restart files carry them, so a continued run
   /// rebuilds on the steps the uninterrupted run does.
+  /// Mesh fixes: their triangle count and the bytes of their per-triangle arrays (the run
+  /// summary's "Mesh memory" line).
+  virtual std::int64_t mesh_triangles() const { return 0; }
+  virtual std::size_t mesh_memory_bytes() const { return 0; }
   virtual const std::vector<Vec3>* build_reference() const { return nullptr; }
   virtual void set_build_reference(std::vector<Vec3> /*positions*/) {}
 

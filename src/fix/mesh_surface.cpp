@@ -145,6 +145,14 @@ struct OutsideTriangle {
 };
 
 OutsideTriangle first_outside(const mesh::TriMesh& mesh, const core::Box& box) {
+  // Every centroid surely inside the fixed sides: no need to form them (a moved mesh).
+  const mesh::Box3 c = mesh.centroid_bound();
+  bool inside = true;
+  for (int d = 0; d < 3; ++d) {
+    if (box.boundary[d][0] == core::BoundaryStyle::fixed && !(c.lo[d] >= box.lo[d])) inside = false;
+    if (box.boundary[d][1] == core::BoundaryStyle::fixed && !(c.hi[d] <= box.hi[d])) inside = false;
+  }
+  if (inside) return {};
   for (int d = 0; d < 3; ++d)
     for (int side = 0; side < 2; ++side) {
       if (box.boundary[d][side] != core::BoundaryStyle::fixed) continue;
@@ -303,13 +311,20 @@ void MeshSurface::clear_accumulators() {
   damping_sum_ = 0;
   contacts_ = 0;
   in_reach_ = 0;
-  for (auto& f : triangle_force_) f = Vec3{};
+  // Only the triangles that were given a force: a large mesh costs nothing per step here.
+  if (forced_all_) {
+    for (auto& f : triangle_force_) f = Vec3{};
+    forced_all_ = false;
+  } else {
+    for (const int t : forced_) triangle_force_[static_cast<std::size_t>(t)] = Vec3{};
+  }
+  forced_.clear();
 }
 
 bool MeshSurface::needs_rebuild(const core::Simulation& sim) const {
   if (!moving()) return false;
-  if (nodes_at_build_.size() != mesh_.nodes().size()) return true;
-  return mesh_.max_displacement(nodes_at_build_) > 0.5 * sim.neighbor.settings.skin;
+  if (!mesh_.has_reference()) return true;
+  return mesh_.moved_beyond(0.5 * sim.neighbor.settings.skin);
 }
 
 bool MeshSurface::bounds(Vec3& lo, Vec3& hi) const {
@@ -359,7 +374,10 @@ void MeshSurface::read_restart(core::StateReader& in, int version) {
   damping_sum_ = in.get_double();
   contacts_ = in.get_i32();
   std::vector<Vec3> forces = in.get_vec3s();
-  if (forces.size() == triangle_force_.size()) triangle_force_ = std::move(forces);
+  if (forces.size() == triangle_force_.size()) {
+    triangle_force_ = std::move(forces);
+    forced_all_ = true;
+  }
 }
 
 std::unique_ptr<core::Fix> make_mesh_surface(FixArgs& a) {

@@ -89,7 +89,10 @@ class MeshSurface : public core::Fix {
     const Vec3 on_wall = -force_on_particle;
     total_force_ += on_wall;
     total_torque_ += cross(contact_point - reference_point_, on_wall);
-    if (!triangle_force_.empty()) triangle_force_[static_cast<std::size_t>(tri)] += on_wall;
+    if (!triangle_force_.empty()) {
+      triangle_force_[static_cast<std::size_t>(tri)] += on_wall;
+      forced_.push_back(tri);  // cleared at the next step, this entry alone
+    }
     double weight = 1.0;
     if (projection_ != MotionProjection::none) {
       // Overlap change per unit of servo motion: n·a (translation) or n·(a × r) (rotation);
@@ -156,13 +159,19 @@ class MeshSurface : public core::Fix {
   /// triangle beyond a fixed boundary (it would stop the run at step 1).
   void check_placement(const core::Simulation& sim) const;
   /// Called by the wall fix after it rebuilt its candidates.
-  void record_build() { nodes_at_build_.assign(mesh_.nodes().begin(), mesh_.nodes().end()); }
+  void record_build() { mesh_.record_reference(); }
   /// Whether the node positions of the last build match this mesh (one per node).
-  bool has_build_reference() const { return nodes_at_build_.size() == mesh_.nodes().size(); }
+  bool has_build_reference() const { return mesh_.has_reference(); }
   const std::vector<Vec3>* build_reference() const override {
-    return moving() ? &nodes_at_build_ : nullptr;
+    return moving() ? &mesh_.reference_nodes() : nullptr;
   }
-  void set_build_reference(std::vector<Vec3> nodes) override { nodes_at_build_ = std::move(nodes); }
+  void set_build_reference(std::vector<Vec3> nodes) override { mesh_.set_reference(std::move(nodes)); }
+  std::int64_t mesh_triangles() const override { return mesh_.size(); }
+  /// Bytes held by the mesh and this fix's per-triangle arrays.
+  std::size_t mesh_memory_bytes() const override {
+    return mesh_.memory_bytes() + triangle_force_.capacity() * sizeof(Vec3) +
+           forced_.capacity() * sizeof(int);
+  }
 
  protected:
   /// Whether this fix moves its own mesh (the servo wall does).
@@ -173,12 +182,15 @@ class MeshSurface : public core::Fix {
   mesh::TriMesh mesh_;
   Vec3 total_force_, total_torque_, reference_point_;
   std::vector<Vec3> triangle_force_;
+  // Triangles given a force since the last clear (repeats allowed); forced_all_: every entry
+  // may be set (restored from a restart), clear them all.
+  std::vector<int> forced_;
+  bool forced_all_ = true;
   double stiffness_sum_ = 0, damping_sum_ = 0;
   MotionProjection projection_ = MotionProjection::none;
   Vec3 projection_axis_, projection_centre_;
   int contacts_ = 0;
   int in_reach_ = 0;
-  std::vector<Vec3> nodes_at_build_;
 
  private:
   int movers_ = 0;

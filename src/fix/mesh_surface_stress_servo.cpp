@@ -549,7 +549,10 @@ void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
     mesh_.place_rotated(state_.axis, state_.centre, state_.angle);
   reference_point_ = state_.centre;
   if (s.triangle_forces.size() == triangle_force_.size())
+  {
     triangle_force_ = std::move(s.triangle_forces);
+    forced_all_ = true;
+  }
 }
 
 std::unique_ptr<core::Fix> make_mesh_surface_stress_servo(FixArgs& a) {

@@ -263,6 +263,17 @@ void Thermo::run_end(core::Simulation& sim) {
     out += fmt::format("Peak memory = {:.4g} MB ({:.0f} bytes per particle)\n",
                        static_cast<double>(peak) / (1024.0 * 1024.0),
                        static_cast<double>(peak) / static_cast<double>(sim.particles.size()));
+  std::int64_t triangles = 0;
+  std::size_t mesh_bytes = 0;
+  for (const auto& f : sim.fixes) {
+    triangles += f->mesh_triangles();
+    mesh_bytes += f->mesh_memory_bytes();
+  }
+  if (triangles > 0)
+    out += fmt::format("Mesh memory = {:.4g} MB ({:.0f} bytes per triangle, {} triangles)\n",
+                       static_cast<double>(mesh_bytes) / (1024.0 * 1024.0),
+                       static_cast<double>(mesh_bytes) / static_cast<double>(triangles),
+                       triangles);
   if (sim.lost_particles > 0) out += fmt::format("Lost particles = {}\n", sim.lost_particles);
   out += '\n';
   sim.console.to_both(out);

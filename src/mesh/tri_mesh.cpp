@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 #include <utility>
@@ -94,7 +95,7 @@ TriMesh::TriMesh(std::vector<Vec3> corners, double precision, double curvature_c
       node_(std::move(corners)) {
   node_.resize(3 * static_cast<std::size_t>(n_));
   node_orig_ = node_;
-  node_vel_.assign(node_.size(), Vec3{});
+  placed_.assign(static_cast<std::size_t>(n_), 0);
   if (file_index.size() == static_cast<std::size_t>(n_)) {
     file_index_ = std::move(file_index);
   } else {
@@ -110,6 +111,7 @@ TriMesh::TriMesh(std::vector<Vec3> corners, double precision, double curvature_c
   area_.resize(n_);
   bound_radius_.resize(n_);
   compute_geometry();
+  compute_original_bounds();
   build_topology();
 }
 
@@ -306,24 +308,71 @@ bool TriMesh::are_coplanar_neighbours(int a, int b) const {
   return std::binary_search(list.begin(), list.end(), b);
 }
 
-void TriMesh::zero_velocities() { std::fill(node_vel_.begin(), node_vel_.end(), Vec3{}); }
+void TriMesh::zero_velocities() {
+  uniform_velocity_ = true;
+  velocity_ = Vec3{};
+  node_vel_.clear();
+}
+
+void TriMesh::per_corner_velocities() {
+  if (!uniform_velocity_) return;
+  node_vel_.assign(node_.size(), velocity_);
+  uniform_velocity_ = false;
+}
 
 void TriMesh::add_rigid_velocity(const Vec3& v, const Vec3& omega, const Vec3& centre) {
+  if (uniform_velocity_ && omega.x == 0.0 && omega.y == 0.0 && omega.z == 0.0) {
+    // Per corner this adds v + (±0 from ω × r): v itself where v ≠ 0, a zero that leaves the
+    // sum as it was where v = ±0; v + (+0) is that, for every corner alike.
+    velocity_ += v + Vec3{};
+    return;
+  }
+  per_corner_velocities();
+  place_all();
   for (std::size_t s = 0; s < node_.size(); ++s)
     node_vel_[s] += v + cross(omega, node_[s] - centre);
 }
 
+void TriMesh::place_one(int t) const {
+  const std::size_t b = 3 * static_cast<std::size_t>(t);
+  for (std::size_t k = 0; k < 3; ++k) node_[b + k] = node_orig_[b + k] + shift_;
+  centroid_[t] = (node_[b] + node_[b + 1] + node_[b + 2]) / 3.0;
+  face_[t].n0 = node_[b];
+  placed_[static_cast<std::size_t>(t)] = epoch_;
+}
+
+void TriMesh::place_all() const {
+  if (!deferred_) return;
+  for (int t = 0; t < n_; ++t) place(t);
+}
+
 void TriMesh::place_translated(const Vec3& d) {
-  for (std::size_t s = 0; s < node_.size(); ++s) node_[s] = node_orig_[s] + d;
   if (orientation_is_orig_) {
-    compute_positions_only();
-  } else {
-    compute_geometry();
-    orientation_is_orig_ = true;
+    // Deferred: every triangle is stale until read (place_one forms orig + d, as this loop did).
+    if (epoch_ == UINT32_MAX) {
+      place_all();
+      std::fill(placed_.begin(), placed_.end(), 0u);
+      epoch_ = 0;
+    }
+    ++epoch_;
+    deferred_ = true;
+    at_originals_ = false;
+    shift_ = d;
+    // Rounding is monotonic, so min/max of (orig + d) is (min/max of orig) + d, bit for bit.
+    box_.lo = box_orig_.lo + d;
+    box_.hi = box_orig_.hi + d;
+    return;
   }
+  for (std::size_t s = 0; s < node_.size(); ++s) node_[s] = node_orig_[s] + d;
+  compute_geometry();
+  orientation_is_orig_ = true;
+  at_originals_ = false;
 }
 
 void TriMesh::place_rotated(const Vec3& axis, const Vec3& point, double angle) {
+  deferred_ = false;  // every corner is written below; the stamps only need to agree
+  std::fill(placed_.begin(), placed_.end(), epoch_);
+  at_originals_ = false;
   for (std::size_t s = 0; s < node_.size(); ++s)
     node_[s] = rotate_point(node_orig_[s], axis, point, angle);
   compute_geometry();
@@ -331,22 +380,141 @@ void TriMesh::place_rotated(const Vec3& axis, const Vec3& point, double angle) {
 }
 
 void TriMesh::incremental_translate(const Vec3& dx) {
+  place_all();
+  deferred_ = false;
+  at_originals_ = false;
   for (Vec3& p : node_) p += dx;
   compute_positions_only();
 }
 
 void TriMesh::incremental_rotate(const Vec3& axis, const Vec3& point, double angle) {
+  place_all();
+  deferred_ = false;
+  at_originals_ = false;
   for (Vec3& p : node_) p = rotate_point(p, axis, point, angle);
   compute_geometry();
   orientation_is_orig_ = false;
 }
 
 void TriMesh::rebase() {
+  place_all();
+  deferred_ = false;
+  reference_to_nodes();
   node_orig_ = node_;
   orientation_is_orig_ = true;
+  at_originals_ = true;
+  compute_original_bounds();
+}
+
+void TriMesh::compute_original_bounds() {
+  box_orig_ = Box3{};
+  centroid_box_orig_ = Box3{};
+  orig_abs_max_ = 0.0;
+  if (n_ == 0) return;
+  box_orig_.lo = box_orig_.hi = node_orig_[0];
+  centroid_box_orig_.lo = centroid_box_orig_.hi =
+      (node_orig_[0] + node_orig_[1] + node_orig_[2]) / 3.0;
+  for (int t = 0; t < n_; ++t) {
+    const Vec3* p = &node_orig_[3 * static_cast<std::size_t>(t)];
+    const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
+    for (int d = 0; d < 3; ++d) {
+      for (int k = 0; k < 3; ++k) {
+        box_orig_.lo[d] = std::min(box_orig_.lo[d], p[k][d]);
+        box_orig_.hi[d] = std::max(box_orig_.hi[d], p[k][d]);
+        orig_abs_max_ = std::max(orig_abs_max_, std::abs(p[k][d]));
+      }
+      centroid_box_orig_.lo[d] = std::min(centroid_box_orig_.lo[d], c[d]);
+      centroid_box_orig_.hi[d] = std::max(centroid_box_orig_.hi[d], c[d]);
+    }
+  }
+}
+
+namespace {
+double abs_max(const Vec3& v) {
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
+}  // namespace
+
+Box3 TriMesh::centroid_bound() const {
+  if (!deferred_) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return Box3{{-inf, -inf, -inf}, {inf, inf, inf}};  // not known without the loop
+  }
+  // Each corner sum and the mean round by a few ulp of the largest coordinate: 1e-13 of it
+  // is ample (about 400 ulp).
+  const double e = 1e-13 * (orig_abs_max_ + abs_max(shift_)) + 1e-300;
+  const Vec3 pad{e, e, e};
+  return Box3{centroid_box_orig_.lo + shift_ - pad, centroid_box_orig_.hi + shift_ + pad};
+}
+
+void TriMesh::record_reference() {
+  if (at_originals_) {
+    reference_ = Reference::originals;
+    std::vector<Vec3>().swap(reference_nodes_);
+    return;
+  }
+  if (deferred_) {
+    reference_ = Reference::shift;
+    reference_shift_ = shift_;
+    std::vector<Vec3>().swap(reference_nodes_);
+    return;
+  }
+  reference_ = Reference::nodes;
+  reference_nodes_.assign(node_.begin(), node_.end());
+}
+
+void TriMesh::set_reference(std::vector<Vec3> nodes) {
+  reference_ = Reference::nodes;
+  reference_nodes_ = std::move(nodes);
+}
+
+bool TriMesh::has_reference() const {
+  return reference_ == Reference::shift || reference_ == Reference::originals ||
+         (reference_ == Reference::nodes && reference_nodes_.size() == node_.size());
+}
+
+const std::vector<Vec3>& TriMesh::reference_nodes() const {
+  if (reference_ == Reference::originals) reference_nodes_ = node_orig_;
+  if (reference_ == Reference::shift) {
+    // The nodes as they were placed when recorded: the same sums.
+    reference_nodes_.resize(node_orig_.size());
+    for (std::size_t s = 0; s < node_orig_.size(); ++s)
+      reference_nodes_[s] = node_orig_[s] + reference_shift_;
+  }
+  return reference_nodes_;
+}
+
+void TriMesh::reference_to_nodes() {
+  if (reference_ != Reference::shift && reference_ != Reference::originals) return;
+  reference_nodes();
+  reference_ = Reference::nodes;
+}
+
+bool TriMesh::moved_beyond(double limit) const {
+  if ((reference_ == Reference::shift || reference_ == Reference::originals) && deferred_) {
+    // Every corner moved by shift − reference up to the round-off of the two placements
+    // (a few ulp of the largest coordinate): decide from that unless it is too close to call.
+    // The originals are "shift 0" here: o − o and (o + 0) − o are the same lengths.
+    const Vec3 ref = reference_ == Reference::shift ? reference_shift_ : Vec3{};
+    const double moved = norm(shift_ - ref);
+    const double e = 1e-14 * (orig_abs_max_ + std::max(abs_max(shift_), abs_max(ref)) + moved);
+    if (moved + e <= limit) return false;
+    if (moved - e > limit) return true;
+  }
+  return max_displacement(reference_nodes()) > limit;
+}
+
+std::size_t TriMesh::memory_bytes() const {
+  const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return bytes(node_) + bytes(node_orig_) + bytes(node_vel_) + bytes(node_index_) +
+         bytes(edge_vec_) + bytes(edge_normal_) + bytes(edge_len_) + bytes(face_) +
+         bytes(centroid_) + bytes(placed_) + bytes(area_) + bytes(bound_radius_) +
+         bytes(file_index_) + bytes(coplanar_offset_) + bytes(coplanar_) +
+         bytes(reference_nodes_);
 }
 
 double TriMesh::max_displacement(std::span<const Vec3> reference) const {
+  place_all();
   double m2 = 0.0;
   const std::size_t n = std::min(reference.size(), node_.size());
   for (std::size_t s = 0; s < n; ++s) m2 = std::max(m2, norm2(node_[s] - reference[s]));

@@ -9,6 +9,13 @@
 //
 // Triangle ids are stable: 0..n-1 in file order (after healing removed bad triangles).
 // Corner k of triangle t is stored at index 3*t+k; edge k runs from corner k to corner k+1.
+//
+// Moving without touching every triangle (issue 22): a translation from the originals
+// (place_translated) only records the displacement; a triangle's corners, centroid and packed
+// corner 0 are placed (original + displacement, the same sum as an eager pass) when they are
+// first read in that placement, so a step costs in proportion to the triangles the contact
+// pass reads. A uniform velocity (translation, or none) is one vector, not one per corner. Both
+// give the same bits as storing every corner; whole-mesh readers (nodes()) place everything.
 
 #include <cstdint>
 #include <span>
@@ -65,13 +72,19 @@ class TriMesh {
 
   // ---- per corner (index 3*t+k) ----
   /// Current position of corner k of triangle t [m].
-  const Vec3& node(int t, int k) const { return node_[3 * t + k]; }
+  const Vec3& node(int t, int k) const {
+    place(t);
+    return node_[3 * t + k];
+  }
   /// Run-start (or last `rebase()`) position of corner k of triangle t [m].
   const Vec3& node_orig(int t, int k) const { return node_orig_[3 * t + k]; }
   /// Index of corner k of triangle t in the deduplicated node table (0..node_count()-1).
   int node_index(int t, int k) const { return node_index_[3 * t + k]; }
-  /// All current corner positions, 3 per triangle [m].
-  std::span<const Vec3> nodes() const { return node_; }
+  /// All current corner positions, 3 per triangle [m] (places every triangle).
+  std::span<const Vec3> nodes() const {
+    place_all();
+    return node_;
+  }
 
   // ---- per edge (index 3*t+k, edge k from corner k to corner k+1) ----
   /// Unit vector along edge k of triangle t.
@@ -87,7 +100,10 @@ class TriMesh {
   /// Area [m²].
   double area(int t) const { return area_[t]; }
   /// Centroid (mean of the corners) [m].
-  const Vec3& centroid(int t) const { return centroid_[t]; }
+  const Vec3& centroid(int t) const {
+    place(t);
+    return centroid_[t];
+  }
   /// Largest distance from the centroid to a corner [m].
   double bounding_radius(int t) const { return bound_radius_[t]; }
   /// In-plane gradients of barycentric weights 1 and 2: b1 = g1·(p−n0), b2 = g2·(p−n0) [1/m].
@@ -106,7 +122,10 @@ class TriMesh {
   bool edge_active(int t, int k) const { return (face_[t].active >> k) & 1u; }
   bool corner_active(int t, int k) const { return (face_[t].active >> (3 + k)) & 1u; }
   /// The packed per-triangle record used by closest_point().
-  const TriFace& face(int t) const { return face_[t]; }
+  const TriFace& face(int t) const {
+    place(t);
+    return face_[t];
+  }
 
   /// Triangles coplanar with t that share at least one node with it (t itself excluded),
   /// ascending ids. Lets the caller count a face contact once on a flat patch.
@@ -122,24 +141,38 @@ class TriMesh {
 
   /// Bounding box of the current nodes [m].
   const Box3& bounding_box() const { return box_; }
+  /// A box that holds every triangle's current centroid [m]: exact after an eager placement,
+  /// widened by a bound on the round-off of the deferred one (whose centroids are not formed).
+  /// For "is every centroid inside?" tests that need the exact loop only near the limit.
+  Box3 centroid_bound() const;
 
   // ---- nodal velocity (for the wall velocity at a contact) ----
   /// Velocity of corner k of triangle t [m/s].
-  const Vec3& node_velocity(int t, int k) const { return node_vel_[3 * t + k]; }
-  Vec3& node_velocity(int t, int k) { return node_vel_[3 * t + k]; }
-  std::span<Vec3> node_velocities() { return node_vel_; }
+  const Vec3& node_velocity(int t, int k) const {
+    return uniform_velocity_ ? velocity_ : node_vel_[3 * t + k];
+  }
+  Vec3& node_velocity(int t, int k) {
+    per_corner_velocities();
+    return node_vel_[3 * t + k];
+  }
+  std::span<Vec3> node_velocities() {
+    per_corner_velocities();
+    return node_vel_;
+  }
   void zero_velocities();
   /// Adds a rigid-body velocity field v(x) = v + ω × (x − centre) to every corner
-  /// (v [m/s], ω [rad/s], centre [m]).
+  /// (v [m/s], ω [rad/s], centre [m]). With ω = 0 on a uniform field: one vector, O(1).
   void add_rigid_velocity(const Vec3& v, const Vec3& omega, const Vec3& centre);
   /// Wall velocity at barycentric weights `bary` on triangle t [m/s].
   Vec3 velocity_at(int t, const double bary[3]) const {
+    if (uniform_velocity_) return bary[0] * velocity_ + bary[1] * velocity_ + bary[2] * velocity_;
     const Vec3* v = &node_vel_[3 * t];
     return bary[0] * v[0] + bary[1] * v[1] + bary[2] * v[2];
   }
 
   // ---- motion ----
-  /// Nodes = originals + total displacement [m]. Orientation data unchanged.
+  /// Nodes = originals + total displacement [m]. Orientation data unchanged. O(1) when the
+  /// orientation is the originals' (deferred placement, see the file comment).
   void place_translated(const Vec3& total_displacement);
   /// Nodes = originals rotated by `angle_rad` [rad] about the axis through `point_on_axis`
   /// [m] along `unit_axis` (right-hand rule). Recomputes all derived data.
@@ -154,9 +187,36 @@ class TriMesh {
   /// Largest |node − reference| [m] over all corners; `reference` as returned by nodes().
   double max_displacement(std::span<const Vec3> reference) const;
 
+  // ---- the neighbour-build reference (for the rebuild trigger of a moving mesh) ----
+  /// Records the current placement as the reference: the displacement alone when deferred,
+  /// else a copy of the nodes.
+  void record_reference();
+  /// The reference as explicit nodes (from a restart file).
+  void set_reference(std::vector<Vec3> nodes);
+  /// Whether a reference for this mesh's nodes is recorded.
+  bool has_reference() const;
+  /// The reference nodes, 3 per triangle [m] (formed from the displacement when needed).
+  const std::vector<Vec3>& reference_nodes() const;
+  /// max_displacement(reference_nodes()) > limit [m], the same decision; O(1) for a deferred
+  /// placement unless the displacement is within round-off of the limit.
+  bool moved_beyond(double limit) const;
+  /// Bytes held by this mesh's arrays.
+  std::size_t memory_bytes() const;
+
  private:
   void compute_geometry();        // everything derived from node_
   void compute_positions_only();  // centroid, box: after a pure translation
+  void compute_original_bounds();  // box and centroid box of the originals, largest |coordinate|
+  // Deferred placement: triangle t is current when placed_[t] == epoch_.
+  void place(int t) const {
+    if (placed_[static_cast<std::size_t>(t)] != epoch_) [[unlikely]]
+      place_one(t);
+  }
+  void place_one(int t) const;
+  void place_all() const;
+  void per_corner_velocities();  // leaves the uniform-velocity form (same values per corner)
+  void reference_to_nodes();      // before the originals change: a displacement reference
+                                  // becomes explicit nodes
   void build_topology();          // node table, active flags, coplanar lists
 
   int n_ = 0;
@@ -166,12 +226,28 @@ class TriMesh {
   double precision_ = default_precision;
   double curvature_cos_ = default_curvature_cos;
 
-  std::vector<Vec3> node_, node_orig_, node_vel_;
+  // node_, centroid_ and face_[t].n0 are a cache of "originals + shift_" in a deferred
+  // placement, filled per triangle by the const readers: hence mutable.
+  mutable std::vector<Vec3> node_;
+  std::vector<Vec3> node_orig_, node_vel_;
   std::vector<int> node_index_;
   std::vector<Vec3> edge_vec_, edge_normal_;
   std::vector<double> edge_len_;
-  std::vector<TriFace> face_;
-  std::vector<Vec3> centroid_;
+  mutable std::vector<TriFace> face_;
+  mutable std::vector<Vec3> centroid_;
+  mutable std::vector<std::uint32_t> placed_;
+  std::uint32_t epoch_ = 0;
+  bool deferred_ = false;  // node_ may lag: current = node_orig_ + shift_
+  Vec3 shift_;             // [m]
+  Box3 box_orig_, centroid_box_orig_;  // of the originals [m]
+  double orig_abs_max_ = 0;            // largest |coordinate| of the originals [m]
+  bool uniform_velocity_ = true;       // every corner moves with velocity_ (node_vel_ unused)
+  Vec3 velocity_;                      // [m/s]
+  bool at_originals_ = true;  // node_ is node_orig_ (not moved since construction or rebase)
+  // The build reference: the originals, originals + reference_shift_, or explicit nodes.
+  enum class Reference { none, originals, shift, nodes } reference_ = Reference::none;
+  Vec3 reference_shift_;                          // [m]
+  mutable std::vector<Vec3> reference_nodes_;     // [m], formed on demand from the shift
   std::vector<double> area_, bound_radius_;
   std::vector<int> file_index_;
   std::vector<int> coplanar_offset_, coplanar_;
