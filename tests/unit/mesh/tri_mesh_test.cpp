@@ -224,3 +224,93 @@ TEST_CASE("nodal velocity: rigid field and barycentric interpolation") {
   m.zero_velocities();
   CHECK(m.node_velocity(0, 1) == Vec3{});
 }
+
+namespace {
+// Corners with round-off in every sum: a 12 × 7 grid, shifted off the origin.
+TriMesh odd_grid() {
+  std::vector<Vec3> corners = mt::grid_corners(12, 7, 0.0123456789, 0.0407);
+  for (Vec3& c : corners) c += Vec3{-0.0491, -0.0377, 0.0};
+  return TriMesh(std::move(corners));
+}
+}  // namespace
+
+TEST_CASE("deferred translation: the same bits as placing every corner") {
+  TriMesh m = odd_grid();
+  const Vec3 d1{1e-5, -3.3e-6, -2.7e-4}, d2{-7.1e-6, 2.2e-5, -1.93e-3};
+  m.place_translated(d1);
+  (void)m.face(3);  // one triangle placed at d1, the others still at the originals
+  m.place_translated(d2);
+  Vec3 lo = m.node_orig(0, 0) + d2, hi = lo;
+  for (int t = 0; t < m.size(); ++t) {
+    Vec3 n[3];
+    for (int k = 0; k < 3; ++k) {
+      n[k] = m.node_orig(t, k) + d2;
+      CHECK(m.node(t, k) == n[k]);
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::min(lo[d], n[k][d]);
+        hi[d] = std::max(hi[d], n[k][d]);
+      }
+    }
+    CHECK(m.face(t).n0 == n[0]);
+    CHECK(m.centroid(t) == (n[0] + n[1] + n[2]) / 3.0);
+  }
+  CHECK(m.bounding_box().lo == lo);
+  CHECK(m.bounding_box().hi == hi);
+  const servodem::mesh::Box3 c = m.centroid_bound();
+  for (int t = 0; t < m.size(); ++t)
+    for (int d = 0; d < 3; ++d) {
+      CHECK(c.lo[d] <= m.centroid(t)[d]);
+      CHECK(m.centroid(t)[d] <= c.hi[d]);
+    }
+}
+
+TEST_CASE("deferred translation: the rebuild trigger decides as the corner loop does") {
+  TriMesh m = odd_grid();
+  CHECK_FALSE(m.has_reference());
+  m.record_reference();  // at the originals
+  REQUIRE(m.has_reference());
+  CHECK(m.reference_nodes().size() == 3 * static_cast<std::size_t>(m.size()));
+  for (int step = 1; step <= 40; ++step) {
+    m.place_translated({0.0, 0.0, -1e-5 * step});
+    const double moved = m.max_displacement(m.reference_nodes());
+    // Limits on both sides of the true largest displacement, and the value itself (the close
+    // call, which needs the loop).
+    for (const double limit : {0.5 * moved, moved, std::nextafter(moved, 0.0),
+                               std::nextafter(moved, 1.0), 2.0 * moved, 1.7e-4})
+      CHECK(m.moved_beyond(limit) == (moved > limit));
+    if (step == 17) m.record_reference();  // a displacement reference from here on
+  }
+  // A reference taken before rebase() stays the nodes it was.
+  const std::vector<Vec3> before = m.reference_nodes();
+  m.rebase();
+  CHECK(m.reference_nodes() == before);
+}
+
+TEST_CASE("uniform wall velocity: the bits of the per-corner field, zeros included") {
+  TriMesh m = odd_grid();
+  const Vec3 v1{0.25, -0.0, 0.0}, v2{-1e-3, 0.0, -0.0};
+  const Vec3 omega{0.0, -0.0, 0.0}, centre{0.01, -0.02, 0.03};
+  m.zero_velocities();
+  m.add_rigid_velocity(v1, omega, centre);
+  m.add_rigid_velocity(v2, omega, centre);
+  const double bary[3] = {0.3, 0.45, 0.25};
+  for (int t = 0; t < m.size(); ++t) {
+    Vec3 e[3];
+    for (int k = 0; k < 3; ++k) {
+      e[k] = Vec3{};
+      e[k] += v1 + cross(omega, m.node(t, k) - centre);
+      e[k] += v2 + cross(omega, m.node(t, k) - centre);
+      const Vec3 got = m.node_velocity(t, k);
+      for (int d = 0; d < 3; ++d) {
+        CHECK(got[d] == e[k][d]);
+        CHECK(std::signbit(got[d]) == std::signbit(e[k][d]));
+      }
+    }
+    const Vec3 want = bary[0] * e[0] + bary[1] * e[1] + bary[2] * e[2];
+    CHECK(m.velocity_at(t, bary) == want);
+  }
+  // A rotation needs the corners: the field becomes per corner, with the same values so far.
+  m.add_rigid_velocity(Vec3{}, {0.0, 0.0, 2.0}, centre);
+  CHECK(m.node_velocity(0, 1) ==
+        Vec3{} + (v1 + Vec3{}) + (v2 + Vec3{}) + cross(Vec3{0, 0, 2}, m.node(0, 1) - centre));
+}
