@@ -107,7 +107,6 @@ TriMesh::TriMesh(std::vector<Vec3> corners, double precision, double curvature_c
   edge_normal_.resize(n3);
   edge_len_.resize(n3);
   face_.resize(n_);
-  centroid_.resize(n_);
   area_.resize(n_);
   bound_radius_.resize(n_);
   compute_geometry();
@@ -146,7 +145,8 @@ void TriMesh::compute_geometry() {
   compute_positions_only();
   for (int t = 0; t < n_; ++t) {
     double rb2 = 0.0;
-    for (int k = 0; k < 3; ++k) rb2 = std::max(rb2, norm2(node_[3 * t + k] - centroid_[t]));
+    const Vec3 c = (node_[3 * t] + node_[3 * t + 1] + node_[3 * t + 2]) / 3.0;
+    for (int k = 0; k < 3; ++k) rb2 = std::max(rb2, norm2(node_[3 * t + k] - c));
     bound_radius_[t] = std::sqrt(rb2);
     face_[t].eps = precision_ / (2.0 * bound_radius_[t]);
   }
@@ -162,10 +162,7 @@ void TriMesh::compute_positions_only() {
     box_.lo = {std::min(box_.lo.x, p.x), std::min(box_.lo.y, p.y), std::min(box_.lo.z, p.z)};
     box_.hi = {std::max(box_.hi.x, p.x), std::max(box_.hi.y, p.y), std::max(box_.hi.z, p.z)};
   }
-  for (int t = 0; t < n_; ++t) {
-    centroid_[t] = (node_[3 * t] + node_[3 * t + 1] + node_[3 * t + 2]) / 3.0;
-    face_[t].n0 = node_[3 * t];
-  }
+  for (int t = 0; t < n_; ++t) face_[t].n0 = node_[3 * t];
 }
 
 void TriMesh::build_topology() {
@@ -301,6 +298,7 @@ void TriMesh::build_topology() {
     coplanar_.insert(coplanar_.end(), cand.begin(), cand.end());
     coplanar_offset_[t + 1] = static_cast<int>(coplanar_.size());
   }
+  coplanar_.shrink_to_fit();  // grown by insertion: up to twice its size
 }
 
 bool TriMesh::are_coplanar_neighbours(int a, int b) const {
@@ -336,7 +334,6 @@ void TriMesh::add_rigid_velocity(const Vec3& v, const Vec3& omega, const Vec3& c
 void TriMesh::place_one(int t) const {
   const std::size_t b = 3 * static_cast<std::size_t>(t);
   for (std::size_t k = 0; k < 3; ++k) node_[b + k] = node_orig_[b + k] + shift_;
-  centroid_[t] = (node_[b] + node_[b + 1] + node_[b + 2]) / 3.0;
   face_[t].n0 = node_[b];
   placed_[static_cast<std::size_t>(t)] = epoch_;
 }
@@ -508,7 +505,7 @@ std::size_t TriMesh::memory_bytes() const {
   const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(node_) + bytes(node_orig_) + bytes(node_vel_) + bytes(node_index_) +
          bytes(edge_vec_) + bytes(edge_normal_) + bytes(edge_len_) + bytes(face_) +
-         bytes(centroid_) + bytes(placed_) + bytes(area_) + bytes(bound_radius_) +
+         bytes(placed_) + bytes(area_) + bytes(bound_radius_) +
          bytes(file_index_) + bytes(coplanar_offset_) + bytes(coplanar_) +
          bytes(reference_nodes_);
 }

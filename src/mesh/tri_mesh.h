@@ -11,7 +11,7 @@
 // Corner k of triangle t is stored at index 3*t+k; edge k runs from corner k to corner k+1.
 //
 // Moving without touching every triangle (issue 22): a translation from the originals
-// (place_translated) only records the displacement; a triangle's corners, centroid and packed
+// (place_translated) only records the displacement; a triangle's corners and packed
 // corner 0 are placed (original + displacement, the same sum as an eager pass) when they are
 // first read in that placement, so a step costs in proportion to the triangles the contact
 // pass reads. A uniform velocity (translation, or none) is one vector, not one per corner. Both
@@ -99,11 +99,8 @@ class TriMesh {
   const Vec3& normal(int t) const { return face_[t].normal; }
   /// Area [m²].
   double area(int t) const { return area_[t]; }
-  /// Centroid (mean of the corners) [m].
-  const Vec3& centroid(int t) const {
-    place(t);
-    return centroid_[t];
-  }
+  /// Centroid (mean of the corners) [m]; formed when asked (not stored: 24 bytes a triangle).
+  Vec3 centroid(int t) const { return (node(t, 0) + node(t, 1) + node(t, 2)) / 3.0; }
   /// Largest distance from the centroid to a corner [m].
   double bounding_radius(int t) const { return bound_radius_[t]; }
   /// In-plane gradients of barycentric weights 1 and 2: b1 = g1·(p−n0), b2 = g2·(p−n0) [1/m].
@@ -226,7 +223,7 @@ class TriMesh {
   double precision_ = default_precision;
   double curvature_cos_ = default_curvature_cos;
 
-  // node_, centroid_ and face_[t].n0 are a cache of "originals + shift_" in a deferred
+  // node_ and face_[t].n0 are a cache of "originals + shift_" in a deferred
   // placement, filled per triangle by the const readers: hence mutable.
   mutable std::vector<Vec3> node_;
   std::vector<Vec3> node_orig_, node_vel_;
@@ -234,7 +231,6 @@ class TriMesh {
   std::vector<Vec3> edge_vec_, edge_normal_;
   std::vector<double> edge_len_;
   mutable std::vector<TriFace> face_;
-  mutable std::vector<Vec3> centroid_;
   mutable std::vector<std::uint32_t> placed_;
   std::uint32_t epoch_ = 0;
   bool deferred_ = false;  // node_ may lag: current = node_orig_ + shift_

@@ -5,6 +5,8 @@
 //   build/release/tests/bench/dem_bench --repeat 5 --scene servo_plate
 //   build/release/tests/bench/dem_bench --scene beds --sizes 10000,100000,1000000 --steps 200
 //   build/release/tests/bench/dem_bench --vs-liggghts --repeat 5 --scene servo_plate
+//   build/release/tests/bench/dem_bench --repeat 5 --scene servo_plate_400
+//   build/release/tests/bench/dem_bench --scene servo_fine --triangles 2000000 --repeat 1
 //
 // Scenes:
 //  - servo_plate: tests/data/scenes/servo_plate (2500 spheres, hertz + history, five primitive
