@@ -282,6 +282,7 @@ MeshSurface::MeshSurface(FixArgs& a, MeshParams mesh_params, StressParams stress
   }
   reference_point_ = stress_.has_reference_point ? stress_.reference_point : Vec3{};
   if (stress_.stress) triangle_force_.assign(static_cast<std::size_t>(mesh_.size()), Vec3{});
+  track_forced_ = mesh_.size() > 256;
   mesh_.zero_velocities();
   if (params_.has_surface_vel) mesh_.add_rigid_velocity(params_.surface_vel, Vec3{}, Vec3{});
   if (params_.has_surface_ang_vel)
@@ -312,7 +313,7 @@ void MeshSurface::clear_accumulators() {
   contacts_ = 0;
   in_reach_ = 0;
   // Only the triangles that were given a force: a large mesh costs nothing per step here.
-  if (forced_all_) {
+  if (forced_all_ || !track_forced_) {
     for (auto& f : triangle_force_) f = Vec3{};
     forced_all_ = false;
   } else {

@@ -91,7 +91,7 @@ class MeshSurface : public core::Fix {
     total_torque_ += cross(contact_point - reference_point_, on_wall);
     if (!triangle_force_.empty()) {
       triangle_force_[static_cast<std::size_t>(tri)] += on_wall;
-      forced_.push_back(tri);  // cleared at the next step, this entry alone
+      if (track_forced_) forced_.push_back(tri);  // cleared next step, this entry alone
     }
     double weight = 1.0;
     if (projection_ != MotionProjection::none) {
@@ -186,6 +186,7 @@ class MeshSurface : public core::Fix {
   // may be set (restored from a restart), clear them all.
   std::vector<int> forced_;
   bool forced_all_ = true;
+  bool track_forced_ = false;  // large meshes only: a small one is cleared whole, cheaper
   double stiffness_sum_ = 0, damping_sum_ = 0;
   MotionProjection projection_ = MotionProjection::none;
   Vec3 projection_axis_, projection_centre_;

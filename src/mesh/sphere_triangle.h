@@ -36,6 +36,8 @@ inline bool finish_point(const Vec3& closest, const Vec3& centre, double radius,
   return d2 <= reach * reach;
 }
 
+// The helpers read corners with placed_node(): their callers read face(t) first, which places
+// the triangle (see TriMesh's deferred translation).
 inline bool corner_contact(const TriMesh& m, int t, int k, const Vec3& centre, double radius,
                            double reach, TriangleContact& out) {
   out.feature = feature_corner;
@@ -46,7 +48,7 @@ inline bool corner_contact(const TriMesh& m, int t, int k, const Vec3& centre, d
   }
   out.bary[0] = out.bary[1] = out.bary[2] = 0.0;
   out.bary[k] = 1.0;
-  return finish_point(m.node(t, k), centre, radius, reach, out);
+  return finish_point(m.placed_node(t, k), centre, radius, reach, out);
 }
 
 // Point on edge k at distance u [m] from its start node (0 ≤ u ≤ length).
@@ -65,7 +67,7 @@ inline bool edge_point_contact(const TriMesh& m, int t, int k, double u, const V
   out.bary[k] = 1.0 - f;
   out.bary[k1] = f;
   out.bary[3 - k - k1] = 0.0;
-  return finish_point(m.node(t, k) + u * m.edge_vec(t, k), centre, radius, reach, out);
+  return finish_point(m.placed_node(t, k) + u * m.edge_vec(t, k), centre, radius, reach, out);
 }
 
 // The projection falls outside edge k only: project onto edge k, clamping to its end nodes.
@@ -80,7 +82,7 @@ inline bool edge_contact(const TriMesh& m, int t, int k, const Vec3& centre, dou
     out.distance = no_contact_distance;
     return false;
   }
-  const double u = dot(centre - m.node(t, k), m.edge_vec(t, k));
+  const double u = dot(centre - m.placed_node(t, k), m.edge_vec(t, k));
   if (u < -edge_end_tolerance) return corner_contact(m, t, k, centre, radius, reach, out);
   if (u > m.edge_len(t, k) + edge_end_tolerance)
     return corner_contact(m, t, k1, centre, radius, reach, out);
@@ -99,7 +101,7 @@ inline bool corner_region(const TriMesh& m, int t, int k, const Vec3& centre, do
     return false;
   }
   if (m.obtuse_corner(t) == k) {
-    const Vec3 r = centre - m.node(t, k);
+    const Vec3 r = centre - m.placed_node(t, k);
     const double u = dot(r, m.edge_vec(t, k));       // along edge k, away from corner k
     const double w = -dot(r, m.edge_vec(t, kprev));  // along edge kprev, away from corner k
     if (u > edge_end_tolerance || w > edge_end_tolerance) {
@@ -170,7 +172,7 @@ inline double distance2_to_triangle(const TriMesh& m, int tri, const Vec3& p) {
   // The closest point lies on the boundary: the nearest of the three edges.
   double best = HUGE_VAL;
   for (int k = 0; k < 3; ++k) {
-    const Vec3 q = p - m.node(tri, k);
+    const Vec3 q = p - m.placed_node(tri, k);
     const double len = m.edge_len(tri, k);
     double u = dot(q, m.edge_vec(tri, k));
     u = u < 0.0 ? 0.0 : (u > len ? len : u);
@@ -190,7 +192,7 @@ inline bool near_triangle(const TriMesh& m, int tri, const Vec3& centre, double 
   const TriFace& f = m.face(tri);
   if (std::abs(dot(centre - f.n0, f.normal)) > reach) return false;
   for (int k = 0; k < 3; ++k)
-    if (dot(centre - m.node(tri, k), m.edge_normal(tri, k)) > reach) return false;
+    if (dot(centre - m.placed_node(tri, k), m.edge_normal(tri, k)) > reach) return false;
   const double wide = reach * (1.0 + 1e-12) + 2.0 * m.precision();
   return distance2_to_triangle(m, tri, centre) <= wide * wide;
 }

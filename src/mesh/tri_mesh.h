@@ -80,6 +80,9 @@ class TriMesh {
   const Vec3& node_orig(int t, int k) const { return node_orig_[3 * t + k]; }
   /// Index of corner k of triangle t in the deduplicated node table (0..node_count()-1).
   int node_index(int t, int k) const { return node_index_[3 * t + k]; }
+  /// node(t, k) for a triangle already read through face(t) or node() in this placement (the
+  /// contact kernels: face(t) first, then the corners without checking again).
+  const Vec3& placed_node(int t, int k) const { return node_[3 * t + k]; }
   /// All current corner positions, 3 per triangle [m] (places every triangle).
   std::span<const Vec3> nodes() const {
     place_all();
