@@ -165,7 +165,9 @@ class MeshSurface : public core::Fix {
   const std::vector<Vec3>* build_reference() const override {
     return moving() ? &mesh_.reference_nodes() : nullptr;
   }
-  void set_build_reference(std::vector<Vec3> nodes) override { mesh_.set_reference(std::move(nodes)); }
+  void set_build_reference(std::vector<Vec3> nodes) override {
+    mesh_.set_reference(std::move(nodes));
+  }
   std::int64_t mesh_triangles() const override { return mesh_.size(); }
   /// Bytes held by the mesh and this fix's per-triangle arrays.
   std::size_t mesh_memory_bytes() const override {

@@ -548,8 +548,7 @@ void MeshSurfaceStressServo::read_restart(core::StateReader& in, int version) {
   else
     mesh_.place_rotated(state_.axis, state_.centre, state_.angle);
   reference_point_ = state_.centre;
-  if (s.triangle_forces.size() == triangle_force_.size())
-  {
+  if (s.triangle_forces.size() == triangle_force_.size()) {
     triangle_force_ = std::move(s.triangle_forces);
     forced_all_ = true;
   }

@@ -272,8 +272,7 @@ void Thermo::run_end(core::Simulation& sim) {
   if (triangles > 0)
     out += fmt::format("Mesh memory = {:.4g} MB ({:.0f} bytes per triangle, {} triangles)\n",
                        static_cast<double>(mesh_bytes) / (1024.0 * 1024.0),
-                       static_cast<double>(mesh_bytes) / static_cast<double>(triangles),
-                       triangles);
+                       static_cast<double>(mesh_bytes) / static_cast<double>(triangles), triangles);
   if (sim.lost_particles > 0) out += fmt::format("Lost particles = {}\n", sim.lost_particles);
   out += '\n';
   sim.console.to_both(out);

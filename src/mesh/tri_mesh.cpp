@@ -427,9 +427,7 @@ void TriMesh::compute_original_bounds() {
 }
 
 namespace {
-double abs_max(const Vec3& v) {
-  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-}
+double abs_max(const Vec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 }  // namespace
 
 Box3 TriMesh::centroid_bound() const {
@@ -504,10 +502,9 @@ bool TriMesh::moved_beyond(double limit) const {
 std::size_t TriMesh::memory_bytes() const {
   const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(node_) + bytes(node_orig_) + bytes(node_vel_) + bytes(node_index_) +
-         bytes(edge_vec_) + bytes(edge_normal_) + bytes(edge_len_) + bytes(face_) +
-         bytes(placed_) + bytes(area_) + bytes(bound_radius_) +
-         bytes(file_index_) + bytes(coplanar_offset_) + bytes(coplanar_) +
-         bytes(reference_nodes_);
+         bytes(edge_vec_) + bytes(edge_normal_) + bytes(edge_len_) + bytes(face_) + bytes(placed_) +
+         bytes(area_) + bytes(bound_radius_) + bytes(file_index_) + bytes(coplanar_offset_) +
+         bytes(coplanar_) + bytes(reference_nodes_);
 }
 
 double TriMesh::max_displacement(std::span<const Vec3> reference) const {

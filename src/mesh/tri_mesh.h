@@ -204,8 +204,8 @@ class TriMesh {
   std::size_t memory_bytes() const;
 
  private:
-  void compute_geometry();        // everything derived from node_
-  void compute_positions_only();  // centroid, box: after a pure translation
+  void compute_geometry();         // everything derived from node_
+  void compute_positions_only();   // centroid, box: after a pure translation
   void compute_original_bounds();  // box and centroid box of the originals, largest |coordinate|
   // Deferred placement: triangle t is current when placed_[t] == epoch_.
   void place(int t) const {
@@ -215,9 +215,9 @@ class TriMesh {
   void place_one(int t) const;
   void place_all() const;
   void per_corner_velocities();  // leaves the uniform-velocity form (same values per corner)
-  void reference_to_nodes();      // before the originals change: a displacement reference
-                                  // becomes explicit nodes
-  void build_topology();          // node table, active flags, coplanar lists
+  void reference_to_nodes();     // before the originals change: a displacement reference
+                                 // becomes explicit nodes
+  void build_topology();         // node table, active flags, coplanar lists
 
   int n_ = 0;
   int n_nodes_ = 0;
@@ -236,8 +236,8 @@ class TriMesh {
   mutable std::vector<TriFace> face_;
   mutable std::vector<std::uint32_t> placed_;
   std::uint32_t epoch_ = 0;
-  bool deferred_ = false;  // node_ may lag: current = node_orig_ + shift_
-  Vec3 shift_;             // [m]
+  bool deferred_ = false;              // node_ may lag: current = node_orig_ + shift_
+  Vec3 shift_;                         // [m]
   Box3 box_orig_, centroid_box_orig_;  // of the originals [m]
   double orig_abs_max_ = 0;            // largest |coordinate| of the originals [m]
   bool uniform_velocity_ = true;       // every corner moves with velocity_ (node_vel_ unused)
@@ -245,8 +245,8 @@ class TriMesh {
   bool at_originals_ = true;  // node_ is node_orig_ (not moved since construction or rebase)
   // The build reference: the originals, originals + reference_shift_, or explicit nodes.
   enum class Reference { none, originals, shift, nodes } reference_ = Reference::none;
-  Vec3 reference_shift_;                          // [m]
-  mutable std::vector<Vec3> reference_nodes_;     // [m], formed on demand from the shift
+  Vec3 reference_shift_;                       // [m]
+  mutable std::vector<Vec3> reference_nodes_;  // [m], formed on demand from the shift
   std::vector<double> area_, bound_radius_;
   std::vector<int> file_index_;
   std::vector<int> coplanar_offset_, coplanar_;

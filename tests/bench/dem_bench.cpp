@@ -17,8 +17,9 @@
 //    servo_plate's.
 //  - servo_fine: the servo_plate bed under a finely triangulated plate (--triangles, default
 //    2 000 000, a binary STL of the same 0.098 m square written here), started 0.23 mm above the
-//    bed top (0.03287 m) so it touches within the run; 200 steps (--steps overrides). The scene of the moving
-//    mesh cost and of the mesh memory per triangle ("Mesh memory" line of the run summary).
+//    bed top (0.03287 m) so it touches within the run; 200 steps (--steps overrides). The scene of
+//    the moving mesh cost and of the mesh memory per triangle ("Mesh memory" line of the run
+//    summary).
 //  - bed_N: N spheres (r 2.5 mm, E 5 MPa, hertz + history, μ 0.5, e 0.4) in a simple cubic
 //    packing at 0.999 of the diameter (six contacts each) in a box with five walls, settling
 //    under gravity. Steps per size = steps-budget / N (at least 100), or --steps for every size
@@ -133,8 +134,8 @@ Figures parse(const std::string& log) {
       f.contacts = b;
     } else if (std::sscanf(line.c_str(), "Cost = %lf ns per particle-step", &a) == 1) {
       f.ns_per_ps = a;
-    } else if (std::sscanf(line.c_str(), "Mesh memory = %lf MB (%lf bytes per triangle)", &a,
-                           &b) == 2) {
+    } else if (std::sscanf(line.c_str(), "Mesh memory = %lf MB (%lf bytes per triangle)", &a, &b) ==
+               2) {
       f.mesh_mb = a;
       f.bytes_per_triangle = b;
     } else if (std::sscanf(line.c_str(), "Peak memory = %lf MB (%lf bytes per particle)", &a, &b) ==
@@ -224,9 +225,8 @@ bool write_servo_cut(const fs::path& from, const fs::path& to, std::size_t keep)
     w >> id >> type >> d >> rho >> x >> y >> z;
     order.push_back({z, id, k});
   }
-  std::sort(order.begin(), order.end(), [](const Atom& a, const Atom& b) {
-    return a.z != b.z ? a.z < b.z : a.id < b.id;
-  });
+  std::sort(order.begin(), order.end(),
+            [](const Atom& a, const Atom& b) { return a.z != b.z ? a.z < b.z : a.id < b.id; });
   std::vector<bool> kept(atoms.size(), false);
   std::vector<long long> ids;
   for (std::size_t k = 0; k < keep; ++k) {
@@ -344,9 +344,9 @@ int main(int argc, char** argv) {
                 "wall [s]", "ns/(p*step)", "rebuilds", "contacts", "peak [MB]", "B/particle",
                 "B/triangle");
   const auto row = [](const std::string& name, const Figures& f) {
-    std::printf("%-15s %9lld %8lld %10.3f %12.1f %9lld %10.2f %10.1f %10.0f %10.0f\n",
-                name.c_str(), f.atoms, f.steps, f.wall_s, f.ns_per_ps, f.builds, f.contacts,
-                f.peak_mb, f.bytes_per_particle, f.bytes_per_triangle);
+    std::printf("%-15s %9lld %8lld %10.3f %12.1f %9lld %10.2f %10.1f %10.0f %10.0f\n", name.c_str(),
+                f.atoms, f.steps, f.wall_s, f.ns_per_ps, f.builds, f.contacts, f.peak_mb,
+                f.bytes_per_particle, f.bytes_per_triangle);
     std::fflush(stdout);
   };
   // One scene: `repeat` runs (median row), or `repeat` pairs against liggghts.
@@ -388,7 +388,8 @@ int main(int argc, char** argv) {
   if (only == "servo_fine" && fs::exists(shared)) {
     // Not in the default set: 2 M triangles take ~100 MB of STL and seconds to load.
     const fs::path dir = servo_dir("servo_fine");
-    const long long n = std::max(1LL, std::llround(std::sqrt(0.5 * static_cast<double>(triangles))));
+    const long long n =
+        std::max(1LL, std::llround(std::sqrt(0.5 * static_cast<double>(triangles))));
     const double z = static_cast<double>(static_cast<float>(0.0331));  // 0.23 mm above the bed
     write_fine_plate(dir / "fine_plate.stl", n, z);
     std::ifstream in(dir / "in.servo_plate");
@@ -404,8 +405,8 @@ int main(int argc, char** argv) {
     }
     out.close();
     const std::string steps = std::to_string(fixed_steps > 0 ? fixed_steps : 200);
-    std::ofstream(dir / "in.bench") << "variable nservo index " << steps
-                                    << "\ninclude in.servo_fine\n";
+    std::ofstream(dir / "in.bench")
+        << "variable nservo index " << steps << "\ninclude in.servo_fine\n";
     if (!bench("servo_fine", dir, "in.bench")) return failed("servo_fine");
   }
   if (only.empty() || only == "beds") {
