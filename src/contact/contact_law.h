@@ -32,6 +32,9 @@ struct ContactLaw {
   /// Doubles of history per contact; 0 ⇒ evaluate() accepts history == nullptr.
   static constexpr int history_size = tangential_history_size(T) + rolling_history_size(R);
   static constexpr int rolling_offset = rolling_history_offset(T);
+  /// Whether the law can make a torque: without a tangential force and rolling friction the
+  /// torques stay +0, and callers need not add them (the same bits: +0 + +0 is +0).
+  static constexpr bool makes_torque = T != TangentialModel::off || R != RollingModel::off;
 
   /// Evaluates one touching contact (δn > 0). `settings` supplies the on/off settings (its
   /// model fields must match the template parameters), `dt` the time step [s], `history` the

@@ -321,7 +321,7 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
     const contact::PairCoeffs& c = coeffs[(p.type[i] - 1) * ntypes + (wall_type - 1)];
     Law::evaluate(settings, c, g, dt, hist, update_history, res);
     p.f[i] += res.force_i;
-    p.torque[i] += res.torque_i;
+    if constexpr (Law::makes_torque) p.torque[i] += res.torque_i;
   }
   touching_ = touching;
 }
@@ -444,7 +444,7 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
                                 double* hist, contact::ContactResult& res) {
                               Law::evaluate(params_.settings, c, g, dt, hist, update_history, res);
                               p.f[i] += res.force_i;
-                              p.torque[i] += res.torque_i;
+                              if constexpr (Law::makes_torque) p.torque[i] += res.torque_i;
                               if (ms.stress_enabled() && (p.mask[i] & ms.groupbit))
                                 ms.add_contact(tri, res.force_i, point, res.kn, res.gamma_n);
                             });

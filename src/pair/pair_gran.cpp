@@ -69,20 +69,25 @@ struct TouchingBlock {
 };
 
 /// Adds lane L's force and torques to the two particles (the force on j is -force_i).
-template <int L>
+/// Torque: false when the law makes none (the torques would add +0).
+template <int L, bool Torque>
 SERVODEM_FORCE_INLINE void add_lane(Vec3* __restrict f, Vec3* __restrict torque, std::uint32_t i,
                                     std::uint32_t j, const Vec3x2& force, const Vec3x2& torque_i,
                                     const Vec3x2& torque_j) {
   if constexpr (L == 0) {
     f[i] += force.lane0();
     f[j] -= force.lane0();
-    torque[i] += torque_i.lane0();
-    torque[j] += torque_j.lane0();
+    if constexpr (Torque) {
+      torque[i] += torque_i.lane0();
+      torque[j] += torque_j.lane0();
+    }
   } else {
     f[i] += force.lane1();
     f[j] -= force.lane1();
-    torque[i] += torque_i.lane1();
-    torque[j] += torque_j.lane1();
+    if constexpr (Torque) {
+      torque[i] += torque_i.lane1();
+      torque[j] += torque_j.lane1();
+    }
   }
 }
 
@@ -190,10 +195,10 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
       contact::BasicContactResult<Pd2> r;
       Law::evaluate(local_settings, pc, g, dt, h, update_history, r);
       // Lane 0 first: list order. Lane 1 of an odd block's last pair is padding.
-      add_lane<0>(f, torque, i0, j0, r.force_i, r.torque_i, r.torque_j);
+      add_lane<0, Law::makes_torque>(f, torque, i0, j0, r.force_i, r.torque_i, r.torque_j);
       if (Extras && virial) tally_virial(virial, i0, j0, d.lane0(), r.force_i.lane0());
       if (b + 1 == count) break;
-      add_lane<1>(f, torque, i1, j1, r.force_i, r.torque_i, r.torque_j);
+      add_lane<1, Law::makes_torque>(f, torque, i1, j1, r.force_i, r.torque_i, r.torque_j);
       if (Extras && virial) tally_virial(virial, i1, j1, d.lane1(), r.force_i.lane1());
     }
   };
