@@ -240,41 +240,31 @@ void Simulation::renumber_particles(const std::vector<ParticleId>& new_ids) {
 
 namespace {
 
-/// Stops the run for particle i, which the boundary pass found with a non-finite position,
-/// velocity or force, or with a force that alone moves it farther than the skin in one step.
-/// A blow-up names the particle with the largest acceleration: the one where it started.
-[[noreturn]] void report_blow_up(const Particles& p, std::size_t i, double skin, std::int64_t step,
-                                 double dt) {
-  const Vec3& xi = p.x[i];
-  const Vec3& vi = p.v[i];
+/// Stops the run for particle i, which the boundary pass (or the set-up force check) found
+/// with a non-finite position, velocity or force. `force_step` is the step the forces were
+/// computed at. The message quotes the figures itself: a run that began without particles
+/// printed no "Time step:" line.
+[[noreturn]] void report_non_finite(const Particles& p, std::size_t i, std::int64_t step,
+                                    std::int64_t force_step, double dt) {
   const Vec3& fi = p.f[i];
   // The force first: a non-finite one has already spoilt the velocity in this step's kick.
   if (!std::isfinite(fi.x + fi.y + fi.z))
     runtime_error(fmt::format(
-        "particle {} got a non-finite force at step {}: "
-        "a contact without a defined normal, e.g. two spheres or a sphere and a mesh face at "
-        "the same centre",
-        p.id[i], step - 1));
-  if (!std::isfinite(xi.x + xi.y + xi.z + vi.x + vi.y + vi.z))
-    runtime_error(fmt::format(
-        "particle {} has a non-finite position or velocity at step {}; the time step {} s is "
-        "probably too large for the contact stiffness (see fix check/timestep/gran), or "
-        "particles were created overlapping",
-        p.id[i], step, dt));
-  std::size_t worst = i;
-  for (std::size_t k = 0; k < p.size(); ++k)
-    if (norm2(p.f[k]) * (p.mass[worst] * p.mass[worst]) >
-        norm2(p.f[worst]) * (p.mass[k] * p.mass[k]))
-      worst = k;
-  const double accel = norm(p.f[worst]) / p.mass[worst];
+        "particle {} got a non-finite force at step {}: a contact without a defined normal "
+        "(e.g. a sphere and a wall at the same centre) or a non-finite input (radius {:.4g} m, "
+        "mass {:.4g} kg, time step {:.4g} s)",
+        p.id[i], force_step, p.radius[i], p.mass[i], dt));
   runtime_error(fmt::format(
-      "particle {} is blowing up at step {}: its force {:.4g} N changes its velocity by {:.4g} "
-      "m/s in one step and alone moves it {:.4g} m per step, farther than the skin {:.4g} m "
-      "(speed now {:.4g} m/s). The time step {:.4g} s is probably too large for the contact "
-      "stiffness (see the run's 'Time step:' line and fix check/timestep/gran), or particles "
-      "were created overlapping",
-      p.id[worst], step, norm(p.f[worst]), accel * dt, accel * dt * dt, skin, norm(p.v[worst]),
-      dt));
+      "particle {} has a non-finite position or velocity at step {} (radius {:.4g} m, mass "
+      "{:.4g} kg, time step {:.4g} s): the time step is probably too large for the contact "
+      "stiffness (see fix check/timestep/gran), or particles were created overlapping",
+      p.id[i], step, p.radius[i], p.mass[i], dt));
+}
+
+/// One sum catches NaN and infinity in any of the nine components (|NaN| <= max is false).
+inline bool finite_state(const Vec3& x, const Vec3& v, const Vec3& f) {
+  const double sum = x.x + x.y + x.z + v.x + v.y + v.z + f.x + f.y + f.z;
+  return std::abs(sum) <= std::numeric_limits<double>::max();
 }
 
 }  // namespace
@@ -291,20 +281,12 @@ bool Simulation::boundary_pass() {
   const bool track_x_build = neighbor.x_at_build.size() == n;
   const Vec3* x = particles.x.data();
   const Vec3* v = particles.v.data();
-  // Blow-up guard: a force that alone moves a particle farther than the skin in one step
-  // (|F|·dt²/m > skin) makes contacts pass unseen; an unstable time step gets there many steps
-  // before any value overflows, while fast ballistic motion (free fall, streams) never does.
+  // A non-finite value stops the run before it reaches any output. Instability itself is
+  // caught earlier, per contact, in the force passes (a contact beyond velocity Verlet's
+  // stability limit, or one passing through); missed contacts cannot happen while the
+  // half-skin check runs every step (the rebuild comes before this step's forces).
   const Vec3* f = particles.f.data();
-  const double* mass = particles.mass.data();
-  const double skin = neighbor.settings.skin;
-  const double dt4 = dt * dt * dt * dt;
-  const double skin2 = skin > 0.0 ? skin * skin : HUGE_VAL;
-  const auto healthy = [&](std::size_t i) {
-    // One sum catches NaN and infinity in any of the six components (|NaN| <= max is false).
-    const double sum = x[i].x + x[i].y + x[i].z + v[i].x + v[i].y + v[i].z;
-    return (std::abs(sum) <= std::numeric_limits<double>::max()) &
-           (norm2(f[i]) * dt4 <= skin2 * (mass[i] * mass[i]));
-  };
+  const auto healthy = [&](std::size_t i) { return finite_state(x[i], v[i], f[i]); };
   const auto outside = [&](std::size_t i) {
     return (x[i].x < lo_fixed.x) | (x[i].x > hi_fixed.x) | (x[i].y < lo_fixed.y) |
            (x[i].y > hi_fixed.y) | (x[i].z < lo_fixed.z) | (x[i].z > hi_fixed.z);
@@ -317,7 +299,7 @@ bool Simulation::boundary_pass() {
   }
   if (!all_healthy)
     for (std::size_t i = 0; i < n; ++i)
-      if (!healthy(i)) report_blow_up(particles, i, skin, step, dt);
+      if (!healthy(i)) report_non_finite(particles, i, step, step - 1, dt);
   std::size_t first_lost = n;
   if (any_outside)
     for (std::size_t i = 0; i < n && first_lost == n; ++i)
@@ -414,6 +396,10 @@ void Simulation::setup_run(const RunOptions& options) {
     if (!forces_current) {
       compute_forces(false);
       forces_current = true;
+      // The set-up forces reach the step-0 output: stop on a non-finite one first.
+      for (std::size_t i = 0; i < particles.size(); ++i)
+        if (!finite_state(particles.x[i], particles.v[i], particles.f[i]))
+          report_non_finite(particles, i, step, step, dt);
     }
     for (const auto& f : fixes) f->setup(*this);
   }

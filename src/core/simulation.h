@@ -211,4 +211,12 @@ class Simulation {
   bool order_changed_ = false;
 };
 
+/// Whether this force pass runs the per-contact guard (instability, passing through): every
+/// set-up pass, every 8th step, and every step that rebuilt the neighbour lists: a contact
+/// that runs away moves particles past half the skin within a few steps, so from then on it is
+/// checked every step, while a scene at rest pays for one step in eight.
+inline bool guard_step(const Simulation& sim, bool update_history) {
+  return !update_history || sim.step % 8 == 0 || sim.neighbor.last_build_step == sim.step;
+}
+
 }  // namespace servodem::core

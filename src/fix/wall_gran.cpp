@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact/contact_guard.h"
 #include "contact/contact_law.h"
 #include "mesh/sphere_triangle.h"
 #include "pair/model_words.h"
@@ -285,6 +286,30 @@ void WallGran::after_rebuild(core::Simulation& sim, const core::IndexRemap& rema
   core::transfer_history(previous_, table_, r);
 }
 
+void WallGran::stop_at_crossing(const core::Simulation& sim, std::uint32_t i, double dist,
+                                double vn, int tri) const {
+  const core::Particles& p = sim.particles;
+  std::string wall = fmt::format("wall {}", id);
+  if (tri >= 0) wall += fmt::format(" (triangle {})", tri);
+  runtime_error(fmt::format(
+      "particle {} passed through {} at step {}: its centre crossed the wall surface (an "
+      "overlap beyond its radius {:.4g} m) at a normal speed of {:.4g} m/s, {:.4g} m per time "
+      "step of {:.4g} s (now {:.4g} m from the surface). The contact is too soft for this impact "
+      "speed or the time step too large: use a stiffer material (youngsModulus), slower "
+      "particles or a smaller time step",
+      p.id[i], wall, sim.step, p.radius[i], std::abs(vn), std::abs(vn) * sim.dt, sim.dt, dist));
+}
+
+void WallGran::stop_at_unstable(const core::Simulation& sim, std::uint32_t i, double kn,
+                                double overlap, double vn, int tri) const {
+  const core::Particles& p = sim.particles;
+  std::string wall = fmt::format("wall {}", id);
+  if (tri >= 0) wall += fmt::format(" (triangle {})", tri);
+  runtime_error(fmt::format(
+      "the contact of particle {} with {} is unstable at step {}: {}", p.id[i], wall, sim.step,
+      contact::unstable_contact_text(kn, p.mass[i], sim.dt, overlap, p.radius[i], vn)));
+}
+
 template <class Law>
 void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
   core::Particles& p = sim.particles;
@@ -301,6 +326,8 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
   contact::ContactGeometry g;
   contact::ContactResult res;
   std::int64_t touching = 0;
+  std::size_t bad_row = table_.rows();  // the row of a contact the guard stops at
+  const double stiff_dt2 = core::guard_step(sim, update_history) ? dt * dt : 0.0;
   for (std::size_t r = 0; r < table_.rows(); ++r) {
     const std::uint32_t i = table_.owners[r];
     const std::size_t k = table_.offsets[r];
@@ -322,8 +349,24 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
     Law::evaluate(settings, c, g, dt, hist, update_history, res);
     p.f[i] += res.force_i;
     p.torque[i] += res.torque_i;
+    // The guard: the centre was on the other side of the surface a step ago (distance -
+    // dt·v_n < 0, with x(n) = x(n+1) - dt·v(n+½) in velocity Verlet): it passed through; or,
+    // on sampled steps, the contact is beyond velocity Verlet's stability limit (kn·dt² > 4 m).
+    if (std::max(dt * dot(g.v_rel, g.n) - g.dist, res.kn * stiff_dt2 - 4.0 * g.m_eff) > 0.0)
+        [[unlikely]] {
+      bad_row = r;
+      break;
+    }
   }
   touching_ = touching;
+  if (bad_row < table_.rows()) {
+    const std::uint32_t i = table_.owners[bad_row];
+    Vec3 n;
+    const double dist = primitive_distance(p.x[i], n);
+    const double vn = dot(p.v[i] - wall_velocity, n);
+    if (dt * vn > dist) stop_at_crossing(sim, i, dist, vn, -1);
+    stop_at_unstable(sim, i, res.kn, p.radius[i] - dist, vn, -1);
+  }
 }
 
 template <class Law, bool Report, class Sink>
@@ -438,11 +481,19 @@ template <class Law>
 void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
   core::Particles& p = sim.particles;
   const double dt = sim.dt;
+  const double stiff_dt2 = core::guard_step(sim, update_history) ? dt * dt : 0.0;
   mesh_contacts<Law, false>(sim, update_history,
                             [&](MeshSurface& ms, int, int tri, std::uint32_t i, const Vec3& point,
                                 const contact::ContactGeometry& g, const contact::PairCoeffs& c,
                                 double* hist, contact::ContactResult& res) {
                               Law::evaluate(params_.settings, c, g, dt, hist, update_history, res);
+                              // The guard, as in primitive_forces.
+                              if (std::max(dt * dot(g.v_rel, g.n) - g.dist,
+                                           res.kn * stiff_dt2 - 4.0 * g.m_eff) > 0.0) [[unlikely]] {
+                                const double vn = dot(g.v_rel, g.n);
+                                if (dt * vn > g.dist) stop_at_crossing(sim, i, g.dist, vn, tri);
+                                stop_at_unstable(sim, i, res.kn, g.delta_n, vn, tri);
+                              }
                               p.f[i] += res.force_i;
                               p.torque[i] += res.torque_i;
                               if (ms.stress_enabled() && (p.mask[i] & ms.groupbit))

@@ -81,6 +81,15 @@ class WallGran : public core::Fix {
   /// Signed distance data of a particle to the primitive: fills n (into the particle) and
   /// returns the centre-to-wall distance [m].
   double primitive_distance(const Vec3& x, Vec3& n) const;
+  /// Stops the run for particle i, whose centre crossed the wall surface this step (it passed
+  /// through); dist [m] from the surface now, vn [m/s] its normal speed, tri the triangle
+  /// (-1: a primitive).
+  [[noreturn]] void stop_at_crossing(const core::Simulation& sim, std::uint32_t i, double dist,
+                                     double vn, int tri) const;
+  /// Stops the run for particle i, whose contact (stiffness kn [N/m], overlap [m], normal
+  /// speed vn [m/s]) is beyond velocity Verlet's stability limit.
+  [[noreturn]] void stop_at_unstable(const core::Simulation& sim, std::uint32_t i, double kn,
+                                     double overlap, double vn, int tri) const;
 
   WallGranParams params_;
   contact::MaterialTable materials_;

@@ -5,6 +5,7 @@
 
 #include "contact/contact_law.h"
 #include "pair/model_words.h"
+#include "pair/restitution_check.h"
 #include "util/error.h"
 #include "util/strings.h"
 
@@ -41,6 +42,11 @@ void PairGran::init(core::Simulation& sim) {
       freeze_groupbit_ = f->groupbit;
       break;
     }
+  // What this dt costs in restitution, once per time step and only once particles exist.
+  if (!sim.particles.empty() && sim.dt != restitution_reported_dt_) {
+    restitution_reported_dt_ = sim.dt;
+    report_restitution(sim, params_.settings, materials_);
+  }
 }
 
 namespace {
@@ -108,12 +114,12 @@ SERVODEM_FORCE_INLINE void tally_virial(core::PairVirial* __restrict w, std::uin
   }
 }
 
-// Extras: the rare per-contact work, a fix freeze's effective mass and the per-particle virial
-// of a compute stress/atom, each checked at run time inside; a scene with neither runs the
-// instantiation without them and pays nothing per contact (one flag keeps the number of
-// instantiations, already one per contact model, from doubling again).
+// Extras: the rare per-contact work, the guard (sampled), a fix freeze's effective mass and the
+// per-particle virial of a compute stress/atom, each checked at run time inside; a scene with
+// neither runs the instantiation without them and pays nothing per contact (one flag keeps the
+// number of instantiations, already one per contact model, from doubling again).
 template <class Law, bool Periodic, bool Extras>
-void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings,
+bool compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings,
                    const contact::MaterialTable& materials, bool update_history,
                    std::uint32_t freeze_bit) {
   core::Particles& p = sim.particles;
@@ -148,10 +154,18 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
 
   TouchingBlock block;
   std::size_t pending = 0;  // touching contacts in the block
+  // The guard (in the Extras instantiation, on the steps core::guard_step picks): positive
+  // once a contact is beyond velocity Verlet's stability limit (kn·dt² > 4 m*, i.e. ω·dt > 2)
+  // or overlaps by more than the smaller radius (the spheres pass through each other). Both
+  // last several steps, so sampling sees them; the rare hit is located after the pass.
+  Pd2 alarm = -1.0;
   // Evaluates the block's contacts two at a time and adds their forces and torques in the
   // order they were found (the order of the list).
   auto flush = [&](std::size_t count) {
     block.pad(count);
+    // Kept in registers over the block (the captured accumulator is touched once per block).
+    const Pd2 dt2 = dt * dt;
+    Pd2 block_alarm = alarm;
     for (std::size_t b = 0; b < count; b += 2) {
       const std::uint32_t i0 = block.i[b], i1 = block.i[b + 1];
       const std::uint32_t j0 = block.j[b], j1 = block.j[b + 1];
@@ -164,11 +178,10 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
       const Pd2 mj = Pd2::gather(mass + j0, mass + j1);
       const Pd2 radsum = ri + rj;
       g.r_eff = (ri * rj) / radsum;
-      if constexpr (Freeze)
+      g.m_eff = (mi * mj) / (mi + mj);
+      if (Freeze && freeze_bit)
         g.m_eff = Pd2(frozen_meff(mass, p.mask.data(), freeze_bit, i0, j0),
                       frozen_meff(mass, p.mask.data(), freeze_bit, i1, j1));
-      else
-        g.m_eff = (mi * mj) / (mi + mj);
       g.mi = mi;
       g.mj = mj;
       const Pd2 dist = lane_sqrt(rsq);
@@ -189,6 +202,9 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
           hs > 0 ? history + static_cast<std::size_t>(block.k[b + 1]) * hs : nullptr};
       contact::BasicContactResult<Pd2> r;
       Law::evaluate(local_settings, pc, g, dt, h, update_history, r);
+      if constexpr (Extras)
+        block_alarm = lane_max(lane_max(r.kn * dt2 - 4.0 * g.m_eff, g.delta_n - lane_min(ri, rj)),
+                               block_alarm);
       // Lane 0 first: list order. Lane 1 of an odd block's last pair is padding.
       add_lane<0>(f, torque, i0, j0, r.force_i, r.torque_i, r.torque_j);
       if (Extras && virial) tally_virial(virial, i0, j0, d.lane0(), r.force_i.lane0());
@@ -196,6 +212,7 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
       add_lane<1>(f, torque, i1, j1, r.force_i, r.torque_i, r.torque_j);
       if (Extras && virial) tally_virial(virial, i1, j1, d.lane1(), r.force_i.lane1());
     }
+    alarm = block_alarm;
   };
 
   std::int64_t touching = 0;
@@ -233,6 +250,7 @@ void compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
   }
   flush(pending);
   sim.touching_pairs = touching;
+  return alarm.lane0() > 0.0 || alarm.lane1() > 0.0;
 }
 
 }  // namespace
@@ -241,19 +259,26 @@ void PairGran::compute(core::Simulation& sim, bool update_history) {
   const bool periodic = sim.box.any_periodic();
   const std::uint32_t fb = freeze_groupbit_;
   const bool virial = sim.tally_pair_virial;
+  // The guard runs on the steps core::guard_step picks (see compute_pairs).
+  const bool guard = core::guard_step(sim, update_history);
+  bool alarm = false;
   contact::with_contact_law<false>(params_.settings, [&]<class Law>() {
-    if (fb || virial) {
+    if (fb || virial || guard) {
       if (periodic)
-        compute_pairs<Law, true, true>(sim, params_.settings, materials_, update_history, fb);
+        alarm =
+            compute_pairs<Law, true, true>(sim, params_.settings, materials_, update_history, fb);
       else
-        compute_pairs<Law, false, true>(sim, params_.settings, materials_, update_history, fb);
+        alarm =
+            compute_pairs<Law, false, true>(sim, params_.settings, materials_, update_history, fb);
     } else if (periodic) {
-      compute_pairs<Law, true, false>(sim, params_.settings, materials_, update_history, 0);
+      alarm = compute_pairs<Law, true, false>(sim, params_.settings, materials_, update_history, 0);
     } else {
-      compute_pairs<Law, false, false>(sim, params_.settings, materials_, update_history, 0);
+      alarm =
+          compute_pairs<Law, false, false>(sim, params_.settings, materials_, update_history, 0);
     }
   });
   if (virial) sim.pair_virial_step = sim.step;
+  if (alarm) stop_at_bad_contact(sim);
 }
 
 }  // namespace servodem::pair

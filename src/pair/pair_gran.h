@@ -31,11 +31,17 @@ class PairGran : public core::PairStyle {
   const contact::MaterialTable& materials() const { return materials_; }
 
  private:
+  /// Stops the run at the contact the force pass flagged: beyond the integrator's stability
+  /// limit or passing through (pair_gran_guard.cpp).
+  [[noreturn]] void stop_at_bad_contact(core::Simulation& sim) const;
+
   PairGranParams params_;
   contact::MaterialTable materials_;
   /// The group of a fix freeze (0: none): a contact with a frozen particle takes the other
   /// particle's mass as its effective mass, as in LIGGGHTS.
   std::uint32_t freeze_groupbit_ = 0;
+  /// The time step the restitution prediction was last reported for [s] (0: none yet).
+  double restitution_reported_dt_ = 0.0;
 };
 
 }  // namespace servodem::pair

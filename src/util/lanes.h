@@ -72,6 +72,9 @@ inline Pd2 select(Mask2 m, Pd2 if_true, Pd2 if_false) {
 }
 inline Pd2 lane_sqrt(Pd2 a) { return Pd2(_mm_sqrt_pd(a.v)); }
 inline Pd2 lane_abs(Pd2 a) { return Pd2(_mm_andnot_pd(_mm_set1_pd(-0.0), a.v)); }
+/// Lane-wise maximum and minimum (for running extremes; NaN handling as maxpd/minpd).
+inline Pd2 lane_max(Pd2 a, Pd2 b) { return Pd2(_mm_max_pd(a.v, b.v)); }
+inline Pd2 lane_min(Pd2 a, Pd2 b) { return Pd2(_mm_min_pd(a.v, b.v)); }
 
 #else  // no SSE2: the same interface on two plain doubles
 
@@ -109,6 +112,12 @@ inline Pd2 select(Mask2 m, Pd2 t, Pd2 f) {
 }
 inline Pd2 lane_sqrt(Pd2 a) { return {std::sqrt(a.l[0]), std::sqrt(a.l[1])}; }
 inline Pd2 lane_abs(Pd2 a) { return {std::fabs(a.l[0]), std::fabs(a.l[1])}; }
+inline Pd2 lane_max(Pd2 a, Pd2 b) {
+  return {a.l[0] > b.l[0] ? a.l[0] : b.l[0], a.l[1] > b.l[1] ? a.l[1] : b.l[1]};
+}
+inline Pd2 lane_min(Pd2 a, Pd2 b) {
+  return {a.l[0] < b.l[0] ? a.l[0] : b.l[0], a.l[1] < b.l[1] ? a.l[1] : b.l[1]};
+}
 
 #endif
 

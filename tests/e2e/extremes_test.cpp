@@ -175,12 +175,12 @@ TEST_CASE("extremes: dt at 200 % of the Rayleigh time is stopped before anything
   INFO(r.out, r.err);
   REQUIRE(r.exit_code == 4);
   check_finite(r);
-  // The message names the particle, the step, the skin and the time step, and comes before
-  // anything is NaN.
-  CHECK(r.err.find("error: particle ") != std::string::npos);
-  CHECK(r.err.find(" is blowing up at step ") != std::string::npos);
-  CHECK(r.err.find("farther than the skin 0.001 m") != std::string::npos);
-  CHECK(r.err.find("The time step 0.0005037 s is probably too large") != std::string::npos);
+  // The guard stops at the first contact beyond velocity Verlet's stability limit, names it
+  // and quotes its figures and the time step, before anything is NaN.
+  CHECK(r.err.find("error: the contact of particle") != std::string::npos);
+  CHECK(r.err.find(" is unstable at step 1: ") != std::string::npos);
+  CHECK(r.err.find("the time step 0.0005037 s is beyond velocity Verlet's stability limit") !=
+        std::string::npos);
   CHECK(r.err.find("non-finite") == std::string::npos);
 }
 
@@ -245,9 +245,10 @@ TEST_CASE("extremes: two spheres created at the same centre stop with a clear me
   const auto r = run_script(dir, s);
   INFO(r.out, r.err);
   REQUIRE(r.exit_code == 4);
-  CHECK(r.err.find("particle 1 got a non-finite force at step 0") != std::string::npos);
-  CHECK(r.err.find("two spheres or a sphere and a mesh face at the same centre") !=
+  CHECK(r.err.find("error: particles 1 and 2 are at the same centre at step 0") !=
         std::string::npos);
+  // Stopped before the step-0 thermo row, which would print -nan.
+  check_finite(r);
 }
 
 // A sphere centred exactly on a mesh triangle has no direction to its closest point; the wall
