@@ -335,6 +335,29 @@ fix g all gravity 9.81
                       ^
 note: line 4 starts with 'vector', which is no command: a missing '&' at the end of line 3?
 )X"},
+    // The run-time guard (issue 20): a contact beyond velocity Verlet's stability limit stops
+    // the run at set-up with the figures, whether or not a "Time step:" line was printed.
+    {R"X(units si
+atom_style granular
+atom_modify map array
+region box block -0.01 0.01 -0.01 0.01 -0.01 0.01 units box
+create_box 1 box
+create_atoms 1 single 0 0 0.002
+create_atoms 1 single 0 0 -0.0016
+set group all diameter 0.004 density 2500
+fix m1 all property/global youngsModulus peratomtype 5.e6
+fix m2 all property/global poissonsRatio peratomtype 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 5e-4
+fix integr all nve/sphere
+run 10
+)X",
+     4,
+     R"X(error: the contact of particles 1 and 2 is unstable at step 0: its normal stiffness kn = 2643 N/m on the reduced mass m* = 4.189e-05 kg (overlap 0.0004 m = 20 % of the radius 0.002 m, normal speed 0 m/s) oscillates with period 0.0007909 s, and the time step 0.0005 s is beyond velocity Verlet's stability limit 2·sqrt(m*/kn) = 0.0002518 s, so the contact gains energy every step. Lower the time step (to about 7.91e-05 s, a tenth of that period, for an accurate contact), or use a softer material or slower particles
+)X"},
 };
 }  // namespace
 
