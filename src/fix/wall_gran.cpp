@@ -328,6 +328,8 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
   std::int64_t touching = 0;
   std::size_t bad_row = table_.rows();  // the row of a contact the guard stops at
   const double stiff_dt2 = core::guard_step(sim, update_history) ? dt * dt : 0.0;
+  // At set-up x - dt·v is no earlier position: no crossing test.
+  const double cross_dt = update_history ? dt : 0.0;
   for (std::size_t r = 0; r < table_.rows(); ++r) {
     const std::uint32_t i = table_.owners[r];
     const std::size_t k = table_.offsets[r];
@@ -352,7 +354,7 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
     // The guard: the centre was on the other side of the surface a step ago (distance -
     // dt·v_n < 0, with x(n) = x(n+1) - dt·v(n+½) in velocity Verlet): it passed through; or,
     // on sampled steps, the contact is beyond velocity Verlet's stability limit (kn·dt² > 4 m).
-    if (std::max(dt * dot(g.v_rel, g.n) - g.dist, res.kn * stiff_dt2 - 4.0 * g.m_eff) > 0.0)
+    if (std::max(cross_dt * dot(g.v_rel, g.n) - g.dist, res.kn * stiff_dt2 - 4.0 * g.m_eff) > 0.0)
         [[unlikely]] {
       bad_row = r;
       break;
@@ -364,7 +366,7 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
     Vec3 n;
     const double dist = primitive_distance(p.x[i], n);
     const double vn = dot(p.v[i] - wall_velocity, n);
-    if (dt * vn > dist) stop_at_crossing(sim, i, dist, vn, -1);
+    if (cross_dt * vn > dist) stop_at_crossing(sim, i, dist, vn, -1);
     stop_at_unstable(sim, i, res.kn, p.radius[i] - dist, vn, -1);
   }
 }
@@ -482,16 +484,19 @@ void WallGran::mesh_forces(core::Simulation& sim, bool update_history) {
   core::Particles& p = sim.particles;
   const double dt = sim.dt;
   const double stiff_dt2 = core::guard_step(sim, update_history) ? dt * dt : 0.0;
+  // At set-up x - dt·v is no earlier position: no crossing test.
+  const double cross_dt = update_history ? dt : 0.0;
   mesh_contacts<Law, false>(sim, update_history,
                             [&](MeshSurface& ms, int, int tri, std::uint32_t i, const Vec3& point,
                                 const contact::ContactGeometry& g, const contact::PairCoeffs& c,
                                 double* hist, contact::ContactResult& res) {
                               Law::evaluate(params_.settings, c, g, dt, hist, update_history, res);
                               // The guard, as in primitive_forces.
-                              if (std::max(dt * dot(g.v_rel, g.n) - g.dist,
+                              if (std::max(cross_dt * dot(g.v_rel, g.n) - g.dist,
                                            res.kn * stiff_dt2 - 4.0 * g.m_eff) > 0.0) [[unlikely]] {
                                 const double vn = dot(g.v_rel, g.n);
-                                if (dt * vn > g.dist) stop_at_crossing(sim, i, g.dist, vn, tri);
+                                if (cross_dt * vn > g.dist)
+                                  stop_at_crossing(sim, i, g.dist, vn, tri);
                                 stop_at_unstable(sim, i, res.kn, g.delta_n, vn, tri);
                               }
                               p.f[i] += res.force_i;

@@ -202,9 +202,13 @@ bool compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
           hs > 0 ? history + static_cast<std::size_t>(block.k[b + 1]) * hs : nullptr};
       contact::BasicContactResult<Pd2> r;
       Law::evaluate(local_settings, pc, g, dt, h, update_history, r);
-      if constexpr (Extras)
-        block_alarm = lane_max(lane_max(r.kn * dt2 - 4.0 * g.m_eff, g.delta_n - lane_min(ri, rj)),
-                               block_alarm);
+      if constexpr (Extras) {
+        // At set-up only two centres at one point count: spheres created overlapping have
+        // not passed through anything.
+        const Pd2 deep = update_history ? g.delta_n - lane_min(ri, rj)
+                                        : select(dist > Pd2(0.0), Pd2(-1.0), Pd2(1.0));
+        block_alarm = lane_max(lane_max(r.kn * dt2 - 4.0 * g.m_eff, deep), block_alarm);
+      }
       // Lane 0 first: list order. Lane 1 of an odd block's last pair is padding.
       add_lane<0>(f, torque, i0, j0, r.force_i, r.torque_i, r.torque_j);
       if (Extras && virial) tally_virial(virial, i0, j0, d.lane0(), r.force_i.lane0());
@@ -278,7 +282,7 @@ void PairGran::compute(core::Simulation& sim, bool update_history) {
     }
   });
   if (virial) sim.pair_virial_step = sim.step;
-  if (alarm) stop_at_bad_contact(sim);
+  if (alarm) stop_at_bad_contact(sim, update_history);
 }
 
 }  // namespace servodem::pair

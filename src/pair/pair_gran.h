@@ -33,7 +33,8 @@ class PairGran : public core::PairStyle {
  private:
   /// Stops the run at the contact the force pass flagged: beyond the integrator's stability
   /// limit or passing through (pair_gran_guard.cpp).
-  [[noreturn]] void stop_at_bad_contact(core::Simulation& sim) const;
+  /// `passing`: whether a deep overlap counts (not at set-up, where it was created).
+  [[noreturn]] void stop_at_bad_contact(core::Simulation& sim, bool passing) const;
 
   PairGranParams params_;
   contact::MaterialTable materials_;

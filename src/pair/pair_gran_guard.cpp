@@ -24,7 +24,8 @@ struct BadContact {
 
 template <class Law>
 BadContact find_bad_contact(const core::Simulation& sim, const contact::ModelSettings& settings,
-                            const contact::MaterialTable& materials, std::uint32_t freeze_bit) {
+                            const contact::MaterialTable& materials, std::uint32_t freeze_bit,
+                            bool passing) {
   const core::Particles& p = sim.particles;
   const core::ContactTable& table = sim.pair_contacts;
   constexpr int hs = Law::history_size;
@@ -51,7 +52,7 @@ BadContact find_bad_contact(const core::Simulation& sim, const contact::ModelSet
       c.dist = std::sqrt(rsq);
       c.overlap = radsum - c.dist;
       c.radius = std::min(ri, rj);
-      c.overlap_excess = c.overlap / c.radius - 1.0;
+      c.overlap_excess = passing ? c.overlap / c.radius - 1.0 : -1.0;
       c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
       if (p.mask[i] & freeze_bit) c.m_eff = p.mass[j];
       if (p.mask[j] & freeze_bit) c.m_eff = p.mass[i];
@@ -92,10 +93,10 @@ BadContact find_bad_contact(const core::Simulation& sim, const contact::ModelSet
 
 }  // namespace
 
-void PairGran::stop_at_bad_contact(core::Simulation& sim) const {
+void PairGran::stop_at_bad_contact(core::Simulation& sim, bool passing) const {
   BadContact b;
   contact::with_contact_law<false>(params_.settings, [&]<class Law>() {
-    b = find_bad_contact<Law>(sim, params_.settings, materials_, freeze_groupbit_);
+    b = find_bad_contact<Law>(sim, params_.settings, materials_, freeze_groupbit_, passing);
   });
   const core::Particles& p = sim.particles;
   const auto id_i = p.id[b.i], id_j = p.id[b.j];
