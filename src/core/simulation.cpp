@@ -427,6 +427,13 @@ void Simulation::one_step() {
     const bool allowed =
         (step - neighbor.last_build_step) >= ns.delay && step % std::max(ns.every, 1) == 0;
     if (allowed) rebuild = !ns.check || neighbor.moved_beyond_half_skin(particles, box);
+    // A check that finds a move beyond half the skin on the first step `delay`/`every` let it
+    // look may have come late (LAMMPS' "dangerous build"): contacts may have been missed in
+    // the steps before. The default delay 0 every 1 looks every step and is never late.
+    const std::int64_t first_allowed = std::max(ns.delay, std::max(ns.every, 1));
+    if (rebuild && ns.check && first_allowed > 1 &&
+        step - neighbor.last_build_step == first_allowed)
+      ++run_dangerous_builds;
   }
   const bool sort_due =
       neighbor.settings.sort_every > 0 && step % neighbor.settings.sort_every == 0;
@@ -457,6 +464,7 @@ void Simulation::one_step() {
 void Simulation::run(const RunOptions& options) {
   timing = Timing{};
   run_neighbor_builds = 0;
+  run_dangerous_builds = 0;
   run_first_step = step;
   run_last_step = step + options.steps;
   ramp_begin = options.start_step >= 0 ? options.start_step : run_first_step;
@@ -469,6 +477,15 @@ void Simulation::run(const RunOptions& options) {
     // SIGINT, SIGTERM or -timeout: stop after a complete step (util/stop_request.h).
     while (step < run_last_step && !stop_requested()) one_step();
     for (const auto& f : fixes) f->run_end(*this);
+    if (run_dangerous_builds > 0) {
+      const NeighborSettings& ns = neighbor.settings;
+      warn(fmt::format(
+          "{} of {} neighbour list builds in this run came on the first step that neigh_modify "
+          "delay {} every {} let the half-skin check look: particles had perhaps moved more "
+          "than half the skin {:g} m before, so contacts may have been missed. Use "
+          "neigh_modify delay 0 every 1 check yes, or a larger skin",
+          run_dangerous_builds, run_neighbor_builds, ns.delay, ns.every, ns.skin));
+    }
   } catch (...) {
     running = false;
     throw;

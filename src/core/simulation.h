@@ -140,6 +140,9 @@ class Simulation {
   Timing timing;
   std::chrono::steady_clock::time_point run_started;
   std::int64_t run_neighbor_builds = 0;
+  /// Builds of this run that came on the first step the check was allowed to look (delay,
+  /// every > 1) and may have come late; warned about at the end of the run.
+  std::int64_t run_dangerous_builds = 0;
   /// Per-particle pair virial Σ ½ d⊗F over each particle's contacts, d = x_i - x_j (LAMMPS'
   /// per-atom virial), tallied by the pair pass while `tally_pair_virial` is set (a compute
   /// stress/atom exists); indexed by local particle index of that pass.

@@ -171,3 +171,23 @@ TEST_CASE("guard: an impact at the Rayleigh time that creates energy is warned a
         std::string::npos);
   CHECK(screen.find("A time step of ") != std::string::npos);
 }
+
+TEST_CASE("guard: rebuilds on the first step neigh_modify delay lets the check look are warned") {
+  // The free fall of the large spheres with `neigh_modify delay 10`: they move past half the
+  // skin every step, so the check that waits 10 steps after each build comes late.
+  e2e::TempDir dir;
+  dir.copy_from_repo("tests/liggghts/scenes/guard/in.freefall_large", "in.freefall_large");
+  std::string s = dir.read("in.freefall_large");
+  const std::string run = "run\t\t${nsteps}";
+  REQUIRE(s.find(run) != std::string::npos);
+  s.insert(s.find(run), "neigh_modify delay 10\n");
+  dir.write("in.delay", s);
+  const auto r = e2e::run(dir, {"-in", "in.delay", "-var", "nsteps", "100"});
+  INFO(r.out, r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string screen = r.out + r.err;
+  CHECK(screen.find("neighbour list builds in this run came on the first step that neigh_modify "
+                    "delay 10 every 1 let the half-skin check look") != std::string::npos);
+  CHECK(screen.find("Use neigh_modify delay 0 every 1 check yes, or a larger skin") !=
+        std::string::npos);
+}
