@@ -142,6 +142,9 @@ class Simulation {
   Timing timing;
   std::chrono::steady_clock::time_point run_started;
   std::int64_t run_neighbor_builds = 0;
+  /// Builds of this run that came on the first step the check was allowed to look (delay,
+  /// every > 1) and may have come late; warned about at the end of the run.
+  std::int64_t run_dangerous_builds = 0;
   /// Per-particle pair virial Σ ½ d⊗F over each particle's contacts, d = x_i - x_j (LAMMPS'
   /// per-atom virial), tallied by the pair pass while `tally_pair_virial` is set (a compute
   /// stress/atom exists); indexed by local particle index of that pass.
@@ -212,5 +215,13 @@ class Simulation {
   bool rebuild_requested_ = true;
   bool order_changed_ = false;
 };
+
+/// Whether this force pass runs the per-contact guard (instability, passing through): every
+/// set-up pass, every 8th step, and every step that rebuilt the neighbour lists: a contact
+/// that runs away moves particles past half the skin within a few steps, so from then on it is
+/// checked every step, while a scene at rest pays for one step in eight.
+inline bool guard_step(const Simulation& sim, bool update_history) {
+  return !update_history || sim.step % 8 == 0 || sim.neighbor.last_build_step == sim.step;
+}
 
 }  // namespace servodem::core
