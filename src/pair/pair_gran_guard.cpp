@@ -52,7 +52,9 @@ BadContact find_bad_contact(const core::Simulation& sim, const contact::ModelSet
       c.dist = std::sqrt(rsq);
       c.overlap = radsum - c.dist;
       c.radius = std::min(ri, rj);
-      c.overlap_excess = passing ? c.overlap / c.radius - 1.0 : -1.0;
+      // As the pass's test: too deep only while closing in.
+      const bool closing = dot(p.v[i] - p.v[j], d) < 0.0;
+      c.overlap_excess = passing && closing ? c.overlap / c.radius - 1.0 : -1.0;
       c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
       if (p.mask[i] & freeze_bit) c.m_eff = p.mass[j];
       if (p.mask[j] & freeze_bit) c.m_eff = p.mass[i];
