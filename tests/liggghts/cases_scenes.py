@@ -28,7 +28,12 @@ CASES = [
     Case("scene_six_wall", "in.six_wall", folder="tests/liggghts/scenes/six_wall",
          checks=[Last("Atoms", rel=0.01, spread=True),
                  Mean("szhi[3]", rel=0.03, steps=(30000, 37000)),
-                 Mean("szhi[9]", rel=0.003, steps=(30000, 37000)),
+                 # The top wall's height: one bed's draw. Both programs start from the same
+                 # poured bed now, which chaos (1e-8 at step 2500, 1e-4 at 3000) turns into
+                 # two draws; over three insertion seeds servodem 0.024647/0.024167/0.024144 m,
+                 # LIGGGHTS 0.024489/0.024210/0.024218 m (-np 2: 0.024498): pairs 0.2-0.6 %
+                 # apart, beds 2 % apart.
+                 Mean("szhi[9]", rel=0.01, steps=(30000, 37000)),
                  Mean("szlo[3]", rel=0.03, steps=(30000, 37000)),
                  Mean("sxlo[1]", rel=0.03, steps=(30000, 37000)),
                  Mean("sxhi[1]", rel=0.03, steps=(30000, 37000)),
