@@ -213,10 +213,9 @@ bool compute_pairs(core::Simulation& sim, const contact::ModelSettings& settings
         // spheres still close in (v_rel·n < 0): a pair inserted overlapping (overlapcheck no)
         // moves apart or not at all.
         const Pd2 closing = dot(g.v_rel, g.n);
-        const Pd2 deep =
-            update_history
-                ? select(closing < Pd2(0.0), g.delta_n - lane_min(ri, rj), Pd2(-1.0))
-                : select(dist > Pd2(0.0), Pd2(-1.0), Pd2(1.0));
+        const Pd2 deep = update_history
+                             ? select(closing < Pd2(0.0), g.delta_n - lane_min(ri, rj), Pd2(-1.0))
+                             : select(dist > Pd2(0.0), Pd2(-1.0), Pd2(1.0));
         block_alarm = lane_max(lane_max(r.kn * dt2 - 4.0 * g.m_eff, deep), block_alarm);
       }
       // Lane 0 first: list order. Lane 1 of an odd block's last pair is padding.
