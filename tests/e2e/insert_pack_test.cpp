@@ -172,16 +172,13 @@ TEST_CASE("insert/pack every N steps continues exactly from a restart file") {
   // The region generator, its volume estimates (shrink-wrapped box: one per insertion) and the
   // distribution's split generator all travel in the file.
   e2e::TempDir dir;
-  const std::string physics = R"(neighbor 0.002 bin
-neigh_modify delay 0
-fix m1 all property/global youngsModulus peratomtype 5.e6
-fix m2 all property/global poissonsRatio peratomtype 0.45
-fix m3 all property/global coefficientRestitution peratomtypepair 1 0.3
-fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
-pair_style gran model hertz tangential history
-pair_coeff * *
-timestep 0.00001
-region ins cylinder z 0 0 0.04 0.09 0.12 units box
+  // The insertion box's script split where its physics begins: the box for the first run,
+  // the physics again after read_restart.
+  const std::string box_script = scenes::insertion_box;
+  const std::size_t physics_at = box_script.find("neighbor");
+  const std::string head = box_script.substr(0, physics_at);
+  const std::string physics =
+      box_script.substr(physics_at) + R"(region ins cylinder z 0 0 0.04 0.09 0.12 units box
 fix pts1 all particletemplate/sphere 15485863 atom_type 1 density constant 2500 radius constant 0.003
 fix pts2 all particletemplate/sphere 15485867 atom_type 1 density constant 2500 radius constant 0.005
 fix pdd1 all particledistribution/discrete 32452843 2 pts1 0.3 pts2 0.7
@@ -193,8 +190,6 @@ thermo_style custom step atoms ke
 thermo_modify format float %.17g
 thermo 100
 )";
-  const std::string head = std::string(scenes::insertion_box)
-                               .substr(0, std::string(scenes::insertion_box).find("neighbor"));
   dir.write("in.full", head + physics + "run 1500\n");
   dir.write("in.first", head + physics + "run 700\nwrite_restart s.rst\n");
   dir.write("in.second", scenes::tail("s.rst", physics) + "run 800\n");
