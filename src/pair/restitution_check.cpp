@@ -83,8 +83,15 @@ ImpactOutcome impact_of(const contact::ModelSettings& settings, const contact::P
   const double r_eff = a.radius * b.radius / (a.radius + b.radius);
   double tc =
       coeffs.y_eff > 0 ? contact::hertz_contact_time(m_eff, r_eff, coeffs.y_eff, v_rel) : 0.0;
-  const double budget = std::clamp(100.0 * tc / dt, 1000.0, 2e6);
   ImpactOutcome out;
+  // A state that is not finite (a damaged restart file, a NaN velocity the guard will stop)
+  // predicts nothing.
+  if (!std::isfinite(v_rel) || !std::isfinite(m_eff) || !std::isfinite(r_eff) || !(dt > 0.0)) {
+    out.e_eff = std::numeric_limits<double>::quiet_NaN();
+    return out;
+  }
+  const double steps = 100.0 * tc / dt;
+  const double budget = std::isfinite(steps) ? std::clamp(steps, 1000.0, 2e6) : 1000.0;
   out.e_eff = 0.0;
   for (int k = 0; k < phases; ++k) {
     const OneImpact one = one_impact<Law>(settings, coeffs, a, b, v_rel, dt, (k + 0.5) / phases,
@@ -162,6 +169,7 @@ void report_restitution(core::Simulation& sim, const contact::ModelSettings& set
       const double e = c.restitution;
       if (!(e > 0.0)) continue;
       const ImpactOutcome o = predict_impact(settings, c, a, b, v_rel, sim.dt);
+      if (!std::isfinite(o.e_eff)) continue;  // nothing to say of a state that is not finite
       const double err = (o.e_eff - e) / e;
       line += fmt::format("{}type {}-{} e {:g} gives {:.4g} ({:+.2f} %, {:.1f} steps in contact)",
                           line.empty() ? "" : "; ", ta, tb, e, o.e_eff, 100.0 * err,
