@@ -77,7 +77,8 @@ OneImpact one_impact(const contact::ModelSettings& settings, const contact::Pair
 template <class Law>
 ImpactOutcome impact_of(const contact::ModelSettings& settings, const contact::PairCoeffs& coeffs,
                         ImpactBody a, ImpactBody b, double v_rel, double dt, int phases) {
-  // A budget of 100 elastic Hertz contact times (at least 1000 steps): a damped contact ends
+  // A budget of 100 elastic Hertz contact times (1000 to 1e5 steps, so the set-up stays within
+  // milliseconds whatever the state): a damped contact ends
   // sooner, one that does not is reported as not separated.
   const double m_eff = a.mass * b.mass / (a.mass + b.mass);
   const double r_eff = a.radius * b.radius / (a.radius + b.radius);
@@ -91,7 +92,7 @@ ImpactOutcome impact_of(const contact::ModelSettings& settings, const contact::P
     return out;
   }
   const double steps = 100.0 * tc / dt;
-  const double budget = std::isfinite(steps) ? std::clamp(steps, 1000.0, 2e6) : 1000.0;
+  const double budget = std::isfinite(steps) ? std::clamp(steps, 1000.0, 1e5) : 1000.0;
   out.e_eff = 0.0;
   for (int k = 0; k < phases; ++k) {
     const OneImpact one = one_impact<Law>(settings, coeffs, a, b, v_rel, dt, (k + 0.5) / phases,
