@@ -13,8 +13,10 @@ from checks import Case, Files, Last, Lines, Series
 _FOLDER = "tests/liggghts/scenes/contact"
 
 
-def _impact(name, script):
-    return Case(name, script, folder=_FOLDER, vars={"nsteps": 6000, "every": 100},
+def impact_case(name, script, folder=_FOLDER):
+    """A few-body impact scene integrated by both programs from the same state: its series to
+    1e-8 serial, 1e-6 with -np 2."""
+    return Case(name, script, folder=folder, vars={"nsteps": 6000, "every": 100},
                 checks=[Series("KinEng", rel=1e-8, mpi=False),
                         Series("rot", rel=1e-8, mpi=False),
                         Series("zmax", rel=1e-8, mpi=False),
@@ -27,12 +29,12 @@ def _impact(name, script):
 
 
 CASES = [
-    _impact("contact_hooke_stiffness", "in.hooke_stiffness"),
-    _impact("contact_hooke_stiffness_absolute_damping", "in.hooke_stiffness_absolute"),
-    _impact("contact_hertz_stiffness", "in.hertz_stiffness"),
-    _impact("contact_rolling_epsd", "in.epsd"),
-    _impact("contact_rolling_epsd3", "in.epsd3"),
-    _impact("contact_cohesion_sjkr2", "in.sjkr2"),
+    impact_case("contact_hooke_stiffness", "in.hooke_stiffness"),
+    impact_case("contact_hooke_stiffness_absolute_damping", "in.hooke_stiffness_absolute"),
+    impact_case("contact_hertz_stiffness", "in.hertz_stiffness"),
+    impact_case("contact_rolling_epsd", "in.epsd"),
+    impact_case("contact_rolling_epsd3", "in.epsd3"),
+    impact_case("contact_cohesion_sjkr2", "in.sjkr2"),
 ]
 
 # shell mkdir/cd and compute_modify: the same files land in the same folders, the run agrees.
