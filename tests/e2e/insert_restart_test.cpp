@@ -39,16 +39,6 @@ region domain block 0 0.05 0 0.05 0 0.1 units box
 create_box 1 domain
 )";
 
-std::map<long long, std::string> rows_by_step(const std::string& log) {
-  std::map<long long, std::string> out;
-  for (const std::string& line : e2e::thermo_row_lines(log)) {
-    std::istringstream w(line);
-    long long step = -1;
-    if (w >> step) out.emplace(step, line);
-  }
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("insert/stream continues exactly through write_restart and read_restart") {
@@ -58,14 +48,9 @@ TEST_CASE("insert/stream continues exactly through write_restart and read_restar
   dir.write("in.first", std::string(head) + physics + "run 300\nwrite_restart state.rst\n");
   dir.write("in.second",
             std::string("atom_style granular\nread_restart state.rst\n") + physics + "run 300\n");
-  const auto full = e2e::run(dir, {"-in", "in.full"});
-  REQUIRE_MESSAGE(full.exit_code == 0, full.err);
-  const auto first = e2e::run(dir, {"-in", "in.first", "-log", "log.first"});
-  REQUIRE_MESSAGE(first.exit_code == 0, first.err);
-  const auto second = e2e::run(dir, {"-in", "in.second", "-log", "log.second"});
-  REQUIRE_MESSAGE(second.exit_code == 0, second.err);
-  const auto ref = rows_by_step(full.log);
-  const auto got = rows_by_step(dir.read("log.second"));
+  const scenes::SplitRun split = scenes::run_split_at_restart(dir);
+  const auto& ref = split.full;
+  const auto& got = split.continued;
   int compared = 0;
   for (const auto& row : got) {
     const auto& step = row.first;  // not a structured binding: clang 14 cannot capture those
