@@ -24,6 +24,28 @@ servodem_unit_tests(fix_mesh DEPS servodem_fix)
 servodem_unit_tests(io DEPS servodem_io)
 servodem_unit_tests(interp DEPS servodem_interp)
 
+# The four-lane (AVX2) contact law against the scalar law, where the processor that builds can
+# run it: the lane test built a second time for AVX2 (its own program, so no AVX2 code can
+# stand in for the portable tests' code at link time).
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS -mavx2)
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }"
+                      SERVODEM_BUILD_MACHINE_HAS_AVX2)
+unset(CMAKE_REQUIRED_FLAGS)
+if(SERVODEM_BUILD_MACHINE_HAS_AVX2)
+  add_executable(test_contact_avx2 ${CMAKE_CURRENT_SOURCE_DIR}/unit/doctest_main.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/unit/contact/contact_law_lanes_test.cpp)
+  target_compile_options(test_contact_avx2 PRIVATE -mavx2 -mno-fma -ffp-contract=off)
+  target_link_libraries(test_contact_avx2 PRIVATE servodem_contact doctest::doctest
+                        servodem_warnings)
+  add_test(NAME unit_contact_avx2 COMMAND test_contact_avx2)
+endif()
+if(CMAKE_NM AND SERVODEM_HAVE_MAVX2)
+  add_test(NAME isa_symbols COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+           "-DOBJECTS=$<TARGET_OBJECTS:servodem_pair>"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_isa_symbols.cmake)
+endif()
+
 # Layering (issue 15): every layer compiles with the whole src/ on its include path, so an
 # upward include of a header-only file would build; this check reads the includes and the link
 # lists instead. Its self-test plants bad includes in a copy of src/ and expects failures.

@@ -10,6 +10,8 @@
 #include "contact/contact_geometry.h"
 
 namespace servodem::contact {
+// Per target, as util/lanes.h says: the AVX2 pair kernel includes these too.
+inline namespace SERVODEM_ISA {
 
 template <CohesionModel C>
 struct CohesionLaw;
@@ -77,4 +79,5 @@ struct CohesionLaw<CohesionModel::sjkr2> {
   }
 };
 
+}  // namespace SERVODEM_ISA
 }  // namespace servodem::contact

@@ -22,6 +22,8 @@
 #endif
 
 namespace servodem::contact {
+// Per target, as util/lanes.h says: the AVX2 pair kernel includes these too.
+inline namespace SERVODEM_ISA {
 
 /// One touching contact, filled by the caller. For walls: j is the wall (infinite mass and
 /// radius), so r_eff = R_i, m_eff = m_i, cj = 0, rj = 0, omega_j = 0. D is double for one
@@ -119,9 +121,32 @@ SERVODEM_FORCE_INLINE void store_history3(const HistoryX2& h, int offset, const 
   value.scatter3(h.lane0 + offset, h.lane1 + offset);
 }
 
+#if defined(__AVX2__)
+/// The coefficients and history of four contacts (lanes 0..3), as PairCoeffsX2 and HistoryX2.
+struct PairCoeffsX4 {
+  const PairCoeffs* lane[4];
+};
+struct HistoryX4 {
+  double* lane[4];
+};
+SERVODEM_FORCE_INLINE Pd4 coef(const PairCoeffsX4& p, double PairCoeffs::*field) {
+  return Pd4::gather(&(p.lane[0]->*field), &(p.lane[1]->*field), &(p.lane[2]->*field),
+                     &(p.lane[3]->*field));
+}
+SERVODEM_FORCE_INLINE Vec3Lanes<Pd4> load_history3(const HistoryX4& h, int offset) {
+  return Vec3Lanes<Pd4>::gather3(h.lane[0] + offset, h.lane[1] + offset, h.lane[2] + offset,
+                                 h.lane[3] + offset);
+}
+SERVODEM_FORCE_INLINE void store_history3(const HistoryX4& h, int offset,
+                                          const Vec3Lanes<Pd4>& value) {
+  value.scatter3(h.lane[0] + offset, h.lane[1] + offset, h.lane[2] + offset, h.lane[3] + offset);
+}
+#endif
+
 /// x^e per lane (std::pow has no packed form).
 SERVODEM_FORCE_INLINE double lane_pow(double x, double e) { return std::pow(x, e); }
-SERVODEM_FORCE_INLINE Pd2 lane_pow(Pd2 x, double e) {
+template <class P>
+requires(P::width > 1) SERVODEM_FORCE_INLINE P lane_pow(P x, double e) {
   return per_lane(x, [e](double a) { return std::pow(a, e); });
 }
 
@@ -153,8 +178,9 @@ SERVODEM_FORCE_INLINE void sqrt_pair(double s0, double s1, double& r0, double& r
 #endif
 }
 
-/// Two lanes already use the packed unit: two packed square roots.
-SERVODEM_FORCE_INLINE void sqrt_pair(Pd2 s0, Pd2 s1, Pd2& r0, Pd2& r1) {
+/// Lanes already use the packed unit: two packed square roots.
+template <class P>
+requires(P::width > 1) SERVODEM_FORCE_INLINE void sqrt_pair(P s0, P s1, P& r0, P& r1) {
   r0 = lane_sqrt(s0);
   r1 = lane_sqrt(s1);
 }
@@ -176,4 +202,5 @@ SERVODEM_FORCE_INLINE void clear_history(double* history, int size) {
   for (int k = 0; k < size; ++k) history[k] = 0.0;
 }
 
+}  // namespace SERVODEM_ISA
 }  // namespace servodem::contact

@@ -19,6 +19,8 @@
 #include "contact/tangential_model.h"
 
 namespace servodem::contact {
+// Per target, as util/lanes.h says: the AVX2 pair kernel includes these too.
+inline namespace SERVODEM_ISA {
 
 /// The contact law for one combination of models. IsWall selects the wall forms (lever arm,
 /// rolling direction c·ω_i/dist, cohesion area π(R_i² - dist²)).
@@ -53,6 +55,16 @@ struct ContactLaw {
                                              BasicContactResult<Pd2>& out) {
     evaluate_lanes<Pd2>(settings, p, g, dt, history, update_history, out);
   }
+
+#if defined(__AVX2__)
+  /// Four touching contacts at once (the AVX2 pair kernel), lane by lane evaluate()'s bits.
+  static SERVODEM_FORCE_INLINE void evaluate(const ModelSettings& settings, const PairCoeffsX4& p,
+                                             const BasicContactGeometry<Pd4>& g, double dt,
+                                             const HistoryX4& history, bool update_history,
+                                             BasicContactResult<Pd4>& out) {
+    evaluate_lanes<Pd4>(settings, p, g, dt, history, update_history, out);
+  }
+#endif
 
   /// The law, once, for D = double (one contact) and D = Pd2 (two): the sub-models in turn.
   /// Where the scalar law branches, they select per lane; a branch whose work is rare
@@ -156,4 +168,5 @@ inline double hertz_contact_time(double m_eff, double r_eff, double y_eff, doubl
   return c * std::pow(m_eff * m_eff / (r_eff * y_eff * y_eff * v_impact), 0.2);
 }
 
+}  // namespace SERVODEM_ISA
 }  // namespace servodem::contact

@@ -7,6 +7,8 @@
 #include "contact/contact_geometry.h"
 
 namespace servodem::contact {
+// Per target, as util/lanes.h says: the AVX2 pair kernel includes these too.
+inline namespace SERVODEM_ISA {
 
 /// The spring and dashpot coefficients of one contact (or two, per lane).
 template <class D>
@@ -114,4 +116,5 @@ SERVODEM_FORCE_INLINE NormalForce<D> normal_force(const ModelSettings& settings,
   return {fn_elastic, fn};
 }
 
+}  // namespace SERVODEM_ISA
 }  // namespace servodem::contact

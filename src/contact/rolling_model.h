@@ -9,6 +9,8 @@
 #include "contact/normal_model.h"
 
 namespace servodem::contact {
+// Per target, as util/lanes.h says: the AVX2 pair kernel includes these too.
+inline namespace SERVODEM_ISA {
 
 template <RollingModel R>
 struct RollingLaw;
@@ -135,4 +137,5 @@ struct RollingLaw<RollingModel::epsd> {
   }
 };
 
+}  // namespace SERVODEM_ISA
 }  // namespace servodem::contact

@@ -8,6 +8,8 @@
 #include "contact/contact_geometry.h"
 
 namespace servodem::contact {
+// Per target, as util/lanes.h says: the AVX2 pair kernel includes these too.
+inline namespace SERVODEM_ISA {
 
 /// The tangential motion of a contact. Spring: the law keeps a shear displacement ξ.
 template <class D, bool Spring>
@@ -159,4 +161,5 @@ struct TangentialLaw<TangentialModel::history> {
   }
 };
 
+}  // namespace SERVODEM_ISA
 }  // namespace servodem::contact

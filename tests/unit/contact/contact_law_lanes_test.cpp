@@ -1,6 +1,6 @@
-// The pair loop evaluates two contacts at once (Pd2 lanes). Each lane must give exactly the
-// bits of the scalar law, for every model combination and on both sides of every branch the
-// law takes (sliding or sticking, limitForce clipping, rolling torque capped or not).
+// The pair loop evaluates two contacts at once (Pd2 lanes), or four (Pd4, AVX2). Each lane must
+// give exactly the bits of the scalar law, for every model combination and on both sides of every
+// branch the law takes (sliding or sticking, limitForce clipping, rolling torque capped or not).
 
 #include <doctest/doctest.h>
 
@@ -53,27 +53,48 @@ ContactGeometry random_geometry(std::mt19937_64& rng) {
   return g;
 }
 
-BasicContactGeometry<Pd2> pack(const ContactGeometry& a, const ContactGeometry& b) {
-  auto v2 = [](const Vec3& p, const Vec3& q) {
-    return Vec3x2{Pd2(p.x, q.x), Pd2(p.y, q.y), Pd2(p.z, q.z)};
+/// Lane l holds contact g[l].
+template <class P>
+BasicContactGeometry<P> pack(const ContactGeometry* g) {
+  auto lanes = [&](double ContactGeometry::*field) {
+    return P::from([&](int l) { return g[l].*field; });
   };
-  BasicContactGeometry<Pd2> g;
-  g.n = v2(a.n, b.n);
-  g.delta_n = Pd2(a.delta_n, b.delta_n);
-  g.r_eff = Pd2(a.r_eff, b.r_eff);
-  g.m_eff = Pd2(a.m_eff, b.m_eff);
-  g.mi = Pd2(a.mi, b.mi);
-  g.mj = Pd2(a.mj, b.mj);
-  g.ci = Pd2(a.ci, b.ci);
-  g.cj = Pd2(a.cj, b.cj);
-  g.ri = Pd2(a.ri, b.ri);
-  g.rj = Pd2(a.rj, b.rj);
-  g.dist = Pd2(a.dist, b.dist);
-  g.v_rel = v2(a.v_rel, b.v_rel);
-  g.omega_i = v2(a.omega_i, b.omega_i);
-  g.omega_j = v2(a.omega_j, b.omega_j);
-  return g;
+  auto vectors = [&](Vec3 ContactGeometry::*field) {
+    return Vec3Lanes<P>{P::from([&](int l) { return (g[l].*field).x; }),
+                        P::from([&](int l) { return (g[l].*field).y; }),
+                        P::from([&](int l) { return (g[l].*field).z; })};
+  };
+  BasicContactGeometry<P> out;
+  out.n = vectors(&ContactGeometry::n);
+  out.delta_n = lanes(&ContactGeometry::delta_n);
+  out.r_eff = lanes(&ContactGeometry::r_eff);
+  out.m_eff = lanes(&ContactGeometry::m_eff);
+  out.mi = lanes(&ContactGeometry::mi);
+  out.mj = lanes(&ContactGeometry::mj);
+  out.ci = lanes(&ContactGeometry::ci);
+  out.cj = lanes(&ContactGeometry::cj);
+  out.ri = lanes(&ContactGeometry::ri);
+  out.rj = lanes(&ContactGeometry::rj);
+  out.dist = lanes(&ContactGeometry::dist);
+  out.v_rel = vectors(&ContactGeometry::v_rel);
+  out.omega_i = vectors(&ContactGeometry::omega_i);
+  out.omega_j = vectors(&ContactGeometry::omega_j);
+  return out;
 }
+
+/// The lane register's coefficient and history handles.
+inline PairCoeffsX2 coeff_lanes(const PairCoeffs* c, const int* pick, Pd2) {
+  return {&c[pick[0]], &c[pick[1]]};
+}
+inline HistoryX2 history_lanes(std::array<double, 6>* h, Pd2) { return {h[0].data(), h[1].data()}; }
+#if defined(__AVX2__)
+inline PairCoeffsX4 coeff_lanes(const PairCoeffs* c, const int* pick, Pd4) {
+  return {{&c[pick[0]], &c[pick[1]], &c[pick[2]], &c[pick[3]]}};
+}
+inline HistoryX4 history_lanes(std::array<double, 6>* h, Pd4) {
+  return {{h[0].data(), h[1].data(), h[2].data(), h[3].data()}};
+}
+#endif
 
 struct Case {
   std::string name;
@@ -110,9 +131,11 @@ std::vector<Case> all_cases() {
   return cases;
 }
 
-}  // namespace
-
-TEST_CASE("two-lane contact law: each lane is the scalar law's bits") {
+/// For every model combination, P::width random contacts in one lane register give the
+/// scalar law's bits in each lane (force, torques, normal force, stiffness, history).
+template <class P>
+void check_lanes_against_scalar() {
+  constexpr int W = P::width;
   std::mt19937_64 rng(20261214);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int sliding_lanes = 0, sticking_lanes = 0;
@@ -135,40 +158,40 @@ TEST_CASE("two-lane contact law: each lane is the scalar law's bits") {
           pc.roll_stiffness = 0.5 + 2.0 * u(rng);
           pc.roll_visc = u(rng);
         }
-        const ContactGeometry g0 = random_geometry(rng), g1 = random_geometry(rng);
+        ContactGeometry g[W];
+        int pick[W];
         // History: fresh, small or large against the Coulomb cap (both branches).
-        std::array<double, 6> h0{}, h1{};
-        for (int k = 0; k < hs; ++k) {
-          h0[k] = (trial % 3 == 0) ? 0.0 : 1e-5 * (u(rng) - 0.5) * (trial % 3);
-          h1[k] = (trial % 5 == 0) ? 0.0 : 1e-4 * (u(rng) - 0.5);
+        std::array<double, 6> h[W] = {}, scalar_h[W];
+        for (int l = 0; l < W; ++l) {
+          g[l] = random_geometry(rng);
+          pick[l] = (l + trial) % 2;
+          for (int k = 0; k < hs; ++k)
+            h[l][k] = ((trial + l) % 3 == 0) ? 0.0 : 1e-5 * (u(rng) - 0.5) * (1 + l % 3);
+          scalar_h[l] = h[l];
         }
         const bool update = trial % 7 != 0;
-        std::array<double, 6> s0 = h0, s1 = h1;  // scalar copies
-        ContactResult r0, r1;
-        Law::evaluate(c.settings, coeffs[0], g0, 1e-6, hs > 0 ? s0.data() : nullptr, update, r0);
-        Law::evaluate(c.settings, coeffs[1], g1, 1e-6, hs > 0 ? s1.data() : nullptr, update, r1);
-        BasicContactResult<Pd2> r;
-        Law::evaluate(c.settings, PairCoeffsX2{&coeffs[0], &coeffs[1]}, pack(g0, g1), 1e-6,
-                      HistoryX2{h0.data(), h1.data()}, update, r);
-        REQUIRE(same_bits(r.force_i.lane0(), r0.force_i));
-        REQUIRE(same_bits(r.force_i.lane1(), r1.force_i));
-        REQUIRE(same_bits(r.torque_i.lane0(), r0.torque_i));
-        REQUIRE(same_bits(r.torque_i.lane1(), r1.torque_i));
-        REQUIRE(same_bits(r.torque_j.lane0(), r0.torque_j));
-        REQUIRE(same_bits(r.torque_j.lane1(), r1.torque_j));
-        REQUIRE(same_bits(r.fn.lane0(), r0.fn));
-        REQUIRE(same_bits(r.fn.lane1(), r1.fn));
-        REQUIRE(same_bits(r.kn.lane1(), r1.kn));
-        REQUIRE(same_bits(r.gamma_n.lane0(), r0.gamma_n));
-        REQUIRE(same_bits(r.fn_elastic.lane1(), r1.fn_elastic));
-        for (int k = 0; k < hs; ++k) {
-          REQUIRE(same_bits(h0[k], s0[k]));
-          REQUIRE(same_bits(h1[k], s1[k]));
+        ContactResult scalar[W];
+        for (int l = 0; l < W; ++l)
+          Law::evaluate(c.settings, coeffs[pick[l]], g[l], 1e-6,
+                        hs > 0 ? scalar_h[l].data() : nullptr, update, scalar[l]);
+        BasicContactResult<P> r;
+        Law::evaluate(c.settings, coeff_lanes(coeffs.data(), pick, P{}), pack<P>(g), 1e-6,
+                      history_lanes(h, P{}), update, r);
+        for (int l = 0; l < W; ++l) {
+          CAPTURE(l);
+          REQUIRE(same_bits(r.force_i.lane(l), scalar[l].force_i));
+          REQUIRE(same_bits(r.torque_i.lane(l), scalar[l].torque_i));
+          REQUIRE(same_bits(r.torque_j.lane(l), scalar[l].torque_j));
+          REQUIRE(same_bits(lane_at(r.fn, l), scalar[l].fn));
+          REQUIRE(same_bits(lane_at(r.kn, l), scalar[l].kn));
+          REQUIRE(same_bits(lane_at(r.gamma_n, l), scalar[l].gamma_n));
+          REQUIRE(same_bits(lane_at(r.fn_elastic, l), scalar[l].fn_elastic));
+          for (int k = 0; k < hs; ++k) REQUIRE(same_bits(h[l][k], scalar_h[l][k]));
         }
         if constexpr (Law::tangential == TangentialModel::history) {
           // Count which branch lane 0 took: |ft| at the Coulomb cap means sliding.
-          const double cap = coeffs[0].mu * std::fabs(r0.fn);
-          const Vec3 ft = r0.force_i - r0.fn * g0.n;
+          const double cap = coeffs[pick[0]].mu * std::fabs(scalar[0].fn);
+          const Vec3 ft = scalar[0].force_i - scalar[0].fn * g[0].n;
           (std::fabs(norm(ft) - cap) < 1e-9 * (cap + 1e-30) ? sliding_lanes : sticking_lanes)++;
         }
       }
@@ -178,6 +201,42 @@ TEST_CASE("two-lane contact law: each lane is the scalar law's bits") {
   CHECK(sliding_lanes > 100);
   CHECK(sticking_lanes > 100);
 }
+
+}  // namespace
+
+TEST_CASE("two-lane contact law: each lane is the scalar law's bits") {
+  check_lanes_against_scalar<Pd2>();
+}
+
+#if defined(__AVX2__)
+// Built only into test_contact_avx2 (tests/CMakeLists.txt), which runs where the processor has
+// AVX2: the four-lane law of the AVX2 pair kernel.
+TEST_CASE("four-lane contact law (AVX2): each lane is the scalar law's bits") {
+  check_lanes_against_scalar<Pd4>();
+}
+
+TEST_CASE("Pd4: lane operations are the scalar operations") {
+  const Pd4 a(1.0 / 3.0, -0.0, 5.0, std::nan("")), b(7.0, 2.0, -3.0, 1.0);
+  CHECK(same_bits(lane_at(a + b, 0), 1.0 / 3.0 + 7.0));
+  CHECK(same_bits(lane_at(a - b, 1), -0.0 - 2.0));
+  CHECK(same_bits(lane_at(a / b, 2), 5.0 / -3.0));
+  CHECK(same_bits(lane_at(-a, 1), 0.0));
+  CHECK(same_bits(lane_at(lane_sqrt(b), 1), std::sqrt(2.0)));
+  CHECK(same_bits(lane_at(lane_abs(b), 2), 3.0));
+  CHECK(any(b > Pd4(6.0)));
+  CHECK_FALSE(any(b > Pd4(7.0)));
+  CHECK_FALSE(any(a > Pd4(1e300, 1e300, 1e300, 0.0)));  // NaN compares false
+  const Pd4 s = select(a != Pd4(5.0), Pd4(1.0), Pd4(0.0));
+  CHECK(lane_at(s, 0) == 1.0);
+  CHECK(lane_at(s, 2) == 0.0);
+  CHECK(lane_at(s, 3) == 1.0);  // NaN != 5: true, as scalar !=
+  double out[4];
+  const double in[4] = {1, 2, 3, 4};
+  Pd4::gather(&in[3], &in[2], &in[1], &in[0]).scatter(&out[0], &out[1], &out[2], &out[3]);
+  CHECK(out[0] == 4.0);
+  CHECK(out[3] == 1.0);
+}
+#endif
 
 TEST_CASE("Pd2: lane operations are the scalar operations") {
   const Pd2 a(1.0 / 3.0, -0.0), b(7.0, 2.0);
