@@ -3,6 +3,7 @@
 // (create_atoms, delete_atoms and velocity are in particle_commands.cpp).
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -267,6 +268,91 @@ void SimulationSession::cmd_set(Command& c) {
   console_.to_both(fmt::format("  {} settings made\n", chosen.size()));
 }
 
+namespace {
+
+/// An integer of a group's id or type list [-], as LIGGGHTS reads it but strict: "1*2" (which
+/// its atoi reads as 1) is an error here, not a silent 1.
+long long group_number(script::ArgReader& args, const script::Word& w, std::string_view text) {
+  const auto v = parse_integer(text);
+  if (!v)
+    args.fail(w, fmt::format("expected an integer, a range A:B or A:B:C, or one of < <= > >= "
+                             "== != <>, got '{}'{}",
+                             w.text,
+                             w.text.find('*') != std::string::npos
+                                 ? " (LIGGGHTS 3.8 reads 'A*B' in a group as A alone; a range "
+                                   "is A:B)"
+                                 : ""));
+  return *v;
+}
+
+}  // namespace
+
+void SimulationSession::select_by_number(Command& c, const std::string& style, std::uint32_t bit) {
+  core::Particles& p = sim_.particles;
+  auto key = [&](std::size_t i) -> long long {
+    return style == "id" ? static_cast<long long>(p.id[i]) : p.type[i];
+  };
+  const script::Word& first = c.args.next("an ID, a range or a comparison");
+  static const std::vector<std::string> comparisons = {"<", "<=", ">", ">=", "==", "!=", "<>"};
+  const auto op = std::find(comparisons.begin(), comparisons.end(), first.text);
+  if (op != comparisons.end()) {
+    // `group G id|type OP N` (`<> A B`: A ≤ key ≤ B), one comparison and nothing after it.
+    const script::Word& w1 = c.args.next("a number");
+    const long long a = group_number(c.args, w1, w1.text);
+    long long b = a;
+    if (first.text == "<>") {
+      const script::Word& w2 = c.args.next("the upper end of the range");
+      b = group_number(c.args, w2, w2.text);
+    }
+    if (first.text == "!=")
+      // LIGGGHTS 3.8's group command selects the atoms *equal* to the value for `!=` (its
+      // test is written as ==); servodem does the same, so a script gives one group in both.
+      console_.warning_at(first.span,
+                          "LIGGGHTS 3.8 selects the atoms equal to the value with '!=' (as "
+                          "'=='); servodem does the same. For the others use two groups and "
+                          "'group … subtract'");
+    const std::string& o = first.text;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const long long k = key(i);
+      const bool in = o == "<"    ? k < a
+                      : o == "<=" ? k <= a
+                      : o == ">"  ? k > a
+                      : o == ">=" ? k >= a
+                      : o == "<>" ? (k >= a && k <= b)
+                                  : k == a;  // == and (as LIGGGHTS) !=
+      if (in) p.mask[i] |= bit;
+    }
+    return;
+  }
+  // A list of values, each N, A:B or A:B:C (from A to B by C).
+  const script::Word* w = &first;
+  for (;;) {
+    const std::string& t = w->text;
+    long long lo = 0, hi = 0, stride = 1;
+    const auto colon = t.find(':');
+    if (colon == std::string::npos) {
+      lo = hi = group_number(c.args, *w, t);
+    } else {
+      const auto colon2 = t.find(':', colon + 1);
+      lo = group_number(c.args, *w, std::string_view(t).substr(0, colon));
+      hi = group_number(
+          c.args, *w,
+          std::string_view(t).substr(
+              colon + 1, colon2 == std::string::npos ? std::string::npos : colon2 - colon - 1));
+      if (colon2 != std::string::npos) {
+        stride = group_number(c.args, *w, std::string_view(t).substr(colon2 + 1));
+        if (stride <= 0) c.args.fail(*w, "the stride of A:B:C must be positive");
+      }
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const long long k = key(i);
+      if (k >= lo && k <= hi && (k - lo) % stride == 0) p.mask[i] |= bit;
+    }
+    if (c.args.done()) break;
+    w = &c.args.next("an ID or a range");
+  }
+}
+
 void SimulationSession::cmd_group(Command& c) {
   const script::Word& name = c.args.next("a group name");
   const std::string style = c.args.choice(
@@ -293,13 +379,11 @@ void SimulationSession::cmd_group(Command& c) {
   const std::uint32_t bit = sim_.groups.define(name.text);
   core::Particles& p = sim_.particles;
   std::size_t count = 0;
-  if (style == "region" || style == "type" || style == "id") {
-    const std::string sel = style == "id" ? "atom" : style;
-    do {
-      const script::Word& target =
-          c.args.next(style == "region" ? "a region ID" : "an ID or range");
-      for (std::size_t i : select_particles(sim_, c.args, sel, target)) p.mask[i] |= bit;
-    } while (style != "region" && !c.args.done());
+  if (style == "region") {
+    const script::Word& target = c.args.next("a region ID");
+    for (std::size_t i : select_particles(sim_, c.args, "region", target)) p.mask[i] |= bit;
+  } else if (style == "type" || style == "id") {
+    select_by_number(c, style, bit);
   } else {
     std::vector<std::uint32_t> bits;
     while (!c.args.done())

@@ -64,6 +64,8 @@ class SimulationSession {
   void cmd_write_data(Command& c);
   void cmd_set(Command& c);
   void cmd_group(Command& c);
+  /// `group G id|type …`: a list of N, A:B, A:B:C, or one comparison (< <= > >= == != <>).
+  void select_by_number(Command& c, const std::string& style, std::uint32_t bit);
   void cmd_timestep(Command& c);
   void cmd_neighbor(Command& c);
   void cmd_neigh_modify(Command& c);

@@ -165,3 +165,29 @@ run 450
     CHECK(b[1].rows[k][2] == doctest::Approx(a[1].rows[k][2]).epsilon(1e-12));  // ke
   }
 }
+
+TEST_CASE("group id|type: a star range is an error that says how LIGGGHTS reads it") {
+  const std::string err = error_of("group g id 1*3");
+  CHECK(err.find("in.x:7:12: error: expected an integer, a range A:B or A:B:C, or one of < <= > "
+                 ">= == != <>, got '1*3' (LIGGGHTS 3.8 reads 'A*B' in a group as A alone; a "
+                 "range is A:B)\ngroup g id 1*3\n           ^~~\n") != std::string::npos);
+  CHECK(
+      error_of("group g id 1:9:0").find("in.x:7:12: error: the stride of A:B:C must be positive") !=
+      std::string::npos);
+  CHECK(error_of("group g type <> 1").find("expected the upper end of the range") !=
+        std::string::npos);
+}
+
+TEST_CASE("group id != N selects the particles equal to N, as LIGGGHTS 3.8, with a warning") {
+  e2e::TempDir dir;
+  dir.write("in.x", std::string(box) +
+                        "create_atoms 1 single 0.005 0 0\ncreate_atoms 1 single 0 0.005 0\n"
+                        "group g id != 2\ngroup h id <> 2 3\ngroup k id 1:3:2\n");
+  const auto r = e2e::run(dir, {"-in", "in.x", "-log", "none"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("1 atoms in group g\n") != std::string::npos);
+  CHECK(r.out.find("2 atoms in group h\n") != std::string::npos);
+  CHECK(r.out.find("2 atoms in group k\n") != std::string::npos);
+  CHECK((r.out + r.err).find("LIGGGHTS 3.8 selects the atoms equal to the value with '!='") !=
+        std::string::npos);
+}

@@ -53,6 +53,9 @@ CASES = [
                  Series("v[1]", rel=1e-9), Series("v[2]", rel=1e-9), Series("v[3]", rel=1e-9),
                  Series("nc1", rel=0.0), Series("vu", rel=1e-9), Series("vi", rel=1e-9),
                  Series("vp", rel=1e-9)]),
+    # group id|type with lists, A:B and A:B:C ranges and the comparisons (!= as 3.8 reads it).
+    Case("regions_group_select", "in.group_select", folder=SCENE,
+         checks=[Lines(r"atoms in group")]),
     # delete_atoms region, overlap within a group, between two groups and over all, with and
     # without compress: the same counts, and the same survivors with the same ids (LIGGGHTS
     # fills each hole with its last atom and numbers in that order). Which atom of a pair
