@@ -69,6 +69,8 @@ class WallGran : public core::Fix {
 
  private:
   void compute(core::Simulation& sim, bool update_history);
+  /// compute() for a primitive wall (wall_gran_primitive.cpp).
+  void compute_primitive(core::Simulation& sim, bool update_history);
   void build_primitive_candidates(core::Simulation& sim, core::ContactTable& out) const;
   void build_mesh_candidates(core::Simulation& sim, core::ContactTable& out);
   template <class Law>
