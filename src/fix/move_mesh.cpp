@@ -166,7 +166,7 @@ void MoveMesh::write_restart(core::StateWriter& out) const {
   }
   const mesh::TriMesh& tm = ms->mesh();
   out.put_i32(tm.size());
-  out.put_vec3s(std::vector<Vec3>(tm.nodes().begin(), tm.nodes().end()));
+  out.put_vec3s(tm.nodes());
 }
 
 void MoveMesh::read_restart(core::StateReader& in, int version) {

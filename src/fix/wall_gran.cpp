@@ -178,6 +178,7 @@ void WallGran::build_mesh_candidates(core::Simulation& sim, core::ContactTable& 
           hi[d] = std::max(hi[d], tm.node(t, k)[d]);
         }
       const Vec3 pad{reach_max, reach_max, reach_max};
+      const mesh::TriangleEdges edges(tm, t);  // formed once for all the particles below
       int clo[3], chi[3];
       grid.cell_range(lo - pad, hi + pad, clo, chi);
       for (int iz = clo[2]; iz <= chi[2]; ++iz)
@@ -188,7 +189,7 @@ void WallGran::build_mesh_candidates(core::Simulation& sim, core::ContactTable& 
               const std::uint32_t i = *it;
               if (!(p.mask[i] & groupbit) || !(p.mask[i] & mesh_group)) continue;
               if (two_level && p.radius[i] > rmax) continue;
-              if (mesh::near_triangle(tm, t, p.x[i], p.radius[i] * cdf + skin)) {
+              if (mesh::near_triangle(tm, t, edges, p.x[i], p.radius[i] * cdf + skin)) {
                 found.emplace_back(i, static_cast<std::uint32_t>(mesh_offsets_[m] + t));
                 ++count;
               }
@@ -196,7 +197,7 @@ void WallGran::build_mesh_candidates(core::Simulation& sim, core::ContactTable& 
           }
       for (const std::uint32_t i : ns.large) {
         if (!(p.mask[i] & groupbit) || !(p.mask[i] & mesh_group)) continue;
-        if (mesh::near_triangle(tm, t, p.x[i], p.radius[i] * cdf + skin)) {
+        if (mesh::near_triangle(tm, t, edges, p.x[i], p.radius[i] * cdf + skin)) {
           found.emplace_back(i, static_cast<std::uint32_t>(mesh_offsets_[m] + t));
           ++count;
         }

@@ -37,7 +37,7 @@ inline bool finish_point(const Vec3& closest, const Vec3& centre, double radius,
 }
 
 // The helpers read corners with placed_node(): their callers read face(t) first, which places
-// the triangle (see TriMesh's deferred translation).
+// the triangle's packed corner 0 (see TriMesh's deferred translation).
 inline bool corner_contact(const TriMesh& m, int t, int k, const Vec3& centre, double radius,
                            double reach, TriangleContact& out) {
   out.feature = feature_corner;
@@ -51,23 +51,24 @@ inline bool corner_contact(const TriMesh& m, int t, int k, const Vec3& centre, d
   return finish_point(m.placed_node(t, k), centre, radius, reach, out);
 }
 
-// Point on edge k at distance u [m] from its start node (0 ≤ u ≤ length).
-inline bool edge_point_contact(const TriMesh& m, int t, int k, double u, const Vec3& centre,
-                               double radius, double reach, TriangleContact& out) {
+// Point on edge k (unit vector `unit`, length `len` [m]) at distance u [m] from its start
+// node (0 ≤ u ≤ length).
+inline bool edge_point_contact(const TriMesh& m, int t, int k, const Vec3& unit, double len,
+                               double u, const Vec3& centre, double radius, double reach,
+                               TriangleContact& out) {
   out.feature = feature_edge;
   out.feature_index = k;
   if (!m.edge_active(t, k)) {
     out.distance = no_contact_distance;
     return false;
   }
-  const double len = m.edge_len(t, k);
   u = u < 0.0 ? 0.0 : (u > len ? len : u);
   const double f = u / len;
   const int k1 = k == 2 ? 0 : k + 1;
   out.bary[k] = 1.0 - f;
   out.bary[k1] = f;
   out.bary[3 - k - k1] = 0.0;
-  return finish_point(m.placed_node(t, k) + u * m.edge_vec(t, k), centre, radius, reach, out);
+  return finish_point(m.placed_node(t, k) + u * unit, centre, radius, reach, out);
 }
 
 // The projection falls outside edge k only: project onto edge k, clamping to its end nodes.
@@ -82,11 +83,13 @@ inline bool edge_contact(const TriMesh& m, int t, int k, const Vec3& centre, dou
     out.distance = no_contact_distance;
     return false;
   }
-  const double u = dot(centre - m.placed_node(t, k), m.edge_vec(t, k));
+  Vec3 unit;
+  double len;
+  m.edge(t, k, unit, len);
+  const double u = dot(centre - m.placed_node(t, k), unit);
   if (u < -edge_end_tolerance) return corner_contact(m, t, k, centre, radius, reach, out);
-  if (u > m.edge_len(t, k) + edge_end_tolerance)
-    return corner_contact(m, t, k1, centre, radius, reach, out);
-  return edge_point_contact(m, t, k, u, centre, radius, reach, out);
+  if (u > len + edge_end_tolerance) return corner_contact(m, t, k1, centre, radius, reach, out);
+  return edge_point_contact(m, t, k, unit, len, u, centre, radius, reach, out);
 }
 
 // The projection is behind corner k. If the corner is obtuse the closest point may lie on
@@ -102,11 +105,16 @@ inline bool corner_region(const TriMesh& m, int t, int k, const Vec3& centre, do
   }
   if (m.obtuse_corner(t) == k) {
     const Vec3 r = centre - m.placed_node(t, k);
-    const double u = dot(r, m.edge_vec(t, k));       // along edge k, away from corner k
-    const double w = -dot(r, m.edge_vec(t, kprev));  // along edge kprev, away from corner k
+    Vec3 unit_k, unit_prev;
+    double len_k, len_prev;
+    m.edge(t, k, unit_k, len_k);
+    m.edge(t, kprev, unit_prev, len_prev);
+    const double u = dot(r, unit_k);      // along edge k, away from corner k
+    const double w = -dot(r, unit_prev);  // along edge kprev, away from corner k
     if (u > edge_end_tolerance || w > edge_end_tolerance) {
-      if (u >= w) return edge_point_contact(m, t, k, u, centre, radius, reach, out);
-      return edge_point_contact(m, t, kprev, m.edge_len(t, kprev) - w, centre, radius, reach, out);
+      if (u >= w) return edge_point_contact(m, t, k, unit_k, len_k, u, centre, radius, reach, out);
+      return edge_point_contact(m, t, kprev, unit_prev, len_prev, len_prev - w, centre, radius,
+                                reach, out);
     }
   }
   return corner_contact(m, t, k, centre, radius, reach, out);
@@ -161,9 +169,24 @@ inline bool closest_point(const TriMesh& m, int tri, const Vec3& centre, double 
   return out.distance <= cutoff;
 }
 
+/// Edge data of one triangle formed once for many tests (TriMesh forms it when asked).
+struct TriangleEdges {
+  Vec3 unit[3];    ///< unit vector along edge k
+  double len[3];   ///< length of edge k [m]
+  Vec3 normal[3];  ///< unit in-plane normal of edge k, out of the triangle
+  TriangleEdges(const TriMesh& m, int tri) {
+    for (int k = 0; k < 3; ++k) {
+      m.edge(tri, k, unit[k], len[k]);
+      const Vec3 en = cross(unit[k], m.normal(tri));
+      normal[k] = en / norm(en);  // as TriMesh::edge_normal
+    }
+  }
+};
+
 /// Squared distance [m²] from point p [m] to triangle `tri` (face, edges and corners alike,
-/// whatever their active flags).
-inline double distance2_to_triangle(const TriMesh& m, int tri, const Vec3& p) {
+/// whatever their active flags); `e` its edges.
+inline double distance2_to_triangle(const TriMesh& m, int tri, const TriangleEdges& e,
+                                    const Vec3& p) {
   const TriFace& f = m.face(tri);
   const Vec3 r = p - f.n0;
   const double s = dot(r, f.normal);
@@ -173,13 +196,17 @@ inline double distance2_to_triangle(const TriMesh& m, int tri, const Vec3& p) {
   double best = HUGE_VAL;
   for (int k = 0; k < 3; ++k) {
     const Vec3 q = p - m.placed_node(tri, k);
-    const double len = m.edge_len(tri, k);
-    double u = dot(q, m.edge_vec(tri, k));
+    const double len = e.len[k];
+    double u = dot(q, e.unit[k]);
     u = u < 0.0 ? 0.0 : (u > len ? len : u);
-    const double d2 = norm2(q - u * m.edge_vec(tri, k));
+    const double d2 = norm2(q - u * e.unit[k]);
     best = d2 < best ? d2 : best;
   }
   return best;
+}
+
+inline double distance2_to_triangle(const TriMesh& m, int tri, const Vec3& p) {
+  return distance2_to_triangle(m, tri, TriangleEdges(m, tri), p);
 }
 
 /// Mesh neighbour-list candidate test (§7.2): the centre [m] is within `reach` [m] of the
@@ -188,13 +215,19 @@ inline double distance2_to_triangle(const TriMesh& m, int tri, const Vec3& p) {
 /// edge rejections come first. The distance is widened by the mesh precision (a face contact
 /// accepts a projection that far outside the triangle) and a relative 1e-12 (rounding).
 /// reach = r·contact_distance_factor + skin (full skin for a moving mesh, half for a static).
-inline bool near_triangle(const TriMesh& m, int tri, const Vec3& centre, double reach) {
+/// `e`: the triangle's edges, formed once for all the particles tested against it.
+inline bool near_triangle(const TriMesh& m, int tri, const TriangleEdges& e, const Vec3& centre,
+                          double reach) {
   const TriFace& f = m.face(tri);
   if (std::abs(dot(centre - f.n0, f.normal)) > reach) return false;
   for (int k = 0; k < 3; ++k)
-    if (dot(centre - m.placed_node(tri, k), m.edge_normal(tri, k)) > reach) return false;
+    if (dot(centre - m.placed_node(tri, k), e.normal[k]) > reach) return false;
   const double wide = reach * (1.0 + 1e-12) + 2.0 * m.precision();
-  return distance2_to_triangle(m, tri, centre) <= wide * wide;
+  return distance2_to_triangle(m, tri, e, centre) <= wide * wide;
+}
+
+inline bool near_triangle(const TriMesh& m, int tri, const Vec3& centre, double reach) {
+  return near_triangle(m, tri, TriangleEdges(m, tri), centre, reach);
 }
 
 }  // namespace servodem::mesh

@@ -1,6 +1,7 @@
 #include "mesh/tri_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -92,81 +93,82 @@ TriMesh::TriMesh(std::vector<Vec3> corners, double precision, double curvature_c
     : n_(static_cast<int>(corners.size() / 3)),
       precision_(precision),
       curvature_cos_(curvature_cos),
-      node_(std::move(corners)) {
-  node_.resize(3 * static_cast<std::size_t>(n_));
-  node_orig_ = node_;
+      node_orig_(std::move(corners)) {
+  node_orig_.resize(3 * static_cast<std::size_t>(n_));
+  node_orig_.shrink_to_fit();
   placed_.assign(static_cast<std::size_t>(n_), 0);
   if (file_index.size() == static_cast<std::size_t>(n_)) {
-    file_index_ = std::move(file_index);
-  } else {
-    file_index_.resize(n_);
-    std::iota(file_index_.begin(), file_index_.end(), 1);
+    bool identity = true;
+    for (int t = 0; t < n_ && identity; ++t) identity = file_index[t] == t + 1;
+    if (!identity) file_index_ = std::move(file_index);
   }
-  const std::size_t n3 = node_.size();
-  edge_vec_.resize(n3);
-  edge_normal_.resize(n3);
-  edge_len_.resize(n3);
   face_.resize(n_);
-  area_.resize(n_);
-  bound_radius_.resize(n_);
-  compute_geometry();
+  compute_face_data();
+  compute_positions_only();
   compute_original_bounds();
   build_topology();
 }
 
-void TriMesh::compute_geometry() {
+double TriMesh::area(int t) const {
+  const Vec3* p = geometry_corners(t);
+  return 0.5 * norm(cross(p[1] - p[0], p[2] - p[1]));
+}
+
+double TriMesh::bounding_radius(int t) const {
+  const Vec3* p = geometry_corners(t);
+  double rb2 = 0.0;
+  const Vec3 c = (p[0] + p[1] + p[2]) / 3.0;
+  for (int k = 0; k < 3; ++k) rb2 = std::max(rb2, norm2(p[k] - c));
+  return std::sqrt(rb2);
+}
+
+void TriMesh::compute_face_data() {
   for (int t = 0; t < n_; ++t) {
-    const Vec3* p = &node_[3 * t];
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 e = p[k == 2 ? 0 : k + 1] - p[k];
-      const double len = norm(e);
-      edge_len_[3 * t + k] = len;
-      edge_vec_[3 * t + k] = e / len;
-    }
+    const Vec3* p = geometry_corners(t);
+    Vec3 unit[3];
+    double len[3];
+    for (int k = 0; k < 3; ++k) edge(t, k, unit[k], len[k]);
     const Vec3 v0 = p[1] - p[0], v1 = p[2] - p[0];
     const Vec3 c = cross(v0, p[2] - p[1]);  // LIGGGHTS: (n1−n0)×(n2−n1)
-    const double cn = norm(c);
-    area_[t] = 0.5 * cn;
-    const Vec3 n = c / cn;
-    face_[t].normal = n;
+    face_[t].normal = c / norm(c);
     int obtuse = -1;
-    for (int k = 0; k < 3; ++k) {
-      Vec3 en = cross(edge_vec_[3 * t + k], n);
-      edge_normal_[3 * t + k] = en / norm(en);
-      // corner k lies between edge k (outgoing) and edge k−1 (incoming)
-      if (dot(edge_vec_[3 * t + k], edge_vec_[3 * t + (k == 0 ? 2 : k - 1)]) > 0.0) obtuse = k;
-    }
+    // corner k lies between edge k (outgoing) and edge k−1 (incoming)
+    for (int k = 0; k < 3; ++k)
+      if (dot(unit[k], unit[k == 0 ? 2 : k - 1]) > 0.0) obtuse = k;
     face_[t].obtuse = static_cast<std::int8_t>(obtuse);
     const double d00 = dot(v0, v0), d01 = dot(v0, v1), d11 = dot(v1, v1);
     const double inv = 1.0 / (d00 * d11 - d01 * d01);
     face_[t].g1 = (d11 * inv) * v0 - (d01 * inv) * v1;
     face_[t].g2 = (d00 * inv) * v1 - (d01 * inv) * v0;
+    face_[t].eps = precision_ / (2.0 * bounding_radius(t));
   }
+}
+
+void TriMesh::compute_geometry() {
+  geometry_ = Geometry::current;
+  std::vector<Vec3>().swap(geometry_nodes_);
+  compute_face_data();
   compute_positions_only();
-  for (int t = 0; t < n_; ++t) {
-    double rb2 = 0.0;
-    const Vec3 c = (node_[3 * t] + node_[3 * t + 1] + node_[3 * t + 2]) / 3.0;
-    for (int k = 0; k < 3; ++k) rb2 = std::max(rb2, norm2(node_[3 * t + k] - c));
-    bound_radius_[t] = std::sqrt(rb2);
-    face_[t].eps = precision_ / (2.0 * bound_radius_[t]);
-  }
 }
 
 void TriMesh::compute_positions_only() {
-  if (node_.empty()) {
+  if (n_ == 0) {
     box_ = Box3{};
     return;
   }
-  box_.lo = box_.hi = node_[0];
-  for (const Vec3& p : node_) {
-    box_.lo = {std::min(box_.lo.x, p.x), std::min(box_.lo.y, p.y), std::min(box_.lo.z, p.z)};
-    box_.hi = {std::max(box_.hi.x, p.x), std::max(box_.hi.y, p.y), std::max(box_.hi.z, p.z)};
-  }
-  for (int t = 0; t < n_; ++t) face_[t].n0 = node_[3 * t];
+  box_.lo = box_.hi = placed_node(0, 0);
+  for (int t = 0; t < n_; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 p = placed_node(t, k);
+      box_.lo = {std::min(box_.lo.x, p.x), std::min(box_.lo.y, p.y), std::min(box_.lo.z, p.z)};
+      box_.hi = {std::max(box_.hi.x, p.x), std::max(box_.hi.y, p.y), std::max(box_.hi.z, p.z)};
+    }
+  for (int t = 0; t < n_; ++t) face_[t].n0 = placed_node(t, 0);
 }
 
 void TriMesh::build_topology() {
-  node_index_ = deduplicate_nodes(node_, precision_, n_nodes_);
+  const std::size_t n3 = node_orig_.size();
+  node_index_ = deduplicate_nodes(node_orig_, precision_, n_nodes_);
   auto coplanar = [this](int a, int b) {
     return std::abs(dot(face_[a].normal, face_[b].normal)) >= curvature_cos_;
   };
@@ -178,7 +180,7 @@ void TriMesh::build_topology() {
     int slot;  // 3*t+k
   };
   std::vector<EdgeRef> edges;
-  edges.reserve(node_.size());
+  edges.reserve(n3);
   for (int t = 0; t < n_; ++t)
     for (int k = 0; k < 3; ++k) {
       std::uint64_t a = static_cast<std::uint32_t>(node_index_[3 * t + k]);
@@ -201,10 +203,10 @@ void TriMesh::build_topology() {
         if (flat) {
           // Both opposite corners on the same side of the edge: the faces fold onto each
           // other, which LIGGGHTS treats as a real (non-coplanar) edge.
-          const Vec3& ref = node_[si];
-          const Vec3& en = edge_normal_[si];
-          const double d1 = dot(node_[3 * ti + (ki + 2) % 3] - ref, en);
-          const double d2 = dot(node_[3 * tj + (kj + 2) % 3] - ref, en);
+          const Vec3& ref = node_orig_[si];
+          const Vec3 en = edge_normal(ti, ki);
+          const double d1 = dot(node_orig_[3 * ti + (ki + 2) % 3] - ref, en);
+          const double d2 = dot(node_orig_[3 * tj + (kj + 2) % 3] - ref, en);
           if (d1 * d2 > 0.0) {
             flat = false;
             ++n_overlapping_;
@@ -220,14 +222,15 @@ void TriMesh::build_topology() {
   std::vector<int> node_offset(n_nodes_ + 1, 0);
   for (int idx : node_index_) ++node_offset[idx + 1];
   std::partial_sum(node_offset.begin(), node_offset.end(), node_offset.begin());
-  std::vector<int> node_slots(node_.size());
+  std::vector<int> node_slots(n3);
   {
     std::vector<int> fill(node_offset.begin(), node_offset.end() - 1);
     for (int s = 0; s < 3 * n_; ++s) node_slots[fill[node_index_[s]]++] = s;  // ascending
   }
 
   // --- corners: per node, per edge-connected fan of elements sharing it ---
-  std::vector<int> fan;  // union-find parent over the node's slot list
+  std::vector<int> fan;                    // union-find parent over the node's slot list
+  std::vector<std::array<Vec3, 2>> fan_e;  // the two edges at each member's corner
   for (int nd = 0; nd < n_nodes_; ++nd) {
     const int b = node_offset[nd], e = node_offset[nd + 1], m = e - b;
     fan.resize(m);
@@ -248,6 +251,11 @@ void TriMesh::build_topology() {
         other_nodes(node_slots[b + j], b1, b2);
         if (a1 == b1 || a1 == b2 || a2 == b1 || a2 == b2) fan[find(i)] = find(j);
       }
+    fan_e.resize(m);
+    for (int i = 0; i < m; ++i) {
+      const int si = node_slots[b + i], t = si / 3, k = si % 3;
+      fan_e[i] = {edge_vec(t, k), edge_vec(t, (k + 2) % 3)};
+    }
     for (int root = 0; root < m; ++root) {
       if (find(root) != root) continue;
       bool any_active = false, collinear = false;
@@ -258,13 +266,13 @@ void TriMesh::build_topology() {
         max_slot = std::max(max_slot, si);
         if (edge_active(t, k) || edge_active(t, kp)) any_active = true;
         // the two edges at this corner against those of the other fan members
-        const Vec3 ei[2] = {edge_vec_[3 * t + k], edge_vec_[3 * t + kp]};
+        const Vec3* ei = fan_e[i].data();
         const int fi[2] = {node_index_[3 * t + (k + 1) % 3], node_index_[3 * t + kp]};
         if (std::abs(dot(ei[0], ei[1])) > curvature_cos_) collinear = true;
         for (int j = i + 1; j < m && !collinear; ++j) {
           if (find(j) != root) continue;
           const int sj = node_slots[b + j], u = sj / 3, l = sj % 3, lp = (l + 2) % 3;
-          const Vec3 ej[2] = {edge_vec_[3 * u + l], edge_vec_[3 * u + lp]};
+          const Vec3* ej = fan_e[j].data();
           const int fj[2] = {node_index_[3 * u + (l + 1) % 3], node_index_[3 * u + lp]};
           for (int x = 0; x < 2; ++x)
             for (int y = 0; y < 2; ++y)
@@ -279,31 +287,20 @@ void TriMesh::build_topology() {
       }
     }
   }
-
-  // --- coplanar triangles sharing at least one node ---
-  coplanar_offset_.assign(n_ + 1, 0);
-  coplanar_.clear();
-  std::vector<int> cand;
-  for (int t = 0; t < n_; ++t) {
-    cand.clear();
-    for (int k = 0; k < 3; ++k) {
-      const int nd = node_index_[3 * t + k];
-      for (int s = node_offset[nd]; s < node_offset[nd + 1]; ++s) {
-        const int u = node_slots[s] / 3;
-        if (u != t && coplanar(t, u)) cand.push_back(u);
-      }
-    }
-    std::sort(cand.begin(), cand.end());
-    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
-    coplanar_.insert(coplanar_.end(), cand.begin(), cand.end());
-    coplanar_offset_[t + 1] = static_cast<int>(coplanar_.size());
-  }
-  coplanar_.shrink_to_fit();  // grown by insertion: up to twice its size
 }
 
-bool TriMesh::are_coplanar_neighbours(int a, int b) const {
-  const auto list = coplanar_neighbours(a);
-  return std::binary_search(list.begin(), list.end(), b);
+std::vector<int> TriMesh::coplanar_neighbours(int t) const {
+  std::vector<int> out;
+  for (int u = 0; u < n_; ++u)
+    if (are_coplanar_neighbours(t, u)) out.push_back(u);
+  return out;
+}
+
+std::vector<Vec3> TriMesh::nodes() const {
+  std::vector<Vec3> out(3 * static_cast<std::size_t>(n_));
+  for (int t = 0; t < n_; ++t)
+    for (int k = 0; k < 3; ++k) out[3 * static_cast<std::size_t>(t) + k] = placed_node(t, k);
+  return out;
 }
 
 void TriMesh::zero_velocities() {
@@ -314,7 +311,7 @@ void TriMesh::zero_velocities() {
 
 void TriMesh::per_corner_velocities() {
   if (!uniform_velocity_) return;
-  node_vel_.assign(node_.size(), velocity_);
+  node_vel_.assign(3 * static_cast<std::size_t>(n_), velocity_);
   uniform_velocity_ = false;
 }
 
@@ -326,21 +323,28 @@ void TriMesh::add_rigid_velocity(const Vec3& v, const Vec3& omega, const Vec3& c
     return;
   }
   per_corner_velocities();
-  place_all();
-  for (std::size_t s = 0; s < node_.size(); ++s)
-    node_vel_[s] += v + cross(omega, node_[s] - centre);
+  for (int t = 0; t < n_; ++t)
+    for (int k = 0; k < 3; ++k)
+      node_vel_[3 * static_cast<std::size_t>(t) + k] +=
+          v + cross(omega, placed_node(t, k) - centre);
 }
 
 void TriMesh::place_one(int t) const {
-  const std::size_t b = 3 * static_cast<std::size_t>(t);
-  for (std::size_t k = 0; k < 3; ++k) node_[b + k] = node_orig_[b + k] + shift_;
-  face_[t].n0 = node_[b];
+  face_[t].n0 = node_orig_[3 * static_cast<std::size_t>(t)] + shift_;
   placed_[static_cast<std::size_t>(t)] = epoch_;
 }
 
 void TriMesh::place_all() const {
-  if (!deferred_) return;
+  if (placement_ != Placement::shifted) return;
   for (int t = 0; t < n_; ++t) place(t);
+}
+
+void TriMesh::make_explicit() {
+  if (placement_ == Placement::explicit_nodes) return;
+  place_all();  // the packed corner 0 too
+  std::vector<Vec3> current = nodes();
+  node_.swap(current);
+  placement_ = Placement::explicit_nodes;
 }
 
 void TriMesh::place_translated(const Vec3& d) {
@@ -352,24 +356,26 @@ void TriMesh::place_translated(const Vec3& d) {
       epoch_ = 0;
     }
     ++epoch_;
-    deferred_ = true;
-    at_originals_ = false;
+    if (geometry_ == Geometry::current) {
+      geometry_nodes_.swap(node_);  // the orientation data stays that of these corners
+      geometry_ = Geometry::own;
+    }
+    std::vector<Vec3>().swap(node_);
+    placement_ = Placement::shifted;
     shift_ = d;
     // Rounding is monotonic, so min/max of (orig + d) is (min/max of orig) + d, bit for bit.
     box_.lo = box_orig_.lo + d;
     box_.hi = box_orig_.hi + d;
     return;
   }
+  make_explicit();
   for (std::size_t s = 0; s < node_.size(); ++s) node_[s] = node_orig_[s] + d;
   compute_geometry();
   orientation_is_orig_ = true;
-  at_originals_ = false;
 }
 
 void TriMesh::place_rotated(const Vec3& axis, const Vec3& point, double angle) {
-  deferred_ = false;  // every corner is written below; the stamps only need to agree
-  std::fill(placed_.begin(), placed_.end(), epoch_);
-  at_originals_ = false;
+  make_explicit();
   for (std::size_t s = 0; s < node_.size(); ++s)
     node_[s] = rotate_point(node_orig_[s], axis, point, angle);
   compute_geometry();
@@ -377,32 +383,38 @@ void TriMesh::place_rotated(const Vec3& axis, const Vec3& point, double angle) {
 }
 
 void TriMesh::incremental_translate(const Vec3& dx) {
-  place_all();
-  deferred_ = false;
-  at_originals_ = false;
+  make_explicit();
+  if (geometry_ == Geometry::current) {
+    geometry_nodes_ = node_;  // the orientation data stays that of the corners before the move
+    geometry_ = Geometry::own;
+  }
   for (Vec3& p : node_) p += dx;
   compute_positions_only();
 }
 
 void TriMesh::incremental_rotate(const Vec3& axis, const Vec3& point, double angle) {
-  place_all();
-  deferred_ = false;
-  at_originals_ = false;
+  make_explicit();
   for (Vec3& p : node_) p = rotate_point(p, axis, point, angle);
   compute_geometry();
   orientation_is_orig_ = false;
 }
 
 void TriMesh::rebase() {
-  place_all();
-  deferred_ = false;
   reference_to_nodes();
-  node_orig_ = node_;
   orientation_is_orig_ = true;
-  at_originals_ = true;
+  if (placement_ == Placement::originals) return;  // the originals are the current corners
+  make_explicit();
+  if (geometry_ == Geometry::originals) {
+    geometry_nodes_.swap(node_orig_);  // the orientation data stays that of the old originals
+    geometry_ = Geometry::own;
+  } else if (geometry_ == Geometry::current) {
+    geometry_ = Geometry::originals;
+  }
+  node_orig_.swap(node_);
+  std::vector<Vec3>().swap(node_);
+  placement_ = Placement::originals;
   compute_original_bounds();
 }
-
 void TriMesh::compute_original_bounds() {
   box_orig_ = Box3{};
   centroid_box_orig_ = Box3{};
@@ -431,7 +443,7 @@ double abs_max(const Vec3& v) { return std::max({std::abs(v.x), std::abs(v.y), s
 }  // namespace
 
 Box3 TriMesh::centroid_bound() const {
-  if (!deferred_) {
+  if (placement_ != Placement::shifted) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     return Box3{{-inf, -inf, -inf}, {inf, inf, inf}};  // not known without the loop
   }
@@ -443,12 +455,12 @@ Box3 TriMesh::centroid_bound() const {
 }
 
 void TriMesh::record_reference() {
-  if (at_originals_) {
+  if (placement_ == Placement::originals) {
     reference_ = Reference::originals;
     std::vector<Vec3>().swap(reference_nodes_);
     return;
   }
-  if (deferred_) {
+  if (placement_ == Placement::shifted) {
     reference_ = Reference::shift;
     reference_shift_ = shift_;
     std::vector<Vec3>().swap(reference_nodes_);
@@ -465,7 +477,7 @@ void TriMesh::set_reference(std::vector<Vec3> nodes) {
 
 bool TriMesh::has_reference() const {
   return reference_ == Reference::shift || reference_ == Reference::originals ||
-         (reference_ == Reference::nodes && reference_nodes_.size() == node_.size());
+         (reference_ == Reference::nodes && reference_nodes_.size() == node_orig_.size());
 }
 
 const std::vector<Vec3>& TriMesh::reference_nodes() const {
@@ -486,13 +498,18 @@ void TriMesh::reference_to_nodes() {
 }
 
 bool TriMesh::moved_beyond(double limit) const {
-  if ((reference_ == Reference::shift || reference_ == Reference::originals) && deferred_) {
+  if ((reference_ == Reference::shift || reference_ == Reference::originals) &&
+      placement_ != Placement::explicit_nodes) {
     // Every corner moved by shift − reference up to the round-off of the two placements
     // (a few ulp of the largest coordinate): decide from that unless it is too close to call.
-    // The originals are "shift 0" here: o − o and (o + 0) − o are the same lengths.
+    // The originals are "shift 0" here, as reference or as placement: o − o and (o + 0) − o
+    // are the same lengths. (Forming the reference nodes here would hold 72 bytes a triangle.)
     const Vec3 ref = reference_ == Reference::shift ? reference_shift_ : Vec3{};
-    const double moved = norm(shift_ - ref);
-    const double e = 1e-14 * (orig_abs_max_ + std::max(abs_max(shift_), abs_max(ref)) + moved);
+    const Vec3 shift = placement_ == Placement::shifted ? shift_ : Vec3{};
+    if (reference_ == Reference::originals && placement_ == Placement::originals)
+      return 0.0 > limit;
+    const double moved = norm(shift - ref);
+    const double e = 1e-14 * (orig_abs_max_ + std::max(abs_max(shift), abs_max(ref)) + moved);
     if (moved + e <= limit) return false;
     if (moved - e > limit) return true;
   }
@@ -501,17 +518,17 @@ bool TriMesh::moved_beyond(double limit) const {
 
 std::size_t TriMesh::memory_bytes() const {
   const auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(node_) + bytes(node_orig_) + bytes(node_vel_) + bytes(node_index_) +
-         bytes(edge_vec_) + bytes(edge_normal_) + bytes(edge_len_) + bytes(face_) + bytes(placed_) +
-         bytes(area_) + bytes(bound_radius_) + bytes(file_index_) + bytes(coplanar_offset_) +
-         bytes(coplanar_) + bytes(reference_nodes_);
+  return bytes(node_orig_) + bytes(node_) + bytes(geometry_nodes_) + bytes(node_vel_) +
+         bytes(node_index_) + bytes(face_) + bytes(placed_) + bytes(file_index_) +
+         bytes(reference_nodes_);
 }
 
 double TriMesh::max_displacement(std::span<const Vec3> reference) const {
-  place_all();
   double m2 = 0.0;
-  const std::size_t n = std::min(reference.size(), node_.size());
-  for (std::size_t s = 0; s < n; ++s) m2 = std::max(m2, norm2(node_[s] - reference[s]));
+  const std::size_t n = std::min(reference.size(), node_orig_.size());
+  for (std::size_t s = 0; s < n; ++s)
+    m2 = std::max(
+        m2, norm2(placed_node(static_cast<int>(s / 3), static_cast<int>(s % 3)) - reference[s]));
   return std::sqrt(m2);
 }
 

@@ -1,22 +1,27 @@
 #pragma once
-// A triangle mesh wall as the contact kernels see it: structure-of-arrays storage with the
-// per-triangle geometry precomputed (edge vectors and lengths, in-plane edge normals, facet
-// normal, barycentric gradients, bounding sphere), the shared-feature `active` flags of the
-// LIGGGHTS rule (spec §7.1) and the list of coplanar neighbours per triangle. The fields the
-// contact test reads first (corner 0, normal, barycentric gradients, tolerance, flags) are
-// packed per triangle in a TriFace: with particles in random order this cut the cost per
-// particle–triangle pair from about 12.5 to 9.4 ns.
+// A triangle mesh wall as the contact kernels see it: the corners, the per-triangle
+// orientation data the contact test reads first (corner 0, facet normal, barycentric gradients,
+// tolerance, the shared-feature `active` flags of the LIGGGHTS rule, spec §7.1) packed per
+// triangle in a TriFace (with particles in random order this cut the cost per particle–triangle
+// pair from about 12.5 to 9.4 ns), and the deduplicated node index of every corner.
 //
 // Triangle ids are stable: 0..n-1 in file order (after healing removed bad triangles).
 // Corner k of triangle t is stored at index 3*t+k; edge k runs from corner k to corner k+1.
 //
-// Moving without touching every triangle (issue 22): a translation from the originals
-// (place_translated) only records the displacement; a triangle's corners and packed
-// corner 0 are placed (original + displacement, the same sum as an eager pass) when they are
-// first read in that placement, so a step costs in proportion to the triangles the contact
-// pass reads. A uniform velocity (translation, or none) is one vector, not one per corner. Both
-// give the same bits as storing every corner; whole-mesh readers (nodes()) place everything.
+// Memory (issue 22, under 300 bytes a triangle): what can be formed from the corners is formed
+// when asked, with the expressions that used to fill the arrays, so the bits are the same:
+// edge vectors, lengths and in-plane normals, area and bounding radius (from the corners the
+// orientation data was computed from), the coplanar-neighbour relation (shared node and
+// |cos| of the normals). Corners are stored once while the mesh sits at its originals or is
+// translated from them.
+//
+// Moving without touching every triangle: a translation from the originals (place_translated)
+// only records the displacement; a corner is original + displacement (the same sum as an
+// eager pass) when read, and the packed corner 0 is placed when its triangle is first read in
+// that placement, so a step costs in proportion to the triangles the contact pass reads. A
+// uniform velocity (translation, or none) is one vector, not one per corner.
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -72,40 +77,61 @@ class TriMesh {
 
   // ---- per corner (index 3*t+k) ----
   /// Current position of corner k of triangle t [m].
-  const Vec3& node(int t, int k) const {
+  Vec3 node(int t, int k) const {
     place(t);
-    return node_[3 * t + k];
+    return placed_node(t, k);
   }
   /// Run-start (or last `rebase()`) position of corner k of triangle t [m].
   const Vec3& node_orig(int t, int k) const { return node_orig_[3 * t + k]; }
   /// Index of corner k of triangle t in the deduplicated node table (0..node_count()-1).
   int node_index(int t, int k) const { return node_index_[3 * t + k]; }
-  /// node(t, k) for a triangle already read through face(t) or node() in this placement (the
-  /// contact kernels: face(t) first, then the corners without checking again).
-  const Vec3& placed_node(int t, int k) const { return node_[3 * t + k]; }
-  /// All current corner positions, 3 per triangle [m] (places every triangle).
-  std::span<const Vec3> nodes() const {
-    place_all();
-    return node_;
+  /// node(t, k) without placing the packed record first (the contact kernels read face(t)
+  /// first). A shifted corner is formed as original + displacement, the sum an eager pass
+  /// stored.
+  Vec3 placed_node(int t, int k) const {
+    const std::size_t s = 3 * static_cast<std::size_t>(t) + static_cast<std::size_t>(k);
+    if (placement_ == Placement::shifted) return node_orig_[s] + shift_;
+    return placement_ == Placement::explicit_nodes ? node_[s] : node_orig_[s];
   }
+  /// All current corner positions, 3 per triangle [m] (a copy).
+  std::vector<Vec3> nodes() const;
 
-  // ---- per edge (index 3*t+k, edge k from corner k to corner k+1) ----
+  // ---- per edge (edge k from corner k to corner k+1), formed from the corners the
+  // orientation data was computed from (not stored: 56 bytes an edge) ----
   /// Unit vector along edge k of triangle t.
-  const Vec3& edge_vec(int t, int k) const { return edge_vec_[3 * t + k]; }
+  Vec3 edge_vec(int t, int k) const {
+    Vec3 unit;
+    double len;
+    edge(t, k, unit, len);
+    return unit;
+  }
   /// Length of edge k of triangle t [m].
-  double edge_len(int t, int k) const { return edge_len_[3 * t + k]; }
+  double edge_len(int t, int k) const {
+    const Vec3* p = geometry_corners(t);
+    return norm(p[k == 2 ? 0 : k + 1] - p[k]);
+  }
+  /// Unit vector and length [m] of edge k of triangle t in one go.
+  void edge(int t, int k, Vec3& unit, double& len) const {
+    const Vec3* p = geometry_corners(t);
+    const Vec3 e = p[k == 2 ? 0 : k + 1] - p[k];
+    len = norm(e);
+    unit = e / len;
+  }
   /// Unit in-plane normal of edge k, pointing out of the triangle.
-  const Vec3& edge_normal(int t, int k) const { return edge_normal_[3 * t + k]; }
+  Vec3 edge_normal(int t, int k) const {
+    const Vec3 en = cross(edge_vec(t, k), face_[t].normal);
+    return en / norm(en);
+  }
 
   // ---- per triangle ----
   /// Unit facet normal from the vertex order, (n1−n0)×(n2−n1) normalised.
   const Vec3& normal(int t) const { return face_[t].normal; }
-  /// Area [m²].
-  double area(int t) const { return area_[t]; }
+  /// Area [m²] (formed when asked, as the orientation data is).
+  double area(int t) const;
   /// Centroid (mean of the corners) [m]; formed when asked (not stored: 24 bytes a triangle).
   Vec3 centroid(int t) const { return (node(t, 0) + node(t, 1) + node(t, 2)) / 3.0; }
-  /// Largest distance from the centroid to a corner [m].
-  double bounding_radius(int t) const { return bound_radius_[t]; }
+  /// Largest distance from the centroid to a corner [m] (formed when asked).
+  double bounding_radius(int t) const;
   /// In-plane gradients of barycentric weights 1 and 2: b1 = g1·(p−n0), b2 = g2·(p−n0) [1/m].
   const Vec3& bary_grad1(int t) const { return face_[t].g1; }
   const Vec3& bary_grad2(int t) const { return face_[t].g2; }
@@ -114,8 +140,8 @@ class TriMesh {
   /// Index (0..2) of the obtuse corner, or -1 if none.
   int obtuse_corner(int t) const { return face_[t].obtuse; }
   /// Position of triangle t in the file, 1-based as users count (differs from t+1 only
-  /// when healing removed triangles).
-  int file_index(int t) const { return file_index_[t]; }
+  /// when healing removed triangles; only then stored).
+  int file_index(int t) const { return file_index_.empty() ? t + 1 : file_index_[t]; }
 
   /// Active flags (spec §7.1): bit k = edge k active, bit 3+k = corner k active.
   std::uint8_t active_bits(int t) const { return face_[t].active; }
@@ -128,12 +154,20 @@ class TriMesh {
   }
 
   /// Triangles coplanar with t that share at least one node with it (t itself excluded),
-  /// ascending ids. Lets the caller count a face contact once on a flat patch.
-  std::span<const int> coplanar_neighbours(int t) const {
-    return {coplanar_.data() + coplanar_offset_[t],
-            static_cast<std::size_t>(coplanar_offset_[t + 1] - coplanar_offset_[t])};
+  /// ascending ids. A scan of the whole mesh (tests, diagnostics): the contact pass asks
+  /// are_coplanar_neighbours(), which is O(1).
+  std::vector<int> coplanar_neighbours(int t) const;
+  /// Whether a ≠ b share a node and their normals are coplanar (|cos| ≥ curvature_cos()):
+  /// lets the caller count a face contact once on a flat patch.
+  bool are_coplanar_neighbours(int a, int b) const {
+    if (a == b) return false;
+    const int* na = &node_index_[3 * static_cast<std::size_t>(a)];
+    const int* nb = &node_index_[3 * static_cast<std::size_t>(b)];
+    bool shared = false;
+    for (int i = 0; i < 3; ++i)
+      shared = shared || na[i] == nb[0] || na[i] == nb[1] || na[i] == nb[2];
+    return shared && std::abs(dot(face_[a].normal, face_[b].normal)) >= curvature_cos_;
   }
-  bool are_coplanar_neighbours(int a, int b) const;
 
   /// Pairs of coplanar triangles that share an edge but lie on the same side of it (folded
   /// onto each other); their shared edge is treated as a non-coplanar one.
@@ -204,9 +238,24 @@ class TriMesh {
   std::size_t memory_bytes() const;
 
  private:
-  void compute_geometry();         // everything derived from node_
-  void compute_positions_only();   // centroid, box: after a pure translation
+  // Where the current corners are: the originals themselves, originals + shift_ (formed when
+  // read), or node_ (after a rotation or an incremental move).
+  enum class Placement { originals, shifted, explicit_nodes };
+  // Which corners the orientation data (face normals, gradients, edges) was computed from.
+  enum class Geometry { originals, current, own };
+
+  void compute_geometry();         // orientation data from the current (explicit) nodes
+  void compute_face_data();        // face_ orientation fields from geometry_corners()
+  void compute_positions_only();   // box and packed corner 0: after a pure translation
   void compute_original_bounds();  // box and centroid box of the originals, largest |coordinate|
+  // The corners of triangle t the orientation data was computed from.
+  const Vec3* geometry_corners(int t) const {
+    const std::size_t s = 3 * static_cast<std::size_t>(t);
+    if (geometry_ == Geometry::originals) return &node_orig_[s];
+    return geometry_ == Geometry::current ? &node_[s] : &geometry_nodes_[s];
+  }
+  // Makes node_ hold the current corners (leaving the originals or shifted placement).
+  void make_explicit();
   // Deferred placement: triangle t is current when placed_[t] == epoch_.
   void place(int t) const {
     if (placed_[static_cast<std::size_t>(t)] != epoch_) [[unlikely]]
@@ -217,39 +266,37 @@ class TriMesh {
   void per_corner_velocities();  // leaves the uniform-velocity form (same values per corner)
   void reference_to_nodes();     // before the originals change: a displacement reference
                                  // becomes explicit nodes
-  void build_topology();         // node table, active flags, coplanar lists
+  void build_topology();         // node table, active flags
 
   int n_ = 0;
   int n_nodes_ = 0;
   int n_overlapping_ = 0;
-  bool orientation_is_orig_ = true;  // derived orientation data matches node_orig_
   double precision_ = default_precision;
   double curvature_cos_ = default_curvature_cos;
 
-  // node_ and face_[t].n0 are a cache of "originals + shift_" in a deferred
-  // placement, filled per triangle by the const readers: hence mutable.
-  mutable std::vector<Vec3> node_;
-  std::vector<Vec3> node_orig_, node_vel_;
+  Placement placement_ = Placement::originals;
+  Geometry geometry_ = Geometry::originals;
+  bool orientation_is_orig_ = true;  // the orientation data is the originals' (a pure translation)
+  std::vector<Vec3> node_orig_;
+  std::vector<Vec3> node_;            // current corners while placement_ is explicit_nodes
+  std::vector<Vec3> geometry_nodes_;  // while geometry_ is own
+  std::vector<Vec3> node_vel_;
   std::vector<int> node_index_;
-  std::vector<Vec3> edge_vec_, edge_normal_;
-  std::vector<double> edge_len_;
+  // face_[t].n0 is a cache of "originals + shift_" in the shifted placement, filled per
+  // triangle by the const readers: hence mutable.
   mutable std::vector<TriFace> face_;
   mutable std::vector<std::uint32_t> placed_;
   std::uint32_t epoch_ = 0;
-  bool deferred_ = false;              // node_ may lag: current = node_orig_ + shift_
   Vec3 shift_;                         // [m]
   Box3 box_orig_, centroid_box_orig_;  // of the originals [m]
   double orig_abs_max_ = 0;            // largest |coordinate| of the originals [m]
   bool uniform_velocity_ = true;       // every corner moves with velocity_ (node_vel_ unused)
   Vec3 velocity_;                      // [m/s]
-  bool at_originals_ = true;  // node_ is node_orig_ (not moved since construction or rebase)
   // The build reference: the originals, originals + reference_shift_, or explicit nodes.
   enum class Reference { none, originals, shift, nodes } reference_ = Reference::none;
   Vec3 reference_shift_;                       // [m]
   mutable std::vector<Vec3> reference_nodes_;  // [m], formed on demand from the shift
-  std::vector<double> area_, bound_radius_;
-  std::vector<int> file_index_;
-  std::vector<int> coplanar_offset_, coplanar_;
+  std::vector<int> file_index_;                // empty: file order is id order
   Box3 box_;
 };
 

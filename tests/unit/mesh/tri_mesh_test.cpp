@@ -183,7 +183,7 @@ TEST_CASE("moving: total translation and rotation from the originals") {
   CHECK(m.normal(0) == n0);
   CHECK(near(m.bounding_box().lo, {0.1, 0.2, 0.4}, 1e-15));
   CHECK(near(m.centroid(0), (m.node(0, 0) + m.node(0, 1) + m.node(0, 2)) / 3.0, 0));
-  CHECK(m.max_displacement(std::vector<Vec3>(m.nodes().begin(), m.nodes().end())) == 0.0);
+  CHECK(m.max_displacement(m.nodes()) == 0.0);
 
   // quarter turn about the x axis through (0, 0, 0.1): z-normal becomes −y
   m.place_rotated({1, 0, 0}, {0, 0, 0.1}, std::numbers::pi / 2);
@@ -313,4 +313,65 @@ TEST_CASE("uniform wall velocity: the bits of the per-corner field, zeros includ
   m.add_rigid_velocity(Vec3{}, {0.0, 0.0, 2.0}, centre);
   CHECK(m.node_velocity(0, 1) ==
         Vec3{} + (v1 + Vec3{}) + (v2 + Vec3{}) + cross(Vec3{0, 0, 2}, m.node(0, 1) - centre));
+}
+
+namespace {
+
+// The edge data a mesh forms when asked, formed here from corners c (as the arrays that used to
+// hold it were filled).
+void check_edges_from(const TriMesh& m, int t, const Vec3 c[3]) {
+  Vec3 cn = cross(c[1] - c[0], c[2] - c[1]);
+  const Vec3 n = cn / norm(cn);
+  CHECK(m.normal(t) == n);
+  CHECK(m.area(t) == 0.5 * norm(cn));
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 e = c[(k + 1) % 3] - c[k];
+    const double len = norm(e);
+    CHECK(m.edge_len(t, k) == len);
+    CHECK(m.edge_vec(t, k) == e / len);
+    const Vec3 en = cross(e / len, n);
+    CHECK(m.edge_normal(t, k) == en / norm(en));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("memory: under 300 bytes a triangle at the originals and translated") {
+  TriMesh m(mt::grid_corners(40, 40, 1e-3, 0.0));  // 3200 triangles
+  const auto per_triangle = [&m] {
+    return static_cast<double>(m.memory_bytes()) / static_cast<double>(m.size());
+  };
+  CHECK(per_triangle() < 300.0);
+  m.record_reference();
+  for (int step = 1; step <= 3; ++step) {
+    m.place_translated({0.0, 0.0, -1e-5 * step});
+    for (int t = 0; t < m.size(); ++t) (void)m.face(t);  // every triangle read
+    CHECK_FALSE(m.moved_beyond(1.0));
+  }
+  CHECK(per_triangle() < 300.0);
+  // A rotated mesh holds its current corners too.
+  m.place_rotated({0, 0, 1}, {0, 0, 0}, 0.1);
+  CHECK(per_triangle() < 300.0 + 72.0);
+}
+
+TEST_CASE("edge data formed when asked follows the corners the orientation came from") {
+  TriMesh m = odd_grid();
+  const int t = 3;
+  Vec3 c[3];
+  for (int k = 0; k < 3; ++k) c[k] = m.node_orig(t, k);
+  check_edges_from(m, t, c);
+  // A translation keeps the originals' orientation data, bit for bit.
+  m.place_translated({1e-3, -2e-3, 5e-4});
+  check_edges_from(m, t, c);
+  // A rotation recomputes it from the rotated corners.
+  m.place_rotated({0, 0, 1}, {0.01, 0, 0}, 0.3);
+  for (int k = 0; k < 3; ++k) c[k] = m.node(t, k);
+  check_edges_from(m, t, c);
+  // An incremental translation moves the corners, not the orientation data.
+  m.incremental_translate({0, 0, 1e-3});
+  check_edges_from(m, t, c);
+  CHECK(m.node(t, 0) == c[0] + Vec3{0, 0, 1e-3});
+  // After rebase() the orientation data is still that of the rotated corners.
+  m.rebase();
+  check_edges_from(m, t, c);
 }
