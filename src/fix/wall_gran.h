@@ -73,7 +73,8 @@ class WallGran : public core::Fix {
   void compute_primitive(core::Simulation& sim, bool update_history);
   void build_primitive_candidates(core::Simulation& sim, core::ContactTable& out) const;
   void build_mesh_candidates(core::Simulation& sim, core::ContactTable& out);
-  template <class Law>
+  /// The primitive wall's force pass; Axis 0..2: a plane normal to that axis, -1: a cylinder.
+  template <class Law, int Axis>
   void primitive_forces(core::Simulation& sim, bool update_history);
   template <class Law>
   void mesh_forces(core::Simulation& sim, bool update_history);

@@ -59,7 +59,7 @@ void WallGran::build_primitive_candidates(core::Simulation& sim, core::ContactTa
   out.history.assign(out.partners.size() * static_cast<std::size_t>(out.history_size), 0.0);
 }
 
-template <class Law>
+template <class Law, int Axis>
 void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
   core::Particles& p = sim.particles;
   constexpr int hs = Law::history_size;
@@ -79,12 +79,21 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
   const double stiff_dt2 = core::guard_step(sim, update_history) ? dt * dt : 0.0;
   // At set-up x - dt·v is no earlier position: no crossing test.
   const double cross_dt = update_history ? dt : 0.0;
+  const double position = params_.position;
   for (std::size_t r = 0; r < table_.rows(); ++r) {
     const std::uint32_t i = table_.owners[r];
     const std::size_t k = table_.offsets[r];
     double* hist = hs > 0 ? table_.history.data() + k * hs : nullptr;
     Vec3 n;
-    const double dist = primitive_distance(p.x[i], n);
+    double dist;
+    if constexpr (Axis >= 0) {
+      // primitive_distance() of a plane, with the axis known here (no switch, no call).
+      const double s = p.x[i][Axis] - position;
+      n[Axis] = s >= 0 ? 1.0 : -1.0;
+      dist = std::abs(s);
+    } else {
+      dist = primitive_distance(p.x[i], n);
+    }
     const double ri = p.radius[i];
     if (dist >= ri) {
       if constexpr (hs > 0) {
@@ -121,8 +130,18 @@ void WallGran::primitive_forces(core::Simulation& sim, bool update_history) {
 }
 
 void WallGran::compute_primitive(core::Simulation& sim, bool update_history) {
-  contact::with_contact_law<true>(params_.settings,
-                                  [&]<class Law>() { primitive_forces<Law>(sim, update_history); });
+  contact::with_contact_law<true>(params_.settings, [&]<class Law>() {
+    switch (params_.primitive) {
+      case PrimitiveKind::xplane:
+        return primitive_forces<Law, 0>(sim, update_history);
+      case PrimitiveKind::yplane:
+        return primitive_forces<Law, 1>(sim, update_history);
+      case PrimitiveKind::zplane:
+        return primitive_forces<Law, 2>(sim, update_history);
+      default:
+        return primitive_forces<Law, -1>(sim, update_history);  // cylinders
+    }
+  });
 }
 
 }  // namespace servodem::fix
