@@ -1,6 +1,9 @@
 #include "fix/nve_sphere.h"
 
 #include <fmt/format.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "contact/contact_law.h"
 #include "fix/integrated_once.h"
@@ -11,6 +14,19 @@ namespace servodem::fix {
 namespace {
 // Solid sphere: I = 2/5 m r².
 constexpr double inertia_factor = 0.4;
+
+// a += s·b per component. With SSE2, x and y in one packed multiply and add (the same IEEE
+// operations on each component, so the same bits) and z alone: the kick loop is issue-bound.
+inline void add_scaled(Vec3& a, double s, const Vec3& b) {
+#if defined(__SSE2__)
+  const __m128d axy = _mm_loadu_pd(&a.x);
+  const __m128d bxy = _mm_loadu_pd(&b.x);
+  _mm_storeu_pd(&a.x, _mm_add_pd(axy, _mm_mul_pd(_mm_set1_pd(s), bxy)));
+  a.z += s * b.z;
+#else
+  a += s * b;
+#endif
+}
 
 template <bool AllGroup, bool Drift>
 void kick(core::Particles& p, std::uint32_t groupbit, double dt) {
@@ -33,9 +49,9 @@ void kick(core::Particles& p, std::uint32_t groupbit, double dt) {
     const double r = radius[i];
     double dtfm, dtirotate;
     contact::divide_pair(dtf, m, dtf, inertia_factor * r * r * m, dtfm, dtirotate);
-    v[i] += dtfm * f[i];
-    if constexpr (Drift) x[i] += dt * v[i];
-    omega[i] += dtirotate * torque[i];
+    add_scaled(v[i], dtfm, f[i]);
+    if constexpr (Drift) add_scaled(x[i], dt, v[i]);
+    add_scaled(omega[i], dtirotate, torque[i]);
   }
 }
 }  // namespace
