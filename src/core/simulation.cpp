@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/lost_particle.h"
 #include "util/error.h"
@@ -268,6 +271,51 @@ inline bool finite_state(const Vec3& x, const Vec3& v, const Vec3& f) {
   return std::abs(sum) <= std::numeric_limits<double>::max();
 }
 
+/// a − a: +0 for a finite a, NaN for ±inf and NaN; a sum of them is 0 exactly when every term
+/// is finite (a sum of the values could overflow), in any order, so it can be taken in lanes.
+inline double finite_probe(const Vec3& a) { return (a.x - a.x) + (a.y - a.y) + (a.z - a.z); }
+
+/// Over all particles: whether any position, velocity or force component is not finite (the
+/// probe sum is not 0) and whether any position is outside [lo, hi] in some coordinate.
+void scan_state(const Vec3* x, const Vec3* v, const Vec3* f, std::size_t n, const Vec3& lo,
+                const Vec3& hi, bool& any_nonfinite, bool& any_outside) {
+  std::size_t i = 0;
+  double probe = 0.0;
+  bool outside = false;
+#if defined(__SSE2__)
+  // Two particles a pass: their six coordinates are three packed pairs (x0 y0) (z0 x1) (y1 z1),
+  // compared with the bounds in the same pattern. Particle arrays are dense Vec3s.
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  const __m128d lo0 = _mm_set_pd(lo.y, lo.x), lo1 = _mm_set_pd(lo.x, lo.z),
+                lo2 = _mm_set_pd(lo.z, lo.y);
+  const __m128d hi0 = _mm_set_pd(hi.y, hi.x), hi1 = _mm_set_pd(hi.x, hi.z),
+                hi2 = _mm_set_pd(hi.z, hi.y);
+  __m128d sum = _mm_setzero_pd(), out = _mm_setzero_pd();
+  const auto probe3 = [](const Vec3* a) {
+    const double* d = reinterpret_cast<const double*>(a);
+    const __m128d a0 = _mm_loadu_pd(d), a1 = _mm_loadu_pd(d + 2), a2 = _mm_loadu_pd(d + 4);
+    return _mm_add_pd(_mm_add_pd(_mm_sub_pd(a0, a0), _mm_sub_pd(a1, a1)), _mm_sub_pd(a2, a2));
+  };
+  for (; i + 2 <= n; i += 2) {
+    sum = _mm_add_pd(sum, _mm_add_pd(probe3(x + i), _mm_add_pd(probe3(v + i), probe3(f + i))));
+    const double* d = reinterpret_cast<const double*>(x + i);
+    const __m128d p0 = _mm_loadu_pd(d), p1 = _mm_loadu_pd(d + 2), p2 = _mm_loadu_pd(d + 4);
+    out = _mm_or_pd(out, _mm_or_pd(_mm_cmplt_pd(p0, lo0), _mm_cmpgt_pd(p0, hi0)));
+    out = _mm_or_pd(out, _mm_or_pd(_mm_cmplt_pd(p1, lo1), _mm_cmpgt_pd(p1, hi1)));
+    out = _mm_or_pd(out, _mm_or_pd(_mm_cmplt_pd(p2, lo2), _mm_cmpgt_pd(p2, hi2)));
+  }
+  probe = _mm_cvtsd_f64(sum) + _mm_cvtsd_f64(_mm_unpackhi_pd(sum, sum));
+  outside = _mm_movemask_pd(out) != 0;
+#endif
+  for (; i < n; ++i) {
+    probe += finite_probe(x[i]) + finite_probe(v[i]) + finite_probe(f[i]);
+    outside |= (x[i].x < lo.x) | (x[i].x > hi.x) | (x[i].y < lo.y) | (x[i].y > hi.y) |
+               (x[i].z < lo.z) | (x[i].z > hi.z);
+  }
+  any_nonfinite = !(probe == 0.0);
+  any_outside = outside;
+}
+
 }  // namespace
 
 bool Simulation::boundary_pass() {
@@ -287,18 +335,17 @@ bool Simulation::boundary_pass() {
   // stability limit, or one passing through); missed contacts cannot happen while the
   // half-skin check runs every step (the rebuild comes before this step's forces).
   const Vec3* f = particles.f.data();
-  const auto healthy = [&](std::size_t i) { return finite_state(x[i], v[i], f[i]); };
+  const auto healthy = [&](std::size_t i) {
+    return finite_probe(x[i]) + finite_probe(v[i]) + finite_probe(f[i]) == 0.0;
+  };
   const auto outside = [&](std::size_t i) {
     return (x[i].x < lo_fixed.x) | (x[i].x > hi_fixed.x) | (x[i].y < lo_fixed.y) |
            (x[i].y > hi_fixed.y) | (x[i].z < lo_fixed.z) | (x[i].z > hi_fixed.z);
   };
   // Branch-free over all particles; the rare hit is located in a second pass.
-  bool all_healthy = true, any_outside = false;
-  for (std::size_t i = 0; i < n; ++i) {
-    all_healthy &= healthy(i);
-    any_outside |= outside(i);
-  }
-  if (!all_healthy)
+  bool any_nonfinite = false, any_outside = false;
+  scan_state(x, v, f, n, lo_fixed, hi_fixed, any_nonfinite, any_outside);
+  if (any_nonfinite)
     for (std::size_t i = 0; i < n; ++i)
       if (!healthy(i)) report_non_finite(particles, i, step, step - 1, dt);
   std::size_t first_lost = n;

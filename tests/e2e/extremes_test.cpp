@@ -273,3 +273,42 @@ TEST_CASE("extremes: a sphere centred on a mesh face gives no NaN") {
   check_finite(r);
   if (r.exit_code != 0) CHECK(r.err.find("lid") != std::string::npos);
 }
+
+TEST_CASE("extremes: a velocity that overflows to infinity stops the run, whichever particle") {
+  // Three spheres apart; one is pushed from 1.5e308 m/s past the largest double in the first
+  // half kick. The boundary pass scans particles two at a time with one left over: the
+  // particle is found in the pairs (1, 2) and alone (3).
+  for (int bad = 1; bad <= 3; ++bad) {
+    e2e::TempDir dir;
+    const std::string script = R"(atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+units si
+region box block 0 1 0 1 0 1 units box
+create_box 1 box
+create_atoms 1 single 0.2 0.5 0.5 units box
+create_atoms 1 single 0.5 0.5 0.5 units box
+create_atoms 1 single 0.8 0.5 0.5 units box
+set atom * diameter 0.01 density 1000
+group bad id )" + std::to_string(bad) +
+                               R"(
+velocity bad set 1.5e308 0 0 units box
+fix push bad addforce 2e307 0 0
+fix m1 all property/global youngsModulus peratomtype 5.e6
+fix m2 all property/global poissonsRatio peratomtype 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.4
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+pair_style gran model hertz tangential history
+pair_coeff * *
+timestep 1e-2
+fix integr all nve/sphere
+run 5
+)";
+    const auto r = run_script(dir, script);
+    INFO(bad, "\n", r.out, r.err);
+    CHECK(r.exit_code == 4);
+    CHECK(r.err.find("error: particle " + std::to_string(bad) +
+                     " has a non-finite position or velocity at step 1") != std::string::npos);
+  }
+}
