@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "util/error.h"
 
@@ -49,11 +52,25 @@ void Gravity::post_force(core::Simulation& sim) {
   core::Particles& p = sim.particles;
   const std::size_t n = p.size();
   const Vec3 g = acceleration_;
+  Vec3* __restrict f = p.f.data();
+  const double* __restrict mass = p.mass.data();
+  // f += m·g; with SSE2 x and y in one packed multiply and add (the same IEEE operations per
+  // component, so the same bits), z alone.
+  const auto add = [f, mass, g](std::size_t i) {
+#if defined(__SSE2__)
+    const __m128d gxy = _mm_set_pd(g.y, g.x);
+    const __m128d fxy = _mm_loadu_pd(&f[i].x);
+    _mm_storeu_pd(&f[i].x, _mm_add_pd(fxy, _mm_mul_pd(_mm_set1_pd(mass[i]), gxy)));
+    f[i].z += mass[i] * g.z;
+#else
+    f[i] += mass[i] * g;
+#endif
+  };
   if (groupbit == 1u) {
-    for (std::size_t i = 0; i < n; ++i) p.f[i] += p.mass[i] * g;
+    for (std::size_t i = 0; i < n; ++i) add(i);
   } else {
     for (std::size_t i = 0; i < n; ++i)
-      if (p.mask[i] & groupbit) p.f[i] += p.mass[i] * g;
+      if (p.mask[i] & groupbit) add(i);
   }
 }
 
