@@ -271,14 +271,8 @@ void WallGran::mesh_contacts(core::Simulation& sim, bool update_history, Sink&& 
   contact::ContactGeometry g;
   contact::ContactResult res;
   std::int64_t touching = 0;
-  struct Candidate {
-    mesh::TriangleContact c;
-    int mesh_index;
-    int tri;
-    bool touching;
-    bool keep;
-  };
-  std::vector<Candidate> row;
+  using Candidate = MeshCandidate;
+  std::vector<Candidate>& row = row_;  // kept between steps: no allocation per step
   const double skin = sim.neighbor.settings.skin;
   for (std::size_t r = 0; r < table_.rows(); ++r) {
     const std::uint32_t i = table_.owners[r];

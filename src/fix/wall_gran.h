@@ -13,6 +13,7 @@
 #include "contact/model.h"
 #include "fix/fix_args.h"
 #include "fix/mesh_surface.h"
+#include "mesh/sphere_triangle.h"
 
 namespace servodem::fix {
 
@@ -95,7 +96,17 @@ class WallGran : public core::Fix {
   [[noreturn]] void stop_at_unstable(const core::Simulation& sim, std::uint32_t i, double kn,
                                      double overlap, double vn, int tri) const;
 
+  /// One particle–triangle candidate of a row in the mesh contact pass.
+  struct MeshCandidate {
+    mesh::TriangleContact c;
+    int mesh_index;
+    int tri;
+    bool touching;
+    bool keep;
+  };
+
   WallGranParams params_;
+  std::vector<MeshCandidate> row_;  // scratch of mesh_contacts()
   contact::MaterialTable materials_;
   core::ContactTable table_, previous_;
   std::vector<MeshSurface*> meshes_;
