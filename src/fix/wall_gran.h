@@ -13,6 +13,7 @@
 #include "contact/model.h"
 #include "fix/fix_args.h"
 #include "fix/mesh_surface.h"
+#include "mesh/sphere_triangle.h"
 
 namespace servodem::fix {
 
@@ -69,9 +70,12 @@ class WallGran : public core::Fix {
 
  private:
   void compute(core::Simulation& sim, bool update_history);
+  /// compute() for a primitive wall (wall_gran_primitive.cpp).
+  void compute_primitive(core::Simulation& sim, bool update_history);
   void build_primitive_candidates(core::Simulation& sim, core::ContactTable& out) const;
   void build_mesh_candidates(core::Simulation& sim, core::ContactTable& out);
-  template <class Law>
+  /// The primitive wall's force pass; Axis 0..2: a plane normal to that axis, -1: a cylinder.
+  template <class Law, int Axis>
   void primitive_forces(core::Simulation& sim, bool update_history);
   template <class Law>
   void mesh_forces(core::Simulation& sim, bool update_history);
@@ -92,7 +96,17 @@ class WallGran : public core::Fix {
   [[noreturn]] void stop_at_unstable(const core::Simulation& sim, std::uint32_t i, double kn,
                                      double overlap, double vn, int tri) const;
 
+  /// One particle–triangle candidate of a row in the mesh contact pass.
+  struct MeshCandidate {
+    mesh::TriangleContact c;
+    int mesh_index;
+    int tri;
+    bool touching;
+    bool keep;
+  };
+
   WallGranParams params_;
+  std::vector<MeshCandidate> row_;  // scratch of mesh_contacts()
   contact::MaterialTable materials_;
   core::ContactTable table_, previous_;
   std::vector<MeshSurface*> meshes_;
