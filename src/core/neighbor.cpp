@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "util/lanes.h"
+
 namespace servodem::core {
 
 namespace {
@@ -20,6 +22,32 @@ double bounded_cell(const Box& box, double min_cell, std::size_t n) {
     cell *= std::cbrt(total / max_cells) * 1.0001;
   }
   return cell;
+}
+
+// Appends to row[m...] the members j of [begin, end) above `self`, not larger than
+// `small_limit` [m], within (ri+rj)·cdf + skin [m] of particle self; returns the new count.
+// Every candidate is stored and the count advances by the test's outcome (0 or 1).
+template <bool Periodic>
+std::size_t scan_run(const std::uint32_t* begin, const std::uint32_t* end, std::uint32_t self,
+                     const Vec3* __restrict x, const double* __restrict radius, double cdf,
+                     double skin, double small_limit, const Box& box, std::uint32_t* __restrict row,
+                     std::size_t m, std::int64_t& tests) {
+  const Vec3 xi = x[self];
+  const double ri = radius[self];
+  std::int64_t above = 0;
+  for (const std::uint32_t* it = begin; it != end; ++it) {
+    const std::uint32_t j = *it;
+    Vec3 d = xi - x[j];
+    if constexpr (Periodic) minimum_image(d, box);
+    const double rj = radius[j];
+    const double reach = (ri + rj) * cdf + skin;
+    const bool up = j > self;
+    above += up;
+    row[m] = j;
+    m += static_cast<std::size_t>(up & (rj <= small_limit) & (norm2(d) < reach * reach));
+  }
+  tests += above;
+  return m;
 }
 
 }  // namespace
@@ -68,13 +96,15 @@ void CellGrid::finish_bin(const Particles& p, const std::uint32_t* subset, std::
 }
 
 int CellGrid::cell_of(const Vec3& x) const {
-  int c[3];
-  for (int d = 0; d < 3; ++d) {
-    const double t = (x[d] - lo_[d]) * inv_width_[d];
-    // Particles outside the grid (in flight past a wall, before removal) go to the edge cells.
-    c[d] = t <= 0.0 ? 0 : (t >= n_[d] ? n_[d] - 1 : static_cast<int>(t));
-  }
-  return index(c[0], c[1], c[2]);
+  // Particles outside the grid (in flight past a wall, before removal) go to the edge cells.
+  // Written per component: Vec3's operator[] kept the loop from unrolling (110 instructions
+  // a call, twice per particle in a build).
+  const auto coord = [](double t, int n) {
+    return t <= 0.0 ? 0 : (t >= n ? n - 1 : static_cast<int>(t));
+  };
+  return index(coord((x.x - lo_.x) * inv_width_[0], n_[0]),
+               coord((x.y - lo_.y) * inv_width_[1], n_[1]),
+               coord((x.z - lo_.z) * inv_width_[2], n_[2]));
 }
 
 void CellGrid::cell_range(const Vec3& lo, const Vec3& hi, int range_lo[3], int range_hi[3]) const {
@@ -158,34 +188,47 @@ void NeighborSearch::build(const Particles& p, const Box& box, double max_radius
       }
       std::sort(extra.begin(), extra.end());
     }
+    // Row by row: the 27 cells around i come as 9 runs of consecutive cells; each candidate
+    // is written to a scratch row unconditionally and kept by advancing the row's end only
+    // when it is above i and within reach (no branch to mispredict on the distance test).
+    // A large particle's candidates beyond split_radius are left to the coarse search.
+    const double small_limit = two_level ? split_radius : HUGE_VAL;
+    std::vector<std::uint32_t>& out = pairs.partners;
+    std::vector<std::uint32_t> scratch(64);
     std::size_t next_extra = 0;
-    std::vector<std::uint32_t> row;
     for (std::size_t i = 0; i < n; ++i) {
-      row.clear();
-      const Vec3 xi = x[i];
-      const double ri = radius[i];
-      if (!two_level || ri <= split_radius) {
-        const int cell = grid.cell_of(xi);
-        grid.for_each_neighbor_cell(cell, [&](int c) {
-          auto [begin, end] = grid.members(c);
-          // Members are ascending, so skip those not above i in one search.
-          const std::uint32_t* it = std::upper_bound(begin, end, static_cast<std::uint32_t>(i));
-          tests += end - it;
-          for (; it != end; ++it) {
-            const std::uint32_t j = *it;
-            if (two_level && radius[j] > split_radius) continue;
-            Vec3 d = xi - x[j];
-            if (periodic) minimum_image(d, box);
-            const double reach = (ri + radius[j]) * cdf + skin;
-            if (norm2(d) < reach * reach) row.push_back(j);
-          }
+      const std::uint32_t self = static_cast<std::uint32_t>(i);
+      std::size_t m = 0;
+      if (!two_level || radius[i] <= split_radius) {
+        // At most 3 × 3 rows of 2 runs each (a periodic x splits a row where it wraps).
+        const std::uint32_t* run_begin[18];
+        const std::uint32_t* run_end[18];
+        int runs = 0;
+        std::size_t candidates = 0;
+        grid.for_each_neighbor_run(static_cast<int>(grid.binned_cell(i)), [&](int c0, int c1) {
+          auto [begin, end] = grid.members(c0, c1);
+          if (begin == end) return;
+          run_begin[runs] = begin;
+          run_end[runs] = end;
+          candidates += static_cast<std::size_t>(end - begin);
+          ++runs;
         });
+        if (scratch.size() < candidates) scratch.resize(2 * candidates);
+        std::uint32_t* row = scratch.data();
+        for (int r = 0; r < runs; ++r)
+          m = periodic ? scan_run<true>(run_begin[r], run_end[r], self, x, radius, cdf, skin,
+                                        small_limit, box, row, m, tests)
+                       : scan_run<false>(run_begin[r], run_end[r], self, x, radius, cdf, skin,
+                                         small_limit, box, row, m, tests);
       }
+      const std::size_t row_begin = out.size();
+      out.insert(out.end(), scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(m));
       for (; next_extra < extra.size() && (extra[next_extra] >> 32) == i; ++next_extra)
-        row.push_back(static_cast<std::uint32_t>(extra[next_extra] & 0xffffffffu));
-      std::sort(row.begin(), row.end());
-      pairs.partners.insert(pairs.partners.end(), row.begin(), row.end());
-      pairs.offsets[i + 1] = static_cast<std::uint32_t>(pairs.partners.size());
+        out.push_back(static_cast<std::uint32_t>(extra[next_extra] & 0xffffffffu));
+      // Runs come in cell order: after a spatial sort the row is already ascending.
+      const auto first = out.begin() + static_cast<std::ptrdiff_t>(row_begin);
+      if (!std::is_sorted(first, out.end())) std::sort(first, out.end());
+      pairs.offsets[i + 1] = static_cast<std::uint32_t>(out.size());
     }
   }
   last_build_tests = tests;
@@ -203,9 +246,25 @@ bool NeighborSearch::moved_beyond_half_skin(const Particles& p, const Box& box) 
     const double half = 0.5 * (settings.skin - moved);
     limit = half * half;
   }
+  // Two particles per packed operation and one test per block, no exit per particle: the
+  // check runs every step over every particle. The same sums and comparison as the scalar
+  // norm2(x - x_at_build) > limit, so rebuilds fall on the same steps.
+  constexpr std::size_t block = 256;
   const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i)
-    if (norm2(p.x[i] - x_at_build[i]) > limit) return true;
+  const Vec3* x = p.x.data();
+  const Vec3* x0 = x_at_build.data();
+  const Pd2 lim(limit), hit(1.0);
+  for (std::size_t b = 0; b < n; b += block) {
+    const std::size_t e = std::min(n, b + block);
+    Pd2 beyond(0.0);
+    std::size_t i = b;
+    for (; i + 1 < e; i += 2) {
+      const Vec3x2 d = Vec3x2::gather(x[i], x[i + 1]) - Vec3x2::gather(x0[i], x0[i + 1]);
+      beyond = select(d.x * d.x + d.y * d.y + d.z * d.z > lim, hit, beyond);
+    }
+    if (i < e && norm2(x[i] - x0[i]) > limit) return true;
+    if (any(beyond > Pd2(0.0))) return true;
+  }
   return false;
 }
 

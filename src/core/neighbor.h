@@ -55,6 +55,33 @@ class CellGrid {
       for (int b = 0; b < ny; ++b)
         for (int a = 0; a < nx; ++a) f(index(ox[a], oy[b], oz[c]));
   }
+  /// Calls f(first cell, last cell) for runs of consecutive cells along x that together are
+  /// the cells around (and including) `cell`, each once: the same cells as
+  /// for_each_neighbor_cell in 9 runs instead of 27 cells (up to 18 where a periodic x
+  /// dimension wraps).
+  template <class F>
+  void for_each_neighbor_run(int cell, F&& f) const {
+    const int ix = cell % n_[0], iy = (cell / n_[0]) % n_[1], iz = cell / (n_[0] * n_[1]);
+    int ox[3], oy[3], oz[3];
+    const int nx = offsets(0, ix, ox), ny = offsets(1, iy, oy), nz = offsets(2, iz, oz);
+    // Split the x offsets into runs of consecutive cells (a periodic wrap starts a new one).
+    int run_lo[3], run_hi[3], runs = 0;
+    for (int a = 0; a < nx; ++a) {
+      if (runs > 0 && ox[a] == run_hi[runs - 1] + 1) {
+        run_hi[runs - 1] = ox[a];
+      } else {
+        run_lo[runs] = run_hi[runs] = ox[a];
+        ++runs;
+      }
+    }
+    for (int c = 0; c < nz; ++c)
+      for (int b = 0; b < ny; ++b)
+        for (int r = 0; r < runs; ++r)
+          f(index(run_lo[r], oy[b], oz[c]), index(run_hi[r], oy[b], oz[c]));
+  }
+  /// The cell of the k-th binned particle (k the local index after bin(), the position in
+  /// the subset after bin_subset()), as computed by the last binning.
+  std::uint32_t binned_cell(std::size_t k) const { return cell_[k]; }
   /// Particles of a cell, ascending local index.
   std::pair<const std::uint32_t*, const std::uint32_t*> members(int cell) const {
     return {sorted_.data() + start_[static_cast<std::size_t>(cell)],
