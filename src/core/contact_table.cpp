@@ -23,12 +23,6 @@ std::int64_t find_entry(const ContactTable& t, std::size_t r, std::uint32_t part
   return it - t.partners.begin();
 }
 
-struct Moved {
-  std::uint32_t owner, partner;
-  std::uint32_t old_entry;
-  bool negate;
-};
-
 }  // namespace
 
 ContactTable live_entries(const ContactTable& table) {
@@ -47,22 +41,26 @@ ContactTable live_entries(const ContactTable& table) {
     live_count += in_row;
     live_rows += in_row > 0;
   }
-  out.owners.reserve(live_rows);
-  out.offsets.reserve(live_rows + 1);
-  out.partners.reserve(live_count);
-  out.history.reserve(live_count * hsz);
+  out.owners.resize(live_rows);
+  out.offsets.resize(live_rows + 1);
+  out.partners.resize(live_count);
+  out.history.resize(live_count * hsz);
+  // Written by index into the sized arrays: a vector insert per entry cost more than the
+  // rest of the copy.
+  const double* src = table.history.data();
+  double* dst = out.history.data();
+  std::size_t w = 0, wr = 0;
   for (std::size_t r = 0; r < table.rows(); ++r) {
-    bool any = false;
+    const std::size_t w_row = w;
     for (std::size_t k = table.offsets[r]; k < table.offsets[r + 1]; ++k) {
       if (!table.live(k)) continue;
-      any = true;
-      out.partners.push_back(table.partners[k]);
-      out.history.insert(out.history.end(), table.history.begin() + k * hsz,
-                         table.history.begin() + (k + 1) * hsz);
+      out.partners[w] = table.partners[k];
+      std::copy_n(src + k * hsz, hsz, dst + w * hsz);
+      ++w;
     }
-    if (any) {
-      out.owners.push_back(table.owner_of_row(r));
-      out.offsets.push_back(static_cast<std::uint32_t>(out.partners.size()));
+    if (w > w_row) {
+      out.owners[wr] = table.owner_of_row(r);
+      out.offsets[++wr] = static_cast<std::uint32_t>(w);
     }
   }
   return out;
@@ -99,10 +97,10 @@ void transfer_history(const ContactTable& old_table, ContactTable& new_table,
     return;
   }
 
-  // The local order changed: map every live entry through the particle ids, sort, place.
-  std::vector<Moved> moved;
+  // The local order changed: map each live entry through the particle ids and place it by
+  // a search in its new row (rows are short and ascending).
   for (std::size_t r = 0; r < old_table.rows(); ++r) {
-    const std::int64_t owner = remap.particle(old_table.owner_of_row(r));
+    const std::int64_t owner = remap.map(old_table.owner_of_row(r));
     if (owner < 0) continue;
     for (std::size_t k = old_table.offsets[r]; k < old_table.offsets[r + 1]; ++k) {
       if (!old_table.live(k)) continue;
@@ -110,25 +108,22 @@ void transfer_history(const ContactTable& old_table, ContactTable& new_table,
       std::int64_t b = old_table.partners[k];
       bool negate = false;
       if (remap.partners_are_particles) {
-        b = remap.particle(old_table.partners[k]);
+        b = remap.map(old_table.partners[k]);
         if (b < 0) continue;
         if (b < a) {
           std::swap(a, b);
           negate = true;
         }
       }
-      moved.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b),
-                       static_cast<std::uint32_t>(k), negate});
+      const std::int64_t nr = find_row(new_table, static_cast<std::uint32_t>(a));
+      if (nr < 0) continue;
+      const std::int64_t kn =
+          find_entry(new_table, static_cast<std::size_t>(nr), static_cast<std::uint32_t>(b));
+      if (kn < 0) continue;
+      const double* src = old_table.history.data() + k * hsz;
+      double* dst = new_table.history.data() + static_cast<std::size_t>(kn) * hsz;
+      for (std::size_t c = 0; c < hsz; ++c) dst[c] = negate ? -src[c] : src[c];
     }
-  }
-  for (const Moved& m : moved) {
-    const std::int64_t r = find_row(new_table, m.owner);
-    if (r < 0) continue;
-    const std::int64_t kn = find_entry(new_table, static_cast<std::size_t>(r), m.partner);
-    if (kn < 0) continue;
-    const double* src = old_table.history.data() + m.old_entry * hsz;
-    double* dst = new_table.history.data() + static_cast<std::size_t>(kn) * hsz;
-    for (std::size_t c = 0; c < hsz; ++c) dst[c] = m.negate ? -src[c] : src[c];
   }
 }
 

@@ -55,6 +55,15 @@ struct IndexRemap {
   bool order_changed = false;
   /// Old local index -> new local index or -1 (only read when order_changed).
   std::function<std::int64_t(std::uint32_t)> particle;
+  /// The same map as a table (old index -> new index or -1), when the owner of the remap
+  /// made one: transfer_history reads it instead of calling `particle` for every entry.
+  const std::vector<std::int64_t>* old_to_new = nullptr;
+  /// New index of old index `old_index`, or -1.
+  std::int64_t map(std::uint32_t old_index) const {
+    if (old_to_new)
+      return old_index < old_to_new->size() ? (*old_to_new)[old_index] : std::int64_t{-1};
+    return particle(old_index);
+  }
   /// Partners are particles (pair table: remap them too, and keep owner < partner by
   /// negating the antisymmetric history when the roles swap).
   bool partners_are_particles = false;

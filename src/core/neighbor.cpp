@@ -26,7 +26,8 @@ double bounded_cell(const Box& box, double min_cell, std::size_t n) {
 
 // Appends to row[m...] the members j of [begin, end) above `self`, not larger than
 // `small_limit` [m], within (ri+rj)·cdf + skin [m] of particle self; returns the new count.
-// Every candidate is stored and the count advances by the test's outcome (0 or 1).
+// Every candidate above self is stored and the count advances by the distance test's outcome
+// (0 or 1): that test is near a coin toss in a bed, too costly as a branch.
 template <bool Periodic>
 std::size_t scan_run(const std::uint32_t* begin, const std::uint32_t* end, std::uint32_t self,
                      const Vec3* __restrict x, const double* __restrict radius, double cdf,
@@ -37,14 +38,15 @@ std::size_t scan_run(const std::uint32_t* begin, const std::uint32_t* end, std::
   std::int64_t above = 0;
   for (const std::uint32_t* it = begin; it != end; ++it) {
     const std::uint32_t j = *it;
+    // Predictable (members ascend within a cell, and in cell order after a sort): a branch.
+    if (j <= self) continue;
+    ++above;
     Vec3 d = xi - x[j];
     if constexpr (Periodic) minimum_image(d, box);
     const double rj = radius[j];
     const double reach = (ri + rj) * cdf + skin;
-    const bool up = j > self;
-    above += up;
     row[m] = j;
-    m += static_cast<std::size_t>(up & (rj <= small_limit) & (norm2(d) < reach * reach));
+    m += static_cast<std::size_t>((rj <= small_limit) & (norm2(d) < reach * reach));
   }
   tests += above;
   return m;

@@ -145,10 +145,10 @@ void clear_separated(ContactTable& table, const IndexRemap& remap, const Particl
   const bool periodic = box.any_periodic();
   for (std::size_t r = 0; r < table.rows(); ++r) {
     const std::uint32_t old_i = table.owner_of_row(r);
-    const std::int64_t i = remap.order_changed ? remap.particle(old_i) : old_i;
+    const std::int64_t i = remap.order_changed ? remap.map(old_i) : old_i;
     for (std::size_t k = table.offsets[r]; k < table.offsets[r + 1]; ++k) {
       const std::uint32_t old_j = table.partners[k];
-      const std::int64_t j = remap.order_changed ? remap.particle(old_j) : old_j;
+      const std::int64_t j = remap.order_changed ? remap.map(old_j) : old_j;
       if (i < 0 || j < 0) continue;  // a particle that is gone takes its history along
       Vec3 d = p.x[static_cast<std::size_t>(i)] - p.x[static_cast<std::size_t>(j)];
       if (periodic) minimum_image(d, box);
@@ -176,6 +176,14 @@ void Simulation::rebuild_neighbors(bool drop_separated_history, bool restart_ski
   remap.particle = [this, &old_ids](std::uint32_t old_index) -> std::int64_t {
     return old_index < old_ids.size() ? particles.index_of(old_ids[old_index]) : -1;
   };
+  // The same map as a table, looked up once per old particle rather than once per entry of
+  // each table that carries history across (pairs, walls).
+  std::vector<std::int64_t> old_to_new;
+  if (order_changed_) {
+    old_to_new.resize(old_ids.size());
+    for (std::size_t k = 0; k < old_ids.size(); ++k) old_to_new[k] = particles.index_of(old_ids[k]);
+    remap.old_to_new = &old_to_new;
+  }
   // LIGGGHTS 3.8 (contact_distance_factor 1): a pair that separated keeps its history while
   // the list lasts, and a rebuild inside a run carries only the pairs touching now. A run's
   // first build carries every live entry, so a run continued from a restart file (which
