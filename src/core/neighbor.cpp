@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "util/lanes.h"
-
 namespace servodem::core {
 
 namespace {
@@ -248,25 +246,9 @@ bool NeighborSearch::moved_beyond_half_skin(const Particles& p, const Box& box) 
     const double half = 0.5 * (settings.skin - moved);
     limit = half * half;
   }
-  // Two particles per packed operation and one test per block, no exit per particle: the
-  // check runs every step over every particle. The same sums and comparison as the scalar
-  // norm2(x - x_at_build) > limit, so rebuilds fall on the same steps.
-  constexpr std::size_t block = 256;
   const std::size_t n = p.size();
-  const Vec3* x = p.x.data();
-  const Vec3* x0 = x_at_build.data();
-  const Pd2 lim(limit), hit(1.0);
-  for (std::size_t b = 0; b < n; b += block) {
-    const std::size_t e = std::min(n, b + block);
-    Pd2 beyond(0.0);
-    std::size_t i = b;
-    for (; i + 1 < e; i += 2) {
-      const Vec3x2 d = Vec3x2::gather(x[i], x[i + 1]) - Vec3x2::gather(x0[i], x0[i + 1]);
-      beyond = select(d.x * d.x + d.y * d.y + d.z * d.z > lim, hit, beyond);
-    }
-    if (i < e && norm2(x[i] - x0[i]) > limit) return true;
-    if (any(beyond > Pd2(0.0))) return true;
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (norm2(p.x[i] - x_at_build[i]) > limit) return true;
   return false;
 }
 
