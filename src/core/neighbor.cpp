@@ -188,10 +188,9 @@ void NeighborSearch::build(const Particles& p, const Box& box, double max_radius
       }
       std::sort(extra.begin(), extra.end());
     }
-    // Row by row: the 27 cells around i come as 9 runs of consecutive cells; each candidate
-    // is written to a scratch row unconditionally and kept by advancing the row's end only
-    // when it is above i and within reach (no branch to mispredict on the distance test).
-    // A large particle's candidates beyond split_radius are left to the coarse search.
+    // Row by row: the 27 cells around i come as 9 runs of consecutive cells, scanned by
+    // scan_run into a scratch row (see there). Candidates larger than split_radius are left
+    // to the large particles' own search above.
     const double small_limit = two_level ? split_radius : HUGE_VAL;
     std::vector<std::uint32_t>& out = pairs.partners;
     std::vector<std::uint32_t> scratch(64);
