@@ -25,13 +25,8 @@ servodem_unit_tests(io DEPS servodem_io)
 servodem_unit_tests(interp DEPS servodem_interp)
 
 # The four-lane (AVX2) contact law against the scalar law, where the processor that builds can
-# run it: the lane test built a second time for AVX2 (its own program, so no AVX2 code can
-# stand in for the portable tests' code at link time).
-include(CheckCXXSourceRuns)
-set(CMAKE_REQUIRED_FLAGS -mavx2)
-check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }"
-                      SERVODEM_BUILD_MACHINE_HAS_AVX2)
-unset(CMAKE_REQUIRED_FLAGS)
+# run it (src/pair/CMakeLists.txt checks): the lane test built a second time for AVX2 (its own
+# program, so no AVX2 code can stand in for the portable tests' code at link time).
 if(SERVODEM_BUILD_MACHINE_HAS_AVX2)
   add_executable(test_contact_avx2 ${CMAKE_CURRENT_SOURCE_DIR}/unit/doctest_main.cpp
                  ${CMAKE_CURRENT_SOURCE_DIR}/unit/contact/contact_law_lanes_test.cpp)
@@ -40,7 +35,8 @@ if(SERVODEM_BUILD_MACHINE_HAS_AVX2)
                         servodem_warnings)
   add_test(NAME unit_contact_avx2 COMMAND test_contact_avx2)
 endif()
-if(CMAKE_NM AND SERVODEM_HAVE_MAVX2)
+# Only optimised builds promise it (see src/pair/CMakeLists.txt).
+if(CMAKE_NM AND SERVODEM_AVX2_KERNEL AND NOT CMAKE_BUILD_TYPE STREQUAL "Sanitize")
   add_test(NAME isa_symbols COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
            "-DOBJECTS=$<TARGET_OBJECTS:servodem_pair>"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_isa_symbols.cmake)

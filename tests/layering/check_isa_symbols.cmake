@@ -28,6 +28,8 @@ foreach(line ${lines})
   set(name "${CMAKE_MATCH_2}")
   if(name MATCHES "^servodem::pair::pair_pass_avx2(_built)?\\(")
     math(EXPR entries "${entries} + 1")
+  elseif(name MATCHES "^typeinfo (name )?for ")
+    # Type descriptions (UBSan's function checks emit them): data, the same for any target.
   elseif(NOT name MATCHES "isa_avx2")
     list(APPEND bad "${line}")
   endif()
