@@ -92,7 +92,7 @@ void TimeSeriesIndex::add(const std::string& snapshot, double time) {
     out += "  </Collection>\n</VTKFile>\n";
   }
   // Written beside and renamed, so a viewer never reads a half-written index.
-  write_file_atomically(path_, out, "time-series index");
+  write_file_atomically(path_, out, "time-series index", Sync::rename_only);
 }
 
 // ---- schedule ------------------------------------------------------------------------------

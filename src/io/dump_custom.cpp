@@ -175,7 +175,7 @@ void DumpCustom::write_snapshot(core::Simulation& sim, const std::string& path) 
     if (::fstat(::fileno(file_.handle()), &st) == 0) start = st.st_size;
   } else {
     check_writable(path, "dump file");
-    snapshot.emplace(path, "dump file");
+    snapshot.emplace(path, "dump file", Sync::rename_only);
   }
   const auto put = [&](const char* data, std::size_t n) {
     if (snapshot)

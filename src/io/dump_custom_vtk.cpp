@@ -49,7 +49,7 @@ std::ptrdiff_t find_column(const std::vector<DumpColumn>& columns, const std::st
 // Written beside and renamed: a full disk never leaves a half-written snapshot.
 void write_text_file(const std::string& path, const char* text, std::size_t size) {
   check_writable(path, "dump file");
-  write_file_atomically(path, std::string_view(text, size), "dump file");
+  write_file_atomically(path, std::string_view(text, size), "dump file", Sync::rename_only);
 }
 
 void append(fmt::memory_buffer& b, std::string_view s) { b.append(s.data(), s.data() + s.size()); }

@@ -15,7 +15,7 @@ void write_dump_text(const DumpSettings& settings, OutputFile& file, const std::
                      const fmt::memory_buffer& text) {
   check_writable(path, "dump file");
   if (is_multifile(settings.pattern)) {
-    AtomicFile snapshot(path, "dump file");
+    AtomicFile snapshot(path, "dump file", Sync::rename_only);
     snapshot.write(text.data(), text.size());
     snapshot.commit();
     return;

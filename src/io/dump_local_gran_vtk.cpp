@@ -93,7 +93,7 @@ void DumpLocalGranVtk::write_snapshot(core::Simulation& sim, const std::string& 
   }
   // Each snapshot replaces the file (a name without * is rewritten, as LIGGGHTS does).
   check_writable(path, "dump file");
-  AtomicFile file(path, "dump file");
+  AtomicFile file(path, "dump file", Sync::rename_only);
   file.write(text_.data(), text_.size());
   file.commit();
 }

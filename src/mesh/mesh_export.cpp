@@ -44,7 +44,7 @@ template <class Write>
 void write_file(const std::string& path, Write&& write) {
   std::ostringstream out;
   write(out);
-  write_file_atomically(path, std::move(out).str(), "mesh file");
+  write_file_atomically(path, std::move(out).str(), "mesh file", Sync::rename_only);
 }
 
 }  // namespace

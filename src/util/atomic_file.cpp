@@ -75,8 +75,8 @@ bool is_stale_temporary(const std::string& name, const std::string& target_name)
   return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
 }
 
-AtomicFile::AtomicFile(std::string path, std::string what)
-    : path_(std::move(path)), what_(std::move(what)) {
+AtomicFile::AtomicFile(std::string path, std::string what, Sync sync)
+    : path_(std::move(path)), what_(std::move(what)), sync_(sync) {
   struct stat st {};
   if (::stat(path_.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) {
@@ -158,7 +158,7 @@ void AtomicFile::flush_buffer() {
 
 void AtomicFile::commit() {
   flush_buffer();
-  if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS)
+  if (sync_ == Sync::disk && ::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS)
     fail(fmt::format("{} (while flushing to disk)", std::strerror(errno)));
   if (!in_place_ && ::fchmod(fd_, file_mode()) != 0)
     fail(fmt::format("{} (while setting the mode)", std::strerror(errno)));
@@ -177,10 +177,12 @@ void AtomicFile::commit() {
     fail(fmt::format("cannot rename '{}' to it: {}", tmp_, std::strerror(err)));
   }
   // Make the rename itself durable (best effort: not every file system allows it).
-  const int dfd = ::open(folder_of(path_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    (void)::fsync(dfd);
-    ::close(dfd);
+  if (sync_ == Sync::disk) {
+    const int dfd = ::open(folder_of(path_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dfd >= 0) {
+      (void)::fsync(dfd);
+      ::close(dfd);
+    }
   }
   remove_stale_temporaries(path_);
 }
@@ -197,9 +199,9 @@ void AtomicFile::fail(const std::string& why) {
                        in_place_ ? "" : fmt::format("; '{}' was left as it was", path_)));
 }
 
-void write_file_atomically(const std::string& path, std::string_view text,
-                           const std::string& what) {
-  AtomicFile file(path, what);
+void write_file_atomically(const std::string& path, std::string_view text, const std::string& what,
+                           Sync sync) {
+  AtomicFile file(path, what, sync);
   file.write(text);
   file.commit();
 }

@@ -6,6 +6,13 @@
 // target is therefore always the old or the new complete file. Temporaries of this naming
 // pattern that a killed run left behind are removed after the next successful write.
 //
+// Restart and data files are also synced to disk (file and folder) before and after the
+// rename, so they survive a crash of the machine. Snapshot outputs (dumps, mesh exports, time
+// series indexes) skip the two fsyncs (Sync::rename_only): the rename alone keeps the target
+// whole or old, write and close errors (a full disk) are still checked, and a visualisation
+// snapshot need not outlive a power cut. The fsyncs were most of the cost of a dump every few
+// hundred steps (the packing tutorial: 1200 of them, ~2/3 of its loop time in output).
+//
 // A target that exists and is a device (/dev/null, /dev/full) is written in place: renaming
 // over it would replace the device node. A FIFO is written only if a program reads it (an open
 // that waits for a reader would block the run forever); a socket is refused.
@@ -17,11 +24,14 @@
 
 namespace servodem {
 
+/// Whether commit() syncs the file and its folder to disk before and after the rename.
+enum class Sync { disk, rename_only };
+
 class AtomicFile {
  public:
   /// Creates the temporary file for `path`. `what` names the target in messages ("restart
   /// file"). Throws Error(io) "cannot write WHAT 'PATH': reason".
-  AtomicFile(std::string path, std::string what);
+  AtomicFile(std::string path, std::string what, Sync sync = Sync::disk);
   /// Without commit(): the temporary file is removed and the target left as it was.
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
@@ -31,7 +41,8 @@ class AtomicFile {
   void write(std::string_view text) { write(text.data(), text.size()); }
   /// Bytes written so far.
   std::size_t written() const { return written_ + buffer_.size(); }
-  /// Flushes, syncs, renames over the target and removes stale temporaries. Throws Error(io).
+  /// Flushes, syncs (Sync::disk), renames over the target and removes stale temporaries.
+  /// Throws Error(io).
   void commit();
 
   const std::string& path() const { return path_; }
@@ -46,12 +57,14 @@ class AtomicFile {
   std::string path_, what_, tmp_;
   int fd_ = -1;
   bool in_place_ = false;
+  Sync sync_ = Sync::disk;
   std::size_t written_ = 0;
   std::vector<unsigned char> buffer_;
 };
 
 /// Writes `text` to `path` through an AtomicFile.
-void write_file_atomically(const std::string& path, std::string_view text, const std::string& what);
+void write_file_atomically(const std::string& path, std::string_view text, const std::string& what,
+                           Sync sync = Sync::disk);
 
 /// Whether `name` (a file name without folder) is one of AtomicFile's temporaries for
 /// `target_name`, and the process that made it is gone.

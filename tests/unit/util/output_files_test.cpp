@@ -127,3 +127,27 @@ TEST_CASE("AtomicFile: devices in place, a FIFO without a reader and a missing f
                             0) == 0);
   }
 }
+
+TEST_CASE("AtomicFile: a snapshot without the disk syncs still replaces the target whole") {
+  Folder d;
+  std::ofstream(d.path / "x_100.vtk") << "old snapshot";
+  {
+    AtomicFile f(d.at("x_100.vtk"), "dump file", Sync::rename_only);
+    f.write("new ");
+    f.write("snapshot");
+    CHECK(d.read("x_100.vtk") == "old snapshot");  // untouched until commit
+    f.commit();
+  }
+  CHECK(d.read("x_100.vtk") == "new snapshot");
+  write_file_atomically(d.at("x.vtk.series"), "index", "time-series index", Sync::rename_only);
+  CHECK(d.read("x.vtk.series") == "index");
+  struct stat st {};
+  REQUIRE(::stat(d.at("x.vtk.series").c_str(), &st) == 0);
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  CHECK((st.st_mode & 0777) == (0666 & ~mask));  // the mode of a plain new file
+  for (const auto& e : fs::directory_iterator(d.path))
+    CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+  // A full disk is still an error with the target left as it was.
+  CHECK_THROWS_AS(write_file_atomically("/dev/full", "x", "dump file", Sync::rename_only), Error);
+}
