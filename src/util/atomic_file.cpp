@@ -10,6 +10,9 @@
 #include <cerrno>
 #include <cstring>
 #include <random>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
 
 #include "util/error.h"
 
@@ -54,6 +57,39 @@ void remove_stale_temporaries(const std::string& path) {
     if (is_stale_temporary(name, target)) (void)::unlink((folder + "/" + name).c_str());
   }
   ::closedir(dir);
+}
+
+// Snapshots: a folder is read once per run, at its first snapshot, and the temporaries found
+// there are kept by name; each later snapshot removes those of its own target. Reading the
+// folder at every snapshot cost time in proportion to the files already written (a dump
+// every 400 steps into one folder: quadratic in the snapshots). A temporary left by a writer
+// that dies during this run stays until a later run writes its target.
+void remove_stale_snapshot_temporaries(const std::string& path) {
+  static std::unordered_map<std::string, std::vector<std::string>> found;  // folder → names
+  const std::string folder = folder_of(path);
+  auto it = found.find(folder);
+  if (it == found.end()) {
+    std::vector<std::string> names;
+    if (DIR* dir = ::opendir(folder.c_str())) {
+      while (const dirent* e = ::readdir(dir)) {
+        const std::string_view name = e->d_name;
+        if (name.find(tmp_infix) != std::string_view::npos) names.emplace_back(name);
+      }
+      ::closedir(dir);
+    }
+    it = found.emplace(folder, std::move(names)).first;
+  }
+  std::vector<std::string>& names = it->second;
+  const std::string target = name_of(path);
+  for (std::size_t k = 0; k < names.size();) {
+    if (is_stale_temporary(names[k], target)) {
+      (void)::unlink((folder + "/" + names[k]).c_str());
+      names[k] = std::move(names.back());
+      names.pop_back();
+    } else {
+      ++k;
+    }
+  }
 }
 
 }  // namespace
@@ -184,7 +220,10 @@ void AtomicFile::commit() {
       ::close(dfd);
     }
   }
-  remove_stale_temporaries(path_);
+  if (sync_ == Sync::disk)
+    remove_stale_temporaries(path_);
+  else
+    remove_stale_snapshot_temporaries(path_);
 }
 
 void AtomicFile::abandon() {

@@ -12,6 +12,7 @@
 // whole or old, write and close errors (a full disk) are still checked, and a visualisation
 // snapshot need not outlive a power cut. The fsyncs were most of the cost of a dump every few
 // hundred steps (the packing tutorial: 1200 of them, ~2/3 of its loop time in output).
+// Their folder is also searched for stale temporaries only once per run (see atomic_file.cpp).
 //
 // A target that exists and is a device (/dev/null, /dev/full) is written in place: renaming
 // over it would replace the device node. A FIFO is written only if a program reads it (an open

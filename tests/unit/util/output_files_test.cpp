@@ -151,3 +151,27 @@ TEST_CASE("AtomicFile: a snapshot without the disk syncs still replaces the targ
   // A full disk is still an error with the target left as it was.
   CHECK_THROWS_AS(write_file_atomically("/dev/full", "x", "dump file", Sync::rename_only), Error);
 }
+
+TEST_CASE("AtomicFile: a snapshot removes the stale temporaries of its own target") {
+  long dead = -1;
+  for (long pid = 4194000; pid > 1000 && dead < 0; --pid)
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) dead = pid;
+  REQUIRE(dead > 0);
+  Folder d;
+  // A folder name of its own: the folder's temporaries are read once per process.
+  const fs::path post = d.path / "post-stale-snapshots";
+  fs::create_directories(post);
+  const std::string tail = ".tmp-" + std::to_string(dead) + "-0123abcd";
+  for (const char* name : {"x_100.vtk", "x_200.vtk"}) std::ofstream(post / (name + tail)) << "half";
+  const auto write = [&](const char* name) {
+    write_file_atomically((post / name).string(), "whole", "dump file", Sync::rename_only);
+  };
+  write("x_100.vtk");
+  CHECK_FALSE(fs::exists(post / ("x_100.vtk" + tail)));
+  CHECK(fs::exists(post / ("x_200.vtk" + tail)));  // another target: left for its write
+  write("x_150.vtk");
+  CHECK(fs::exists(post / ("x_200.vtk" + tail)));
+  write("x_200.vtk");
+  CHECK_FALSE(fs::exists(post / ("x_200.vtk" + tail)));
+  CHECK(d.read("post-stale-snapshots/x_200.vtk") == "whole");
+}
