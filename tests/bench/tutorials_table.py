@@ -1,15 +1,17 @@
 #!/usr/bin/env python3
 """The LIGGGHTS tutorials of the compatibility suite, timed in servodem and LIGGGHTS 3.8 serial.
 
-Usage: tutorials_table.py [--repeat N] [--servodem BIN] [CASE...]
+Usage: tutorials_table.py [--repeat N] [--servodem BIN] [--baseline BIN] [CASE...]
 
 Runs each tutorial case's script (tests/liggghts/cases.py: the same scratch copy, `before`
 scripts and LIGGGHTS edits as compat.py) alternately in servodem and in Debian's `liggghts`
-(serial), N pairs (default 3), the order of the two swapped every pair so that neither
-program always runs first. Prints, per case, both programs' loop times (the sum of the run's
+(serial), N rounds (default 3), the order turned every round so that neither program
+always runs first. Prints, per case, both programs' loop times (the sum of the run's
 "Loop time of" lines, s) as medians, the ratio of the medians (LIGGGHTS / servodem) and the
-lowest and highest ratio of one pair. Nothing is compared: compat.py checks the results.
+lowest and highest ratio of one round. Nothing is compared: compat.py checks the results.
 Loop times on a shared machine are noisy; read the ratio, which both runs of a pair share.
+--baseline BIN adds a third run to each round, another servodem build (say, before a change):
+its median, LIGGGHTS / baseline and baseline / servodem (the change's speed-up).
 """
 
 import argparse
@@ -39,17 +41,17 @@ def edit_for_liggghts(case, work):
         f.write(text)
 
 
-def time_case(case, servodem, liggghts, repeat):
-    """[(servodem s, LIGGGHTS s)] of `repeat` alternating pairs, or None if a run failed."""
+def time_case(case, programs, repeat):
+    """[{label: loop s}] of `repeat` rounds of the programs (label, command prefix), the order
+    turned by one each round, or None if a run failed."""
     scratch = tempfile.mkdtemp(prefix=f"tutorials-{case.name}-")
     pairs = []
     try:
         base = os.path.join(scratch, "start")
-        compat.prepare(compat.scene_source(case), base, case, servodem)
+        compat.prepare(compat.scene_source(case), base, case, programs[0][1][0])
         for k in range(repeat):
-            order = [("servodem", [servodem]), ("liggghts", [liggghts])]
-            if k % 2:
-                order.reverse()
+            shift = k % len(programs)
+            order = programs[shift:] + programs[:shift]
             loop = {}
             for label, prefix in order:
                 work = os.path.join(scratch, f"{label}{k}")
@@ -61,9 +63,10 @@ def time_case(case, servodem, liggghts, repeat):
                 if not run["ok"] or run["loop"] <= 0:
                     return None
                 loop[label] = run["loop"]
-            pairs.append((loop["servodem"], loop["liggghts"]))
-            print(f"  {case.name} pair {k + 1}: servodem {loop['servodem']:.3f} s,"
-                  f" liggghts {loop['liggghts']:.3f} s", file=sys.stderr, flush=True)
+            pairs.append(loop)
+            print(f"  {case.name} round {k + 1}: "
+                  + ", ".join(f"{label} {loop[label]:.3f} s" for label, _ in programs),
+                  file=sys.stderr, flush=True)
         return pairs
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
@@ -73,7 +76,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--servodem", default=os.path.join(REPO, "build", "release", "src",
                                                            "app", "servodem"))
-    parser.add_argument("--repeat", type=int, default=3, help="alternating pairs per case")
+    parser.add_argument("--repeat", type=int, default=3, help="alternating rounds per case")
+    parser.add_argument("--baseline", help="another servodem binary, timed in the same rounds")
     parser.add_argument("cases", nargs="*", help="case names (default: every tutorial case)")
     args = parser.parse_args()
     tutorials = [c for c in case_table.CASES if c.tutorial]
@@ -85,20 +89,29 @@ def main():
         print("LIGGGHTS 3.8 is not installed (Debian packages liggghts, liggghts-doc)")
         return 77
     servodem = os.path.abspath(args.servodem)
+    programs = [("servodem", [servodem]), ("liggghts", [liggghts])]
+    extra = ""
+    if args.baseline:
+        programs.append(("baseline", [os.path.abspath(args.baseline)]))
+        extra = f" {'baseline s':>10} {'LIG/base':>8} {'base/sd':>7}"
     print(f"{'tutorial case':<40} {'servodem s':>10} {'LIGGGHTS s':>10} {'ratio':>6}"
-          f" {'min':>6} {'max':>6}   (medians of {args.repeat} alternating pairs)")
+          f" {'min':>6} {'max':>6}{extra}   (medians of {args.repeat} alternating rounds)")
     ok = True
     for case in chosen:
-        pairs = time_case(case, servodem, liggghts, args.repeat)
-        if pairs is None:
+        rounds = time_case(case, programs, args.repeat)
+        if rounds is None:
             print(f"{case.name:<40} a run failed (compat.py {case.name} shows why)")
             ok = False
             continue
-        sd = statistics.median(p[0] for p in pairs)
-        lg = statistics.median(p[1] for p in pairs)
-        ratios = [p[1] / p[0] for p in pairs]
-        print(f"{case.name:<40} {sd:>10.3f} {lg:>10.3f} {lg / sd:>6.2f}"
-              f" {min(ratios):>6.2f} {max(ratios):>6.2f}", flush=True)
+        med = {label: statistics.median(r[label] for r in rounds) for label, _ in programs}
+        sd, lg = med["servodem"], med["liggghts"]
+        ratios = [r["liggghts"] / r["servodem"] for r in rounds]
+        row = (f"{case.name:<40} {sd:>10.3f} {lg:>10.3f} {lg / sd:>6.2f}"
+               f" {min(ratios):>6.2f} {max(ratios):>6.2f}")
+        if args.baseline:
+            base = med["baseline"]
+            row += f" {base:>10.3f} {lg / base:>8.2f} {base / sd:>7.2f}"
+        print(row, flush=True)
     return 0 if ok else 1
 
 
