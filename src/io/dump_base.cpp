@@ -74,6 +74,23 @@ void TimeSeriesIndex::add(const std::string& snapshot, double time) {
       fs::path(snapshot).lexically_relative(dir.empty() ? fs::path(".") : dir).string();
   if (rel.empty()) rel = snapshot;
   entries_.push_back({rel, time});
+  const std::size_t n = entries_.size();
+  if ((n & (n - 1)) == 0) write();
+}
+
+void TimeSeriesIndex::flush() {
+  if (!path_.empty() && written_ != entries_.size()) write();
+}
+
+TimeSeriesIndex::~TimeSeriesIndex() {
+  try {
+    flush();
+  } catch (...) {
+    // A run that ends by an error keeps that error; the index then lists fewer snapshots.
+  }
+}
+
+void TimeSeriesIndex::write() {
   std::string out;
   if (json_) {
     out = "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
@@ -93,6 +110,7 @@ void TimeSeriesIndex::add(const std::string& snapshot, double time) {
   }
   // Written beside and renamed, so a viewer never reads a half-written index.
   write_file_atomically(path_, out, "time-series index", Sync::rename_only);
+  written_ = entries_.size();
 }
 
 // ---- schedule ------------------------------------------------------------------------------

@@ -58,12 +58,22 @@ class TimeSeriesIndex {
   explicit TimeSeriesIndex(const std::string& pattern);
   /// Path of the index file ("" when the pattern is not a per-step VTK pattern).
   const std::string& path() const { return path_; }
-  /// Records one snapshot written at simulation time `time` [s] and rewrites the index.
+  /// Records one snapshot written at simulation time `time` [s]. The index file is rewritten
+  /// when the count reaches a power of two (1, 2, 4, ...) and at flush(): replacing it at
+  /// every snapshot cost more than the snapshot (a rename over an existing file, ~0.4-0.8 ms
+  /// on ext4, and a rewrite of every entry: quadratic in the snapshots).
   void add(const std::string& snapshot_path, double time);
+  /// Rewrites the index if it lacks snapshots (the dump's run_end; the destructor too).
+  void flush();
+  ~TimeSeriesIndex();
+  TimeSeriesIndex(const TimeSeriesIndex&) = delete;
+  TimeSeriesIndex& operator=(const TimeSeriesIndex&) = delete;
 
  private:
+  void write();
   std::string path_;
   bool json_ = false;
+  std::size_t written_ = 0;  // entries in the index file
   struct Entry {
     std::string file;  ///< relative to the index folder
     double time;       ///< [s]

@@ -28,6 +28,11 @@ class DumpCustomVtk : public ParticleDump {
   DumpCustomVtk(DumpSettings settings, std::vector<DumpColumn> columns);
   const std::vector<VtkArray>& arrays() const { return arrays_; }
   const TimeSeriesIndex& index() const { return index_; }
+  /// Brings the time-series index up to date with the run's snapshots.
+  void run_end(core::Simulation& sim) override {
+    Dump::run_end(sim);
+    index_.flush();
+  }
 
  protected:
   void write_snapshot(core::Simulation& sim, const std::string& path) override;

@@ -37,6 +37,11 @@ class DumpMeshVtk : public Dump {
         xml_(std::filesystem::path(settings_.pattern).extension() == ".vtp") {}
   /// Resolves the meshes; warns once per mesh that `stress` finds no wall forces on.
   void init(core::Simulation& sim) override;
+  /// Brings the time-series index up to date with the run's snapshots.
+  void run_end(core::Simulation& sim) override {
+    Dump::run_end(sim);
+    index_.flush();
+  }
 
  protected:
   void write_snapshot(core::Simulation& sim, const std::string& path) override;

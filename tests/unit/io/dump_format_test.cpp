@@ -96,6 +96,38 @@ TEST_CASE("time-series index files list the snapshots relative to the index") {
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("the time-series index is rewritten at powers of two and brought up to date by flush") {
+  const auto dir = std::filesystem::temp_directory_path() / "servodem_series_flush_test";
+  std::filesystem::create_directories(dir);
+  const auto entries = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    std::size_t n = 0;
+    for (std::size_t at = text.find("\"name\""); at != std::string::npos;
+         at = text.find("\"name\"", at + 1))
+      ++n;
+    return n;
+  };
+  std::string path;
+  {
+    io::TimeSeriesIndex index((dir / "x_*.vtk").string());
+    path = index.path();
+    const int written_after[] = {1, 2, 2, 4, 4, 4, 4, 8, 8};  // the file after each add
+    for (int k = 0; k < 9; ++k) {
+      index.add((dir / ("x_" + std::to_string(100 * k) + ".vtk")).string(), 0.001 * k);
+      CHECK(entries(path) == static_cast<std::size_t>(written_after[k]));
+    }
+    index.flush();
+    CHECK(entries(path) == 9);
+    index.add((dir / "x_900.vtk").string(), 0.009);
+    CHECK(entries(path) == 9);
+  }  // the destructor flushes what a run that ended early had not written
+  CHECK(entries(path) == 10);
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("custom/vtk arrays follow LIGGGHTS' order and merge x/y/z triples") {
   // The LIGGGHTS tutorial line: id type type x y z ix iy iz vx vy vz fx fy fz omegax omegay omegaz
   // radius
