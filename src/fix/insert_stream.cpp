@@ -209,12 +209,14 @@ void InsertStream::end_of_step(core::Simulation& sim) {
   if (flights_.empty()) return;
   core::Particles& p = sim.particles;
   std::size_t kept = 0;
+  // Without a periodic axis the wrap is the identity: skip its call per particle in flight.
+  const bool wrap = sim.box.any_periodic();
   for (const StreamFlight& fl : flights_) {
     const std::int64_t i = p.index_of(fl.id);
     if (i < 0 || sim.step > fl.release) continue;  // lost, or released already
     const auto k = static_cast<std::size_t>(i);
-    p.x[k] = wrap_into_box(sim.box,
-                           fl.x0 + (static_cast<double>(sim.step - fl.start) * sim.dt) * v_normal_);
+    const Vec3 x = fl.x0 + (static_cast<double>(sim.step - fl.start) * sim.dt) * v_normal_;
+    p.x[k] = wrap ? wrap_into_box(sim.box, x) : x;
     p.f[k] = Vec3{};
     p.torque[k] = Vec3{};
     if (sim.step == fl.release) {
