@@ -279,7 +279,9 @@ void WallGran::mesh_contacts(core::Simulation& sim, bool update_history, Sink&& 
     const std::uint32_t begin = table_.offsets[r], end = table_.offsets[r + 1];
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
-    row.resize(end - begin);
+    const std::uint32_t count = end - begin;
+    // Grown only: resize() value-initialises, a call per row that cost ~2 % of a small scene.
+    if (row.size() < count) row.resize(count);
     int face_touches = 0;
     for (std::uint32_t k = begin; k < end; ++k) {
       Candidate& cand = row[k - begin];
@@ -303,12 +305,12 @@ void WallGran::mesh_contacts(core::Simulation& sim, bool update_history, Sink&& 
       // A sphere on a flat patch touches the coplanar triangles around a shared edge or
       // corner with one face contact: keep one, preferring the one whose history continues.
       for (int pass = 0; pass < 2; ++pass) {
-        for (std::uint32_t a = 0; a < row.size(); ++a) {
+        for (std::uint32_t a = 0; a < count; ++a) {
           Candidate& ca = row[a];
           if (!ca.keep || ca.c.feature != mesh::feature_face) continue;
           const bool live = hs > 0 && table_.live(begin + a);
           if ((pass == 0) != live) continue;
-          for (std::uint32_t b = 0; b < row.size(); ++b) {
+          for (std::uint32_t b = 0; b < count; ++b) {
             if (b == a) continue;
             Candidate& cb = row[b];
             if (!cb.keep || cb.c.feature != mesh::feature_face || cb.mesh_index != ca.mesh_index)
