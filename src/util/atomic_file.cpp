@@ -10,6 +10,9 @@
 #include <cerrno>
 #include <cstring>
 #include <random>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
 
 #include "util/error.h"
 
@@ -56,6 +59,39 @@ void remove_stale_temporaries(const std::string& path) {
   ::closedir(dir);
 }
 
+// Snapshots: a folder is read once per run, at its first snapshot, and the temporaries found
+// there are kept by name; each later snapshot removes those of its own target. Reading the
+// folder at every snapshot cost time in proportion to the files already written (a dump
+// every 400 steps into one folder: quadratic in the snapshots). A temporary left by a writer
+// that dies during this run stays until a later run writes its target.
+void remove_stale_snapshot_temporaries(const std::string& path) {
+  static std::unordered_map<std::string, std::vector<std::string>> found;  // folder → names
+  const std::string folder = folder_of(path);
+  auto it = found.find(folder);
+  if (it == found.end()) {
+    std::vector<std::string> names;
+    if (DIR* dir = ::opendir(folder.c_str())) {
+      while (const dirent* e = ::readdir(dir)) {
+        const std::string_view name = e->d_name;
+        if (name.find(tmp_infix) != std::string_view::npos) names.emplace_back(name);
+      }
+      ::closedir(dir);
+    }
+    it = found.emplace(folder, std::move(names)).first;
+  }
+  std::vector<std::string>& names = it->second;
+  const std::string target = name_of(path);
+  for (std::size_t k = 0; k < names.size();) {
+    if (is_stale_temporary(names[k], target)) {
+      (void)::unlink((folder + "/" + names[k]).c_str());
+      names[k] = std::move(names.back());
+      names.pop_back();
+    } else {
+      ++k;
+    }
+  }
+}
+
 }  // namespace
 
 bool is_stale_temporary(const std::string& name, const std::string& target_name) {
@@ -75,8 +111,8 @@ bool is_stale_temporary(const std::string& name, const std::string& target_name)
   return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
 }
 
-AtomicFile::AtomicFile(std::string path, std::string what)
-    : path_(std::move(path)), what_(std::move(what)) {
+AtomicFile::AtomicFile(std::string path, std::string what, Sync sync)
+    : path_(std::move(path)), what_(std::move(what)), sync_(sync) {
   struct stat st {};
   if (::stat(path_.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) {
@@ -158,7 +194,7 @@ void AtomicFile::flush_buffer() {
 
 void AtomicFile::commit() {
   flush_buffer();
-  if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS)
+  if (sync_ == Sync::disk && ::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS)
     fail(fmt::format("{} (while flushing to disk)", std::strerror(errno)));
   if (!in_place_ && ::fchmod(fd_, file_mode()) != 0)
     fail(fmt::format("{} (while setting the mode)", std::strerror(errno)));
@@ -177,12 +213,17 @@ void AtomicFile::commit() {
     fail(fmt::format("cannot rename '{}' to it: {}", tmp_, std::strerror(err)));
   }
   // Make the rename itself durable (best effort: not every file system allows it).
-  const int dfd = ::open(folder_of(path_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    (void)::fsync(dfd);
-    ::close(dfd);
+  if (sync_ == Sync::disk) {
+    const int dfd = ::open(folder_of(path_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dfd >= 0) {
+      (void)::fsync(dfd);
+      ::close(dfd);
+    }
   }
-  remove_stale_temporaries(path_);
+  if (sync_ == Sync::disk)
+    remove_stale_temporaries(path_);
+  else
+    remove_stale_snapshot_temporaries(path_);
 }
 
 void AtomicFile::abandon() {
@@ -197,9 +238,9 @@ void AtomicFile::fail(const std::string& why) {
                        in_place_ ? "" : fmt::format("; '{}' was left as it was", path_)));
 }
 
-void write_file_atomically(const std::string& path, std::string_view text,
-                           const std::string& what) {
-  AtomicFile file(path, what);
+void write_file_atomically(const std::string& path, std::string_view text, const std::string& what,
+                           Sync sync) {
+  AtomicFile file(path, what, sync);
   file.write(text);
   file.commit();
 }
