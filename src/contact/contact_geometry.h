@@ -72,6 +72,40 @@ SERVODEM_FORCE_INLINE ContactGeometry wall_geometry(const Vec3& n, double delta_
   return g;
 }
 
+/// The geometry of two touching spheres i and j from their centre difference d = x_i - x_j [m]
+/// (|d|² = rsq [m²]), radii [m] and masses [kg]: everything but the velocities, which the
+/// caller gathers. The one form of the force pass and of every re-evaluation (output), so both
+/// see the same bits.
+template <class D>
+SERVODEM_FORCE_INLINE void set_pair_geometry(BasicContactGeometry<D>& g, const Vec3Of<D>& d, D rsq,
+                                             D ri, D rj, D mi, D mj) {
+  const D radsum = ri + rj;
+  g.r_eff = (ri * rj) / radsum;
+  g.m_eff = (mi * mj) / (mi + mj);
+  g.mi = mi;
+  g.mj = mj;
+  const D dist = lane_sqrt(rsq);
+  const D inv = 1.0 / dist;
+  g.n = d * inv;
+  g.delta_n = radsum - dist;
+  g.ci = ri - 0.5 * g.delta_n;
+  g.cj = rj - 0.5 * g.delta_n;
+  g.ri = ri;
+  g.rj = rj;
+  g.dist = dist;
+}
+
+/// The effective mass of one contact when a fix freeze exists [kg]: the other particle's mass
+/// if one of them is frozen (LIGGGHTS tests i, then j).
+SERVODEM_FORCE_INLINE double frozen_meff(const double* mass, const std::uint32_t* mask,
+                                         std::uint32_t freeze_bit, std::uint32_t i,
+                                         std::uint32_t j) {
+  double meff = mass[i] * mass[j] / (mass[i] + mass[j]);
+  if (mask[i] & freeze_bit) meff = mass[j];
+  if (mask[j] & freeze_bit) meff = mass[i];
+  return meff;
+}
+
 /// What one contact does. The force on j is -force_i (walls: the force on the wall).
 template <class D>
 struct BasicContactResult {

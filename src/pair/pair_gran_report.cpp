@@ -13,7 +13,8 @@ namespace {
 
 template <class Law>
 void report_pairs(core::Simulation& sim, const contact::ModelSettings& settings,
-                  const contact::MaterialTable& materials, const core::PairContactVisitor& visit) {
+                  const contact::MaterialTable& materials, std::uint32_t freeze_bit,
+                  const core::PairContactVisitor& visit) {
   const core::Particles& p = sim.particles;
   const core::ContactTable& table = sim.pair_contacts;
   constexpr int hs = Law::history_size;
@@ -34,17 +35,12 @@ void report_pairs(core::Simulation& sim, const contact::ModelSettings& settings,
       const double rsq = norm2(d);
       const double radsum = ri + p.radius[j];
       if (rsq >= radsum * radsum) continue;
-      const double rj = p.radius[j];
-      const double dist = std::sqrt(rsq);
-      g.r_eff = ri * rj / radsum;
-      g.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-      g.n = d * (1.0 / dist);
-      g.delta_n = radsum - dist;
-      g.ci = ri - 0.5 * g.delta_n;
-      g.cj = rj - 0.5 * g.delta_n;
-      g.ri = ri;
-      g.rj = rj;
-      g.dist = dist;
+      // The masses too: epsd rolling reads them (they were missing here, so its reported
+      // rolling torques were not the force pass's).
+      contact::set_pair_geometry(g, d, rsq, ri, p.radius[j], p.mass[i], p.mass[j]);
+      if (freeze_bit)
+        g.m_eff = contact::frozen_meff(p.mass.data(), p.mask.data(), freeze_bit,
+                                       static_cast<std::uint32_t>(i), j);
       g.v_rel = p.v[i] - p.v[j];
       g.omega_i = p.omega[i];
       g.omega_j = p.omega[j];
@@ -68,7 +64,7 @@ void report_pairs(core::Simulation& sim, const contact::ModelSettings& settings,
 
 bool PairGran::report_contacts(core::Simulation& sim, const core::PairContactVisitor& visit) {
   contact::with_contact_law<false>(params_.settings, [&]<class Law>() {
-    report_pairs<Law>(sim, params_.settings, materials_, visit);
+    report_pairs<Law>(sim, params_.settings, materials_, freeze_groupbit_, visit);
   });
   return true;
 }

@@ -128,16 +128,6 @@ struct LaneVectors {
   Vec3 operator[](int l) const { return {x[l], y[l], z[l]}; }
 };
 
-/// The effective mass of one contact when a fix freeze exists [kg]: the other particle's mass
-/// if one of them is frozen (LIGGGHTS tests i, then j).
-inline double frozen_meff(const double* mass, const std::uint32_t* mask, std::uint32_t freeze_bit,
-                          std::uint32_t i, std::uint32_t j) {
-  double meff = mass[i] * mass[j] / (mass[i] + mass[j]);
-  if (mask[i] & freeze_bit) meff = mass[j];
-  if (mask[j] & freeze_bit) meff = mass[i];
-  return meff;
-}
-
 /// Adds one contact's share of the per-particle virial (LAMMPS' ev_tally_xyz with newton off):
 /// half of d⊗F to each particle, d = x_i - x_j [m], F the force on i [N].
 SERVODEM_FORCE_INLINE void tally_virial(core::PairVirial* __restrict w, std::uint32_t i,
@@ -207,25 +197,11 @@ bool compute_pairs(core::Simulation& sim, const PairPass& pass) {
       const P rsq = P::load(block.rsq + b);
       const P ri = gather_at<P>(radius, bi);
       const P rj = gather_at<P>(radius, bj);
-      const P mi = gather_at<P>(mass, bi);
-      const P mj = gather_at<P>(mass, bj);
-      const P radsum = ri + rj;
-      g.r_eff = (ri * rj) / radsum;
-      g.m_eff = (mi * mj) / (mi + mj);
+      contact::set_pair_geometry(g, d, rsq, ri, rj, gather_at<P>(mass, bi), gather_at<P>(mass, bj));
       if (Extras && freeze_bit)
-        g.m_eff = P::from(
-            [&](int l) { return frozen_meff(mass, p.mask.data(), freeze_bit, bi[l], bj[l]); });
-      g.mi = mi;
-      g.mj = mj;
-      const P dist = lane_sqrt(rsq);
-      const P inv = 1.0 / dist;
-      g.n = d * inv;
-      g.delta_n = radsum - dist;
-      g.ci = ri - 0.5 * g.delta_n;
-      g.cj = rj - 0.5 * g.delta_n;
-      g.ri = ri;
-      g.rj = rj;
-      g.dist = dist;
+        g.m_eff = P::from([&](int l) {
+          return contact::frozen_meff(mass, p.mask.data(), freeze_bit, bi[l], bj[l]);
+        });
       g.v_rel = gather_at<P>(v, bi) - gather_at<P>(v, bj);
       g.omega_i = gather_at<P>(omega, bi);
       g.omega_j = gather_at<P>(omega, bj);
@@ -241,7 +217,7 @@ bool compute_pairs(core::Simulation& sim, const PairPass& pass) {
         const P closing = dot(g.v_rel, g.n);
         const P deep = update_history
                            ? select(closing < P(0.0), g.delta_n - lane_min(ri, rj), P(-1.0))
-                           : select(dist > P(0.0), P(-1.0), P(1.0));
+                           : select(g.dist > P(0.0), P(-1.0), P(1.0));
         block_alarm = lane_max(lane_max(r.kn * dt2 - 4.0 * g.m_eff, deep), block_alarm);
       }
       // Lane 0 first: list order. The lanes past the block's last contact are padding.

@@ -199,3 +199,69 @@ TEST_CASE("local computes and dumps reject what LIGGGHTS rejects, at the word") 
     CHECK(r.err.find(c.message) != std::string::npos);
   }
 }
+
+TEST_CASE("pair/gran/local evaluates epsd rolling with the masses, and a frozen partner's m*") {
+  // Sphere 1 spins against sphere 2, which is frozen: its only contact's torque is the
+  // particle's torque. epsd's rolling damping reads both masses (the report had none and
+  // printed NaN torques; LIGGGHTS 3.8 prints -3.30683e-05 2.06677e-05 for y and z here). The
+  // report evaluates at output time, with the step's final velocities, so it is within a
+  // fraction of a percent of the force pass's torque, not equal to it.
+  e2e::TempDir dir;
+  dir.write("in.x", R"(atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+region domain block -0.05 0.05 -0.05 0.05 -0.05 0.05 units box
+create_box 1 domain
+neighbor 0.001 bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype 5.e6
+fix m2 all property/global poissonsRatio peratomtype 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.5
+fix m5 all property/global coefficientRollingFriction peratomtypepair 1 0.3
+fix m6 all property/global coefficientRollingViscousDamping peratomtypepair 1 0.4
+pair_style gran model hertz tangential history rolling_friction epsd
+pair_coeff * *
+timestep 1.e-6
+create_atoms 1 single 0.0 0.0 0.0 units box
+create_atoms 1 single 0.0038 0.0 0.0 units box
+set atom * diameter 0.004 density 2500
+set atom 1 omegay 40 omegaz -25
+group two id 2
+fix fr two freeze
+fix integr all nve/sphere
+compute pl all pair/gran/local id torque
+dump dl all local 7 contacts.dump c_pl[1] c_pl[2] c_pl[4] c_pl[5] c_pl[6]
+compute tq all property/atom tqx tqy tqz
+dump da all custom 7 atoms.dump id c_tq[1] c_tq[2] c_tq[3]
+dump_modify da sort id
+run 7
+)");
+  const auto r = e2e::run(dir, {"-in", "in.x", "-log", "none"});
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  // (c_pl[3] is the periodic flag.) The last snapshot of each (both at the dumps' default %g):
+  // contact "1 2 tx ty tz", atom "1 tx ty tz".
+  auto last_line_starting = [](const std::string& text, const std::string& prefix) {
+    std::istringstream in(text);
+    std::string line, found;
+    while (std::getline(in, line))
+      if (line.rfind(prefix, 0) == 0) found = line;
+    return found;
+  };
+  const std::string contact = last_line_starting(dir.read("contacts.dump"), "1 2 ");
+  const std::string atom = last_line_starting(dir.read("atoms.dump"), "1 ");
+  REQUIRE(!contact.empty());
+  REQUIRE(!atom.empty());
+  std::istringstream c(contact), a(atom);
+  double id1, id2, cx, cy, cz, aid, ax, ay, az;
+  c >> id1 >> id2 >> cx >> cy >> cz;
+  a >> aid >> ax >> ay >> az;
+  CHECK(std::isfinite(cx));
+  CHECK(cy == doctest::Approx(-3.30683e-05).epsilon(1e-5));
+  CHECK(cz == doctest::Approx(2.06677e-05).epsilon(1e-5));
+  CHECK(cy == doctest::Approx(ay).epsilon(0.01));
+  CHECK(cz == doctest::Approx(az).epsilon(0.01));
+}
