@@ -55,21 +55,10 @@ BadContact find_bad_contact(const core::Simulation& sim, const contact::ModelSet
       // As the pass's test: too deep only while closing in.
       const bool closing = dot(p.v[i] - p.v[j], d) < 0.0;
       c.overlap_excess = passing && closing ? c.overlap / c.radius - 1.0 : -1.0;
-      c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-      if (p.mask[i] & freeze_bit) c.m_eff = p.mass[j];
-      if (p.mask[j] & freeze_bit) c.m_eff = p.mass[i];
+      c.m_eff = contact::frozen_meff(p.mass.data(), p.mask.data(), freeze_bit, c.i, j);
       if (c.dist > 0.0) {
-        g.r_eff = ri * rj / radsum;
+        contact::set_pair_geometry(g, d, rsq, ri, rj, p.mass[i], p.mass[j]);
         g.m_eff = c.m_eff;
-        g.mi = p.mass[i];
-        g.mj = p.mass[j];
-        g.n = d * (1.0 / c.dist);
-        g.delta_n = c.overlap;
-        g.ci = ri - 0.5 * g.delta_n;
-        g.cj = rj - 0.5 * g.delta_n;
-        g.ri = ri;
-        g.rj = rj;
-        g.dist = c.dist;
         g.v_rel = p.v[i] - p.v[j];
         g.omega_i = p.omega[i];
         g.omega_j = p.omega[j];
